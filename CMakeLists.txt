@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(fuzzymorph
+  VERSION 0.1.0
+  DESCRIPTION "Fuzzy morphing of 2D outlines (Zhang 1996) on CGAL"
+  LANGUAGES CXX)
+
+include(cmake/project-options.cmake)
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+
+configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/fuzzymorph/version.h" @ONLY)
+
+# The library is header-only: its algorithms are templates on the CGAL kernel.
+add_library(fuzzymorph INTERFACE)
+add_library(fuzzymorph::fuzzymorph ALIAS fuzzymorph)
+target_include_directories(fuzzymorph INTERFACE
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_compile_features(fuzzymorph INTERFACE cxx_std_17)
+target_link_libraries(fuzzymorph INTERFACE CGAL::CGAL Boost::graph)
+
+if(FUZZYMORPH_BUILD_CLI)
+  add_subdirectory(src)
+endif()
+
+include(cmake/install-rules.cmake)
+
+if(FUZZYMORPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,215 @@
+// Fuzzy_correspondence_2: the worker behind `compute_vertex_correspondence`.
+//
+// It normalizes both outlines once (validating them), computes their vertex
+// triangles and the sim_t matrix, and then solves for the correspondence
+// that maximizes sim_p, with or without a known pair, by either solver. It
+// also exposes the similarity graph for inspection.
+//
+// Kernel requirements: those of `normalize_outline` and `vertex_triangles`.
+#ifndef FUZZYMORPH_CORRESPONDENCE_FUZZY_CORRESPONDENCE_2_H
+#define FUZZYMORPH_CORRESPONDENCE_FUZZY_CORRESPONDENCE_2_H
+
+#include <fuzzymorph/correspondence/internal/cyclic_path.h>
+#include <fuzzymorph/correspondence/internal/dijkstra_solver.h>
+#include <fuzzymorph/correspondence/internal/dynamic_programming_solver.h>
+#include <fuzzymorph/correspondence/similarity_graph.h>
+#include <fuzzymorph/correspondence/triangle_similarity.h>
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/polygon/normalize_outline.h>
+
+#include <CGAL/Polygon_2.h>
+
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fuzzymorph {
+
+/// Which shortest-path search finds the correspondence. Both return the same
+/// optimal cost; paths may differ only where several paths are optimal.
+enum class Correspondence_solver {
+  dynamic_programming,  ///< banded dynamic program (default)
+  dijkstra              ///< boost::dijkstra_shortest_paths, the paper's search (reference)
+};
+
+/// A pair known to correspond: input indices of a source and a target vertex.
+struct Vertex_pair {
+  std::size_t source = 0;
+  std::size_t target = 0;
+  friend bool operator==(const Vertex_pair& a, const Vertex_pair& b) {
+    return a.source == b.source && a.target == b.target;
+  }
+  friend bool operator!=(const Vertex_pair& a, const Vertex_pair& b) { return !(a == b); }
+};
+
+struct Correspondence_options {
+  Similarity_weights weights{};
+  /// With a hint, only paths through this pair are considered.
+  std::optional<Vertex_pair> hint;
+  Correspondence_solver solver = Correspondence_solver::dynamic_programming;
+};
+
+/// The result, from the caller's point of view (source first, input indices).
+struct Vertex_correspondence {
+  /// The cyclic sequence of corresponding pairs, one per vertex of the
+  /// polygon with more vertices, in its counter-clockwise order, starting at
+  /// `start`. Both indices advance by at most one vertex per pair.
+  std::vector<Vertex_pair> pairs;
+  /// Sum of 1 - sim_t over the pairs: the path cost in the complement graph.
+  double cost = 0;
+  /// sim_p = 1 - cost / pairs.size(), in [0, 1].
+  double similarity = 0;
+  /// The pair the path starts from: the hint, or the best start column.
+  Vertex_pair start;
+  /// Distinct vertices of each outline (duplicates merged).
+  std::size_t source_vertices = 0;
+  std::size_t target_vertices = 0;
+};
+
+template <class K>
+class Fuzzy_correspondence_2 {
+public:
+  /// Validates and normalizes both outlines; throws `Invalid_outline_error`
+  /// (with the reason) or `Invalid_argument_error` (bad weights).
+  Fuzzy_correspondence_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                         const Similarity_weights& weights = {})
+      : source_(normalize_named(source, "source")), target_(normalize_named(target, "target")),
+        swapped_(source_.size() < target_.size()),
+        matrix_(vertex_triangles(larger().polygon), vertex_triangles(smaller().polygon),
+                checked(weights)) {}
+
+  const Normalized_outline<K>& source() const noexcept { return source_; }
+  const Normalized_outline<K>& target() const noexcept { return target_; }
+  /// True when the target has more vertices, so P0 (the rows) is the target.
+  bool roles_swapped() const noexcept { return swapped_; }
+  /// sim_t of P0 vertex i (rows, more vertices) and P1 vertex j (columns).
+  const Similarity_matrix& similarity_matrix() const noexcept { return matrix_; }
+
+  Similarity_graph similarity_graph(Similarity_graph_kind kind, bool extended) const {
+    return make_similarity_graph(matrix_, kind, extended);
+  }
+
+  /// The best correspondence: through `hint` when given, otherwise over all
+  /// start columns (P0 vertex 0 against every vertex of P1), ties going to
+  /// the start whose P1 vertex has the smallest input index.
+  Vertex_correspondence solve(const std::optional<Vertex_pair>& hint,
+                              Correspondence_solver solver) const {
+    const std::size_t m = matrix_.rows(), n = matrix_.columns();
+    std::size_t row_shift = 0;  // P0 vertex of row 0
+    std::vector<std::size_t> starts;
+    if (hint) {
+      check_hint(*hint);
+      const std::size_t source_vertex = source_.normalized_index[hint->source];
+      const std::size_t target_vertex = target_.normalized_index[hint->target];
+      row_shift = swapped_ ? target_vertex : source_vertex;
+      starts.push_back(swapped_ ? source_vertex : target_vertex);
+    } else {
+      for (std::size_t s = 0; s < n; ++s) starts.push_back(s);
+    }
+    const auto cost = [&](std::size_t i, std::size_t j) {
+      std::size_t row = i + row_shift;
+      if (row >= m) row -= m;
+      return matrix_.cost(row, j);
+    };
+
+    internal::Cyclic_path best;
+    if (solver == Correspondence_solver::dijkstra) {
+      check_dijkstra_size(m, n);
+      internal::Dijkstra_solver dijkstra(m, n, cost);
+      for (std::size_t s : starts) keep_better(best, dijkstra.shortest_path(s), m);
+    } else {
+      for (std::size_t s : starts)
+        keep_better(best, internal::shortest_cyclic_path_dp(m, n, s, cost, false), m);
+      best = internal::shortest_cyclic_path_dp(m, n, best.start, cost, true);
+    }
+    return to_result(best, row_shift);
+  }
+
+private:
+  static Normalized_outline<K> normalize_named(const CGAL::Polygon_2<K>& polygon,
+                                               const char* role) {
+    try {
+      return normalize_outline(polygon);
+    } catch (const Invalid_outline_error& e) {
+      throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
+    }
+  }
+
+  static const Similarity_weights& checked(const Similarity_weights& w) {
+    check_similarity_weights(w);
+    return w;
+  }
+
+  const Normalized_outline<K>& larger() const { return swapped_ ? target_ : source_; }
+  const Normalized_outline<K>& smaller() const { return swapped_ ? source_ : target_; }
+
+  void check_hint(const Vertex_pair& hint) const {
+    const auto check = [](std::size_t index, std::size_t count, const char* role) {
+      if (index >= count)
+        throw Invalid_argument_error("hint: " + std::string(role) + " vertex " +
+                                     std::to_string(index) + " is out of range (the " + role +
+                                     " has " + std::to_string(count) + " input vertices, 0.." +
+                                     std::to_string(count - 1) + ")");
+    };
+    check(hint.source, source_.normalized_index.size(), "source");
+    check(hint.target, target_.normalized_index.size(), "target");
+  }
+
+  static void check_dijkstra_size(std::size_t m, std::size_t n) {
+    // The extended graph has (M + 1) 2N nodes and twice as many edges; past
+    // this size the reference solver needs gigabytes.
+    constexpr double max_nodes = 2e7;
+    if (static_cast<double>(m + 1) * 2.0 * static_cast<double>(n) > max_nodes)
+      throw Invalid_argument_error(
+          "the Dijkstra reference solver is limited to graphs of 2e7 nodes (these outlines have " +
+          std::to_string(m) + " and " + std::to_string(n) +
+          " vertices); use the dynamic programming solver");
+  }
+
+  /// Start ties (equal costs up to rounding) go to the smallest input index
+  /// of the start vertex of P1, so the choice does not depend on the order
+  /// of summation nor on the solver.
+  void keep_better(internal::Cyclic_path& best, internal::Cyclic_path candidate,
+                   std::size_t m) const {
+    const double tolerance = 1e-12 * static_cast<double>(m);
+    if (std::isinf(best.cost)) {
+      best = std::move(candidate);
+      return;
+    }
+    const auto input_of = [&](std::size_t s) { return smaller().input_index[s]; };
+    if (candidate.cost < best.cost - tolerance ||
+        (candidate.cost <= best.cost + tolerance && input_of(candidate.start) < input_of(best.start)))
+      best = std::move(candidate);
+  }
+
+  Vertex_correspondence to_result(const internal::Cyclic_path& path, std::size_t row_shift) const {
+    const std::size_t m = matrix_.rows();
+    Vertex_correspondence result;
+    result.pairs.reserve(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      std::size_t row = i + row_shift;
+      if (row >= m) row -= m;
+      const std::size_t big = larger().input_index[row];
+      const std::size_t small = smaller().input_index[path.column[i]];
+      result.pairs.push_back(swapped_ ? Vertex_pair{small, big} : Vertex_pair{big, small});
+    }
+    result.cost = path.cost;
+    result.similarity = 1.0 - path.cost / static_cast<double>(m);
+    result.start = result.pairs.front();
+    result.source_vertices = source_.size();
+    result.target_vertices = target_.size();
+    return result;
+  }
+
+  Normalized_outline<K> source_;
+  Normalized_outline<K> target_;
+  bool swapped_;
+  Similarity_matrix matrix_;
+};
+
+}  // namespace fuzzymorph
+
+#endif  // FUZZYMORPH_CORRESPONDENCE_FUZZY_CORRESPONDENCE_2_H

@@ -1,0 +1,68 @@
+// Typed exceptions thrown by fuzzymorph. The library never prints: every
+// failure reaches the caller as one of these, with a reason a user can act on.
+#ifndef FUZZYMORPH_EXCEPTIONS_H
+#define FUZZYMORPH_EXCEPTIONS_H
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
+namespace fuzzymorph {
+
+/// Base of every exception fuzzymorph throws on purpose.
+class Error : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Malformed text input (WKT, later GeoJSON and SVG). `line()` and `column()`
+/// are 1-based positions of the offending character; 0 when unknown.
+class Parse_error : public Error {
+public:
+  Parse_error(const std::string& what_expected, std::size_t line, std::size_t column)
+      : Error("line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
+              what_expected),
+        line_(line), column_(column), reason_(what_expected) {}
+
+  std::size_t line() const noexcept { return line_; }
+  std::size_t column() const noexcept { return column_; }
+  /// The message without the position prefix.
+  const std::string& reason() const noexcept { return reason_; }
+
+private:
+  std::size_t line_;
+  std::size_t column_;
+  std::string reason_;
+};
+
+/// Why an outline cannot be morphed. See `check_outline()`.
+enum class Outline_defect {
+  none,
+  non_finite_coordinate,  ///< NaN or infinity among the coordinates
+  too_few_vertices,       ///< fewer than 3 distinct vertices
+  zero_area,              ///< all vertices on one line
+  not_simple,             ///< two edges intersect (or overlap, or touch)
+  has_holes               ///< the input had interior rings
+};
+
+/// The input is well formed but is not an outline fuzzymorph accepts.
+class Invalid_outline_error : public Error {
+public:
+  Invalid_outline_error(Outline_defect defect, const std::string& reason)
+      : Error(reason), defect_(defect) {}
+  Outline_defect defect() const noexcept { return defect_; }
+
+private:
+  Outline_defect defect_;
+};
+
+/// An option or argument outside its domain (a hint index out of range,
+/// similarity weights that do not sum to 1, ...).
+class Invalid_argument_error : public Error {
+public:
+  using Error::Error;
+};
+
+}  // namespace fuzzymorph
+
+#endif  // FUZZYMORPH_EXCEPTIONS_H

@@ -1,0 +1,20 @@
+// fuzzymorph: morph one 2D outline into another (Zhang 1996, "A Fuzzy
+// Approach to Digital Image Warping"). This header includes the public API.
+#ifndef FUZZYMORPH_FUZZYMORPH_H
+#define FUZZYMORPH_FUZZYMORPH_H
+
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/version.h>
+
+#include <fuzzymorph/io/read_wkt_polygon.h>
+
+#include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/polygon/normalize_outline.h>
+
+#include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+#include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/correspondence/polygon_similarity.h>
+#include <fuzzymorph/correspondence/similarity_graph.h>
+#include <fuzzymorph/correspondence/triangle_similarity.h>
+
+#endif  // FUZZYMORPH_FUZZYMORPH_H

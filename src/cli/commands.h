@@ -1,0 +1,33 @@
+// The subcommands of the fuzzymorph command. Each registers its options on the
+// application and returns the action to run once the command line is parsed.
+#ifndef FUZZYMORPH_CLI_COMMANDS_H
+#define FUZZYMORPH_CLI_COMMANDS_H
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace fuzzymorph::cli {
+
+/// A failure the command reports to the user: a one-line message and the
+/// exit code it maps to.
+class Command_error : public std::runtime_error {
+public:
+  Command_error(const std::string& message, int exit_code)
+      : std::runtime_error(message), exit_code_(exit_code) {}
+  int exit_code() const noexcept { return exit_code_; }
+
+private:
+  int exit_code_;
+};
+
+using Command_action = std::function<void()>;
+
+/// `fuzzymorph correspond SRC DST ...`: prints the vertex correspondence as JSON.
+Command_action add_correspond_command(CLI::App& app);
+
+}  // namespace fuzzymorph::cli
+
+#endif  // FUZZYMORPH_CLI_COMMANDS_H

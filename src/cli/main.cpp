@@ -1,0 +1,62 @@
+// fuzzymorph: the command-line tool. Subcommands live in their own files;
+// this file parses the command line and maps every failure to an exit code
+// and one line on stderr.
+#include "commands.h"
+#include "exit_codes.h"
+
+#include <fuzzymorph/version.h>
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+
+int main(int argc, char** argv) {
+  using namespace fuzzymorph::cli;
+  CLI::App app("fuzzymorph " FUZZYMORPH_VERSION
+               ": morph one 2D outline into another (Zhang 1996, fuzzy warping).",
+               "fuzzymorph");
+  app.footer(exit_codes_help);
+  app.set_version_flag("--version", std::string("fuzzymorph ") + FUZZYMORPH_VERSION);
+  app.require_subcommand(1);
+
+  const Command_action correspond = add_correspond_command(app);
+
+  // CLI11 would only say that a subcommand is required.
+  if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* command) {
+                                          return command->get_name() == argv[1];
+                                        }).empty()) {
+    std::cerr << "fuzzymorph: unknown subcommand '" << argv[1]
+              << "' (available: correspond; run 'fuzzymorph --help')\n";
+    return exit_usage_error;
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "fuzzymorph: " << e.what() << "\n(run 'fuzzymorph --help' for usage)\n";
+    return exit_usage_error;
+  }
+
+  try {
+    if (app.got_subcommand("correspond")) correspond();
+    return exit_ok;
+  } catch (const Command_error& e) {
+    std::cerr << "fuzzymorph: " << e.what() << '\n';
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    std::cerr << "fuzzymorph: out of memory\n";
+    return exit_internal_error;
+  } catch (const std::exception& e) {
+    std::cerr << "fuzzymorph: internal error: " << e.what() << '\n';
+    return exit_internal_error;
+  }
+}

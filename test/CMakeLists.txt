@@ -1,0 +1,32 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+# One executable, few translation units: CGAL templates compile slowly.
+add_executable(fuzzymorph_tests
+  test_main.cpp
+  input_tests.cpp
+  similarity_tests.cpp
+  correspondence_tests.cpp)
+target_link_libraries(fuzzymorph_tests PRIVATE fuzzymorph::fuzzymorph Boost::unit_test_framework)
+target_compile_definitions(fuzzymorph_tests PRIVATE
+  BOOST_TEST_DYN_LINK
+  FUZZYMORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+fuzzymorph_target_defaults(fuzzymorph_tests)
+
+# One CTest entry per top-level suite, so failures are reported by topic.
+set(suites
+  wkt outline_validation normalization
+  triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
+  solvers invariance degenerate_outlines reference_cases bad_arguments)
+foreach(suite IN LISTS suites)
+  add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
+  set_tests_properties(unit.${suite} PROPERTIES LABELS unit)
+endforeach()
+# A suite missing from the list above would silently never run.
+list(JOIN suites "," suite_list)
+add_test(NAME unit.every_suite_registered
+  COMMAND ${CMAKE_COMMAND} "-DTEST_BINARY=$<TARGET_FILE:fuzzymorph_tests>" "-DSUITES=${suite_list}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_suites_registered.cmake")
+set_tests_properties(unit.every_suite_registered PROPERTIES LABELS unit)
+
+add_subdirectory(cli)
+add_subdirectory(package)

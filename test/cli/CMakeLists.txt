@@ -1,0 +1,74 @@
+# Tests of the fuzzymorph command: output format, exit codes, error messages.
+set(data "${PROJECT_SOURCE_DIR}/test/data")
+set(E "${data}/glyph_sans_E.wkt")
+set(F "${data}/glyph_sans_F.wkt")
+
+function(cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;FORBID_STDOUT" "ARGS")
+  set(defines "-DEXPECT_EXIT=${arg_EXIT}")
+  if(DEFINED arg_STDOUT)
+    list(APPEND defines "-DEXPECT_STDOUT=${arg_STDOUT}")
+  endif()
+  if(DEFINED arg_STDERR)
+    list(APPEND defines "-DEXPECT_STDERR=${arg_STDERR}")
+  endif()
+  if(DEFINED arg_FORBID_STDOUT)
+    list(APPEND defines "-DFORBID_STDOUT=${arg_FORBID_STDOUT}")
+  endif()
+  # The command travels as one argument with @@ between its words.
+  list(JOIN arg_ARGS "@@" words)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:fuzzymorph_cli>@@${words}" ${defines}
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake")
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+# The JSON contract, with the E to F pairs checked in the unit tests.
+set(e_to_f_pairs [=[\[\[0,9\],\[1,0\],\[2,1\],\[3,2\],\[4,2\],\[5,3\],\[6,4\],\[7,5\],\[8,6\],\[9,7\],\[10,8\],\[11,9\]\]]=])
+cli_test(correspond_json EXIT 0 ARGS correspond ${E} ${F}
+  STDOUT "^{\"cost\":[0-9.e-]+,\"pairs\":${e_to_f_pairs},\"similarity\":0\\.937[0-9]*,\"solver\":\"dp\",\"source_vertices\":12,\"start\":\\[0,9\\],\"target_vertices\":10}\n$")
+cli_test(correspond_dijkstra EXIT 0 ARGS correspond ${E} ${F} --solver dijkstra
+  STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"dijkstra\"")
+cli_test(correspond_hint EXIT 0 ARGS correspond ${E} ${F} --hint 0:0
+  STDOUT "\"pairs\":\\[\\[0,0\\],\\[1,0\\],.*\"start\":\\[0,0\\]")
+cli_test(correspond_swapped_roles EXIT 0 ARGS correspond ${F} ${E}
+  STDOUT "\"pairs\":\\[\\[9,0\\],\\[0,1\\],\\[1,2\\],\\[2,3\\],\\[2,4\\],.*\"source_vertices\":10,.*\"target_vertices\":12")
+cli_test(correspond_weights EXIT 0 ARGS correspond ${E} ${F} --weights 0.25,0.75
+  STDOUT "\"similarity\":0\\.9")
+cli_test(help EXIT 0 ARGS --help STDOUT "correspond.*Exit codes")
+cli_test(correspond_help EXIT 0 ARGS correspond --help STDOUT "--hint.*--solver.*--weights")
+cli_test(version EXIT 0 ARGS --version STDOUT "^fuzzymorph ${PROJECT_VERSION}\n$")
+
+# Usage errors: exit 2, one line naming the problem.
+cli_test(no_subcommand EXIT 2 ARGS STDERR "subcommand")
+cli_test(unknown_option EXIT 2 ARGS correspond ${E} ${F} --frobnicate STDERR "frobnicate")
+cli_test(unknown_subcommand EXIT 2 ARGS transmogrify STDERR "unknown subcommand 'transmogrify'")
+cli_test(missing_argument EXIT 2 ARGS correspond ${E} STDERR "DST")
+cli_test(bad_solver EXIT 2 ARGS correspond ${E} ${F} --solver astar STDERR "astar")
+cli_test(malformed_hint EXIT 2 ARGS correspond ${E} ${F} --hint 3-4 STDERR "--hint: expected I:J")
+cli_test(negative_hint EXIT 2 ARGS correspond ${E} ${F} --hint -1:2 STDERR "--hint: expected I:J")
+cli_test(hint_out_of_range EXIT 2 ARGS correspond ${E} ${F} --hint 0:10
+  STDERR "target vertex 10 is out of range")
+cli_test(bad_weights EXIT 2 ARGS correspond ${E} ${F} --weights 0.7,0.7 STDERR "sum to 1")
+cli_test(malformed_weights EXIT 2 ARGS correspond ${E} ${F} --weights half STDERR "expected W1,W2")
+
+# Input errors: exit 3, one line naming the file and the problem.
+cli_test(missing_file EXIT 3 ARGS correspond ${data}/no_such_file.wkt ${F}
+  STDERR "no_such_file\\.wkt: cannot open")
+cli_test(directory EXIT 3 ARGS correspond ${data} ${F} STDERR "is a directory")
+foreach(case IN ITEMS
+    "truncated|line 1, column 39: expected ',' or '\\)' after a ring \\(reached the end"
+    "not_wkt|expected POLYGON or MULTIPOLYGON"
+    "nan|line 1, column 25: expected a number"
+    "huge_number|range of a double"
+    "holes|interior ring"
+    "two_vertices|2 distinct vertices"
+    "collinear|zero area"
+    "bow_tie|edge 0-1 and edge 2-3 intersect at \\(1, 1\\)"
+    "empty|empty input")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 file)
+  list(GET case 1 message)
+  cli_test(bad_input_${file} EXIT 3 ARGS correspond ${E} ${data}/bad/${file}.wkt
+    STDERR "^fuzzymorph: [^\n]*bad/${file}\\.wkt: [^\n]*${message}" FORBID_STDOUT ".")
+endforeach()

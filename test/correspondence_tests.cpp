@@ -1,0 +1,325 @@
+// The correspondence search: both solvers against a brute-force oracle,
+// hints, swapped roles, invariance, degenerate outlines, E to F.
+#include "test_support.h"
+
+#include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/correspondence/polygon_similarity.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace fuzzymorph;
+using namespace fuzzymorph::test;
+namespace tt = boost::test_tools;
+
+namespace {
+
+Correspondence_options with(Correspondence_solver solver,
+                            std::optional<Vertex_pair> hint = std::nullopt) {
+  Correspondence_options options;
+  options.solver = solver;
+  options.hint = hint;
+  return options;
+}
+
+/// Costs are sums of up to a few hundred terms in [0, 1]: equal up to rounding.
+bool same_cost(double a, double b) { return std::abs(a - b) <= 1e-12; }
+
+constexpr Correspondence_solver dp = Correspondence_solver::dynamic_programming;
+constexpr Correspondence_solver dijkstra = Correspondence_solver::dijkstra;
+
+template <class K>
+void check_against_brute_force(const Ring& source_ring, const Ring& target_ring,
+                               const std::string& label) {
+  const auto source = to_polygon<K>(source_ring);
+  const auto target = to_polygon<K>(target_ring);
+  const Fuzzy_correspondence_2<K> problem(source, target);
+  const bool swapped = source_ring.size() < target_ring.size();
+  const std::size_t big = std::max(source_ring.size(), target_ring.size());
+  const std::size_t small = std::min(source_ring.size(), target_ring.size());
+
+  const Brute_force_optimum oracle = brute_force_optimum(problem.similarity_matrix());
+  for (const Correspondence_solver solver : {dp, dijkstra}) {
+    const Vertex_correspondence c = compute_vertex_correspondence(source, target, with(solver));
+    BOOST_TEST(same_cost(c.cost, oracle.cost), label << ": " << c.cost << " vs " << oracle.cost);
+    BOOST_TEST(legality_problem(c.pairs, source_ring.size(), target_ring.size()) == "", label);
+    BOOST_TEST(polygon_similarity(source, target, c.pairs) == c.similarity, label << tt::tolerance(1e-12));
+    BOOST_TEST(c.similarity == 1.0 - c.cost / static_cast<double>(big), tt::tolerance(1e-14));
+  }
+  // Every hint: the best path through that pair.
+  for (std::size_t i = 0; i < source_ring.size(); ++i) {
+    for (std::size_t j = 0; j < target_ring.size(); j += 2) {
+      const std::size_t row_shift = swapped ? j : i;
+      const long start = static_cast<long>(swapped ? i : j);
+      const Brute_force_optimum hinted =
+          brute_force_optimum(problem.similarity_matrix(), row_shift, start);
+      for (const Correspondence_solver solver : {dp, dijkstra}) {
+        const Vertex_correspondence c =
+            compute_vertex_correspondence(source, target, with(solver, Vertex_pair{i, j}));
+        BOOST_TEST(same_cost(c.cost, hinted.cost), label << " hint " << i << ":" << j);
+        BOOST_TEST((c.start == Vertex_pair{i, j}));
+        BOOST_TEST(legality_problem(c.pairs, source_ring.size(), target_ring.size()) == "", label);
+        BOOST_TEST(c.cost >= oracle.cost - 1e-12);
+      }
+    }
+  }
+  BOOST_TEST(oracle.paths > 0u);
+  (void)small;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(solvers)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(match_brute_force_on_random_polygons, K, Kernels) {
+  std::mt19937 random(2026);
+  for (std::size_t m = 3; m <= 8; ++m) {
+    for (std::size_t n = 3; n <= m; ++n) {
+      const Ring a = random_star_polygon(m, random);
+      const Ring b = random_star_polygon(n, random);
+      const std::string label = std::to_string(m) + " vs " + std::to_string(n);
+      check_against_brute_force<K>(a, b, label);        // m >= n
+      if (m != n) check_against_brute_force<K>(b, a, label + " swapped");  // m < n
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(match_brute_force_on_regular_polygons, K, Kernels) {
+  // Regular polygons tie everywhere: costs must still agree, and both
+  // solvers must pick the same start (the smallest).
+  for (std::size_t m = 3; m <= 8; ++m) {
+    for (std::size_t n = 3; n <= m; ++n) {
+      const Ring a = regular_polygon(m, 2.0);
+      const Ring b = similarity_transform(regular_polygon(n), 0.5, 10.0, 3.0, -1.0);
+      check_against_brute_force<K>(a, b, "regular " + std::to_string(m) + " vs " + std::to_string(n));
+      const auto pa = to_polygon<K>(a), pb = to_polygon<K>(b);
+      const Vertex_correspondence by_dp = compute_vertex_correspondence(pa, pb, with(dp));
+      const Vertex_correspondence by_dijkstra = compute_vertex_correspondence(pa, pb, with(dijkstra));
+      BOOST_TEST((by_dp.start == by_dijkstra.start));
+      if (m == n) BOOST_TEST((by_dp.start == Vertex_pair{0, 0}));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(agree_on_real_outlines) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"glyph_sans_E", "glyph_sans_F"},       {"glyph_sans_L", "glyph_sans_T"},
+      {"glyph_sans_V", "glyph_sans_W"},       {"glyph_sans_M", "glyph_sans_N"},
+      {"glyph_sans_E", "glyph_serif_E"},      {"state_colorado", "state_wyoming"},
+      {"country_iceland_110m", "country_italy_110m"}, {"prim_square", "prim_triangle"}};
+  for (const auto& [a, b] : pairs) {
+    const auto source = load<Epick>(a);
+    const auto target = load<Epick>(b);
+    const Vertex_correspondence by_dp = compute_vertex_correspondence(source, target, with(dp));
+    const Vertex_correspondence by_dijkstra =
+        compute_vertex_correspondence(source, target, with(dijkstra));
+    BOOST_TEST(same_cost(by_dp.cost, by_dijkstra.cost), a << " to " << b);
+    BOOST_TEST((by_dp.start == by_dijkstra.start), a << " to " << b);
+    BOOST_TEST(legality_problem(by_dp.pairs, source.size(), target.size()) == "");
+    BOOST_TEST(legality_problem(by_dijkstra.pairs, source.size(), target.size()) == "");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(with_a_hint_on_a_large_pair) {
+  // The paper's cow to deer with one given pair (the noses).
+  const auto cow = load<Epick>("icon_cow");
+  const auto deer = load<Epick>("icon_deer");
+  const Vertex_pair hint{0, 0};
+  const Vertex_correspondence by_dp = compute_vertex_correspondence(cow, deer, with(dp, hint));
+  const Vertex_correspondence by_dijkstra = compute_vertex_correspondence(cow, deer, with(dijkstra, hint));
+  BOOST_TEST(same_cost(by_dp.cost, by_dijkstra.cost));
+  BOOST_TEST((by_dp.start == hint));
+  BOOST_TEST(legality_problem(by_dp.pairs, 248, 255) == "");
+  const Vertex_correspondence free = compute_vertex_correspondence(cow, deer);
+  BOOST_TEST(free.cost <= by_dp.cost + 1e-12);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(invariance)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(to_scaling_rotation_and_translation_of_either_input, K, Kernels) {
+  const std::vector<std::pair<std::string, std::string>> shape_pairs = {
+      {"glyph_sans_E", "glyph_sans_F"}, {"glyph_sans_L", "glyph_sans_T"},
+      {"glyph_sans_V", "glyph_sans_W"}, {"icon_cow", "icon_deer"}};
+  struct Motion {
+    double scale, degrees, dx, dy;
+  };
+  const std::vector<Motion> motions = {{1.0, 0.0, 1234.5, -987.0}, {0.001, 0.0, 0.0, 0.0},
+                                       {250.0, 0.0, 0.0, 0.0},     {1.0, 33.0, 0.0, 0.0},
+                                       {1.0, -170.0, 0.0, 0.0},    {6.5, 71.0, -3e4, 2e4}};
+  for (const auto& [a, b] : shape_pairs) {
+    const Ring ra = load_ring(a), rb = load_ring(b);
+    const Vertex_correspondence reference =
+        compute_vertex_correspondence(to_polygon<K>(ra), to_polygon<K>(rb));
+    for (const Motion& t : motions) {
+      const Ring ta = similarity_transform(ra, t.scale, t.degrees, t.dx, t.dy);
+      const Ring tb = similarity_transform(rb, t.scale, -t.degrees, -t.dy, t.dx);
+      for (int which = 0; which < 2; ++which) {
+        const Vertex_correspondence moved = compute_vertex_correspondence(
+            to_polygon<K>(which == 0 ? ta : ra), to_polygon<K>(which == 0 ? rb : tb));
+        BOOST_TEST(moved.cost == reference.cost, a << " to " << b << tt::tolerance(1e-9));
+        BOOST_TEST((moved.pairs == reference.pairs), a << " to " << b << " motion " << t.scale
+                                                        << " " << t.degrees << " input " << which);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(degenerate_outlines)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(exact_straight_angles_pair_corners_with_corners, K, Kernels) {
+  // A 4 x 2 rectangle with a vertex in the middle of each side (exact
+  // 180-degree angles) against a plain rectangle of the same proportions:
+  // corners go to their own corners (sim_t 1; the neighbouring corner has the
+  // inverse edge ratio and scores 0.7).
+  const Ring with_midpoints = {{0, 0}, {2, 0}, {4, 0}, {4, 1}, {4, 2}, {2, 2}, {0, 2}, {0, 1}};
+  const Ring rectangle = {{5, 5}, {13, 5}, {13, 9}, {5, 9}};
+  for (const Correspondence_solver solver : {dp, dijkstra}) {
+    const Vertex_correspondence c = compute_vertex_correspondence(
+        to_polygon<K>(with_midpoints), to_polygon<K>(rectangle), with(solver));
+    BOOST_TEST(legality_problem(c.pairs, 8, 4) == "");
+    for (const Vertex_pair& p : c.pairs)
+      if (p.source % 2 == 0) BOOST_TEST(p.target == p.source / 2, "corner " << p.source);
+    // A straight angle with edges 2, 2 against a corner with edges 4, 8:
+    // 0.5 (1 - |2*8 - 4*2| / (2*8 + 4*2)) + 0.5 (1 - 90/360).
+    const double straight = 0.5 * (2.0 / 3.0) + 0.5 * 0.75;
+    BOOST_TEST(c.similarity == (4 * 1.0 + 4 * straight) / 8, tt::tolerance(1e-12));
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(runs_of_collinear_vertices_spikes_and_short_edges, K, Kernels) {
+  const std::vector<Ring> rings = {
+      {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 1}, {0, 1}},         // collinear run
+      {{0, 0}, {10, 0}, {10, 1}, {5, 1}, {5.0001, 9}, {4.9999, 1}, {0, 1}},  // spike near 0 deg
+      {{0, 0}, {10, 0}, {10, 4}, {5, 4}, {5.0001, 0.5}, {4.9999, 4}, {0, 4}},  // slit near 360
+      {{0, 0}, {1, 0}, {1, 1e-9}, {1, 1}, {0, 1}},                      // very short edge
+  };
+  const Ring hexagon = regular_polygon(6, 3.0);
+  const Ring triangle = {{0, 0}, {2, 0}, {0, 1}};
+  for (const Ring& ring : rings) {
+    for (const Ring& other : {hexagon, triangle}) {
+      for (const bool flip : {false, true}) {
+        const Ring& a = flip ? other : ring;
+        const Ring& b = flip ? ring : other;
+        const auto pa = to_polygon<K>(a), pb = to_polygon<K>(b);
+        const Vertex_correspondence by_dp = compute_vertex_correspondence(pa, pb, with(dp));
+        const Vertex_correspondence by_dijkstra = compute_vertex_correspondence(pa, pb, with(dijkstra));
+        BOOST_TEST(same_cost(by_dp.cost, by_dijkstra.cost));
+        BOOST_TEST(legality_problem(by_dp.pairs, a.size(), b.size()) == "");
+        BOOST_TEST(by_dp.similarity >= 0.0);
+        BOOST_TEST(by_dp.similarity <= 1.0);
+        if (a.size() <= 8 && b.size() <= 8) {
+          const Fuzzy_correspondence_2<K> problem(pa, pb);
+          BOOST_TEST(same_cost(by_dp.cost, brute_force_optimum(problem.similarity_matrix()).cost));
+        }
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(clockwise_input_gives_the_same_correspondence, K, Kernels) {
+  const Ring e = load_ring("glyph_sans_E"), f = load_ring("glyph_sans_F");
+  const Vertex_correspondence reference = compute_vertex_correspondence(to_polygon<K>(e), to_polygon<K>(f));
+  const Vertex_correspondence from_cw =
+      compute_vertex_correspondence(to_polygon<K>(reversed(e)), to_polygon<K>(reversed(f)));
+  BOOST_TEST(same_cost(from_cw.cost, reference.cost));
+  // Input index k of a reversed ring is vertex (n - k) % n of the original.
+  std::set<std::pair<std::size_t, std::size_t>> expected, got;
+  for (const Vertex_pair& p : reference.pairs) expected.insert({p.source, p.target});
+  for (const Vertex_pair& p : from_cw.pairs) got.insert({(12 - p.source) % 12, (10 - p.target) % 10});
+  BOOST_TEST((got == expected));
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(duplicate_and_closing_vertices_change_nothing, K, Kernels) {
+  const Ring e = load_ring("glyph_sans_E"), f = load_ring("glyph_sans_F");
+  // Repeat vertex 4 of E, and add a closing point.
+  Ring e_dup = e;
+  e_dup.insert(e_dup.begin() + 5, e[4]);
+  e_dup.push_back(e[0]);
+  const Vertex_correspondence reference = compute_vertex_correspondence(to_polygon<K>(e), to_polygon<K>(f));
+  const Vertex_correspondence dup = compute_vertex_correspondence(to_polygon<K>(e_dup), to_polygon<K>(f));
+  BOOST_TEST(same_cost(dup.cost, reference.cost));
+  BOOST_TEST(dup.source_vertices == 12u);
+  BOOST_TEST_REQUIRE(dup.pairs.size() == reference.pairs.size());
+  for (std::size_t k = 0; k < dup.pairs.size(); ++k) {
+    const std::size_t source = dup.pairs[k].source;
+    BOOST_TEST((source > 4 ? source - 1 : source) == reference.pairs[k].source);
+    BOOST_TEST(dup.pairs[k].target == reference.pairs[k].target);
+  }
+  // A hint may name the dropped duplicate: it means the vertex it repeats.
+  Correspondence_options options;
+  options.hint = Vertex_pair{5, 2};
+  const Vertex_correspondence hinted = compute_vertex_correspondence(to_polygon<K>(e_dup), to_polygon<K>(f), options);
+  BOOST_TEST((hinted.start == Vertex_pair{4, 2}));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(reference_cases)
+
+// E (12 vertices) to F (10 vertices), DejaVu Sans, fully automatic.
+// Drawn and checked (doc/figures/correspondence_E_to_F.svg): the middle arm,
+// the top arm and the inner corners of E go to their counterparts in F; E's
+// bottom arm (1, 2, 3) folds onto F's foot (0, 1, 2); E's bottom-left corner
+// 0 goes with the top-left corner 11 to F's top-left corner 9. That last pair
+// is what sim_t prefers: it compares angles and edge ratios only, and E0's
+// edge ratio is closer to F9's than to F0's. sim_p = 0.9375 here against
+// 0.9294 for the pairing through (0, 0).
+BOOST_AUTO_TEST_CASE_TEMPLATE(e_to_f_matches_the_checked_drawing, K, Kernels) {
+  const auto e = load<K>("glyph_sans_E");
+  const auto f = load<K>("glyph_sans_F");
+  const std::vector<Vertex_pair> expected = {{0, 9}, {1, 0}, {2, 1}, {3, 2}, {4, 2},  {5, 3},
+                                             {6, 4}, {7, 5}, {8, 6}, {9, 7}, {10, 8}, {11, 9}};
+  for (const Correspondence_solver solver : {dp, dijkstra}) {
+    const Vertex_correspondence c = compute_vertex_correspondence(e, f, with(solver));
+    BOOST_TEST(legality_problem(c.pairs, 12, 10) == "");
+    BOOST_TEST((c.pairs == expected));
+    BOOST_TEST(c.similarity == 0.9374865841941467, tt::tolerance(1e-9));
+    BOOST_TEST(c.source_vertices == 12u);
+    BOOST_TEST(c.target_vertices == 10u);
+  }
+  // Seen from F, the same correspondence.
+  const Vertex_correspondence back = compute_vertex_correspondence(f, e);
+  std::set<std::pair<std::size_t, std::size_t>> forward, backward;
+  for (const Vertex_pair& p : expected) forward.insert({p.source, p.target});
+  for (const Vertex_pair& p : back.pairs) backward.insert({p.target, p.source});
+  BOOST_TEST((forward == backward));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(bad_arguments)
+
+BOOST_AUTO_TEST_CASE(are_rejected_with_the_reason) {
+  const auto e = load<Epick>("glyph_sans_E");
+  const auto f = load<Epick>("glyph_sans_F");
+  Correspondence_options options;
+  options.hint = Vertex_pair{12, 0};
+  BOOST_CHECK_EXCEPTION(compute_vertex_correspondence(e, f, options), Invalid_argument_error,
+                        [](const Invalid_argument_error& x) {
+                          return std::string(x.what()).find("source vertex 12 is out of range") != std::string::npos;
+                        });
+  options.hint = Vertex_pair{0, 10};
+  BOOST_CHECK_THROW(compute_vertex_correspondence(e, f, options), Invalid_argument_error);
+  options.hint.reset();
+  options.weights = {0.9, 0.9};
+  BOOST_CHECK_THROW(compute_vertex_correspondence(e, f, options), Invalid_argument_error);
+
+  CGAL::Polygon_2<Epick> bow_tie;
+  for (auto [x, y] : {std::pair{0.0, 0.0}, {2.0, 2.0}, {2.0, 0.0}, {0.0, 2.0}}) bow_tie.push_back({x, y});
+  BOOST_CHECK_EXCEPTION(compute_vertex_correspondence(e, bow_tie), Invalid_outline_error,
+                        [](const Invalid_outline_error& x) {
+                          return std::string(x.what()).rfind("target: the ring is not simple", 0) == 0 &&
+                                 x.defect() == Outline_defect::not_simple;
+                        });
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,222 @@
+// Reading WKT, validating outlines, normalizing them.
+#include "test_support.h"
+
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/read_wkt_polygon.h>
+#include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/polygon/normalize_outline.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <limits>
+#include <string>
+
+using namespace fuzzymorph;
+using namespace fuzzymorph::test;
+
+namespace {
+
+/// The Parse_error that `text` raises (fails the test if none).
+Parse_error parse_error_of(const std::string& text) {
+  try {
+    read_wkt_polygon<Epick>(text);
+  } catch (const Parse_error& e) {
+    return e;
+  }
+  BOOST_FAIL("no Parse_error for: " << text);
+  return Parse_error("", 0, 0);
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(wkt)
+
+BOOST_AUTO_TEST_CASE(reads_a_polygon_and_drops_the_closing_point) {
+  const auto p = read_wkt_polygon<Epick>("POLYGON ((0 0, 4 0, 4 3, 0 3, 0 0))");
+  BOOST_TEST(p.size() == 4u);
+  BOOST_TEST(p[2].x() == 4.0);
+  BOOST_TEST(p[2].y() == 3.0);
+}
+
+BOOST_AUTO_TEST_CASE(accepts_case_space_signs_exponents_and_open_rings) {
+  const auto p = read_wkt_polygon<Epick>("  polygon\n(( -1.5e1 +2 ,\t4. 0,.5 3E-1 ))\n");
+  BOOST_TEST(p.size() == 3u);
+  BOOST_TEST(p[0].x() == -15.0);
+  BOOST_TEST(p[0].y() == 2.0);
+  BOOST_TEST(p[1].x() == 4.0);
+  BOOST_TEST(p[2].x() == 0.5);
+  BOOST_TEST(p[2].y() == 0.3);
+}
+
+BOOST_AUTO_TEST_CASE(reads_a_multipolygon_of_one_part) {
+  const auto p = read_wkt_polygon<Epick>("MULTIPOLYGON (((0 0, 1 0, 0 1, 0 0)))");
+  BOOST_TEST(p.size() == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(every_shared_test_shape_reads_with_its_vertex_count) {
+  // Vertex counts from ../shared/shapes/pairs.tsv (distinct ring vertices).
+  const std::vector<std::pair<std::string, std::size_t>> shapes = {
+      {"glyph_sans_E", 12}, {"glyph_sans_F", 10}, {"icon_cow", 248}, {"icon_deer", 255},
+      {"country_italy_110m", 65}, {"state_colorado", 40}, {"prim_square", 4}};
+  for (const auto& [name, count] : shapes) {
+    const auto p = read_wkt_polygon_file<Epick>(data_path(name + ".wkt"));
+    BOOST_TEST(p.size() == count, name);
+    BOOST_TEST(check_outline(p).is_valid(), name << ": " << check_outline(p).reason);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(malformed_text_is_rejected_with_its_position) {
+  struct Case {
+    std::string text;
+    std::size_t line, column;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {"", 1, 1, "empty input"},
+      {"POINT (1 2)", 1, 1, "POLYGON or MULTIPOLYGON"},
+      {"POLYGON ((0 0, 1 0, 1 1, 0 0) x", 1, 31, "',' or ')' after a ring"},
+      {"POLYGON ((0 0, 1 0, 1 1 0 0))", 1, 25, "only 2D"},
+      {"POLYGON ((0 0, 1 x, 1 1, 0 0))", 1, 18, "a number"},
+      {"POLYGON ((0 0, 1 0,\n 1 1, 0 nan))", 2, 9, "a number"},
+      {"POLYGON ((0 0, 1 0, 1 1e, 0 0))", 1, 25, "exponent"},
+      {"POLYGON ((0 0, 1 0, 1 1, 0 0)) trailing", 1, 32, "end of input"},
+      {"POLYGON Z ((0 0 0, 1 0 0, 1 1 0, 0 0 0))", 1, 9, "Z and M"},
+      {"POLYGON EMPTY", 1, 9, "EMPTY"},
+      {"POLYGON ((0 0, 1e999 0, 1 1, 0 0))", 1, 16, "range of a double"},
+      {"MULTIPOLYGON (((0 0, 1 0, 0 1, 0 0)), ((5 5, 6 5, 5 6, 5 5)))", 1, 37, "one part"},
+      {"POLYGON ((0 0, 1 0, 0 1, 0 0)", 1, 30, "reached the end"},
+      {"POLYGON ((1.2.3 0, 1 0, 0 1))", 1, 11, "a number"},
+  };
+  for (const Case& c : cases) {
+    const Parse_error e = parse_error_of(c.text);
+    BOOST_TEST(e.line() == c.line, c.text << " -> " << e.what());
+    BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
+    BOOST_TEST(contains(e.what(), c.says), c.text << " -> " << e.what());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(holes_are_rejected_with_a_clear_reason) {
+  try {
+    read_wkt_polygon<Epick>("POLYGON ((0 0, 9 0, 9 9, 0 9, 0 0), (1 1, 2 1, 2 2, 1 1))");
+    BOOST_FAIL("holes accepted");
+  } catch (const Invalid_outline_error& e) {
+    BOOST_TEST(static_cast<int>(e.defect()) == static_cast<int>(Outline_defect::has_holes));
+    BOOST_TEST(contains(e.what(), "1 interior ring"));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(missing_and_directory_files_are_errors) {
+  BOOST_CHECK_THROW(read_wkt_polygon_file<Epick>(data_path("no_such_shape.wkt")), Error);
+  BOOST_CHECK_THROW(read_wkt_polygon_file<Epick>(data_path("")), Error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(outline_validation)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(rejects_each_defect_with_its_reason, K, Kernels) {
+  struct Case {
+    Ring ring;
+    Outline_defect defect;
+    std::string says;
+  };
+  const std::vector<Case> cases = {
+      {{{0, 0}, {1, 0}}, Outline_defect::too_few_vertices, "2 distinct vertices"},
+      {{{0, 0}, {1, 0}, {1, 0}, {0, 0}}, Outline_defect::too_few_vertices, "2 distinct vertices"},
+      {{{0, 0}, {1, 1}, {3, 3}, {2, 2}}, Outline_defect::zero_area, "zero area"},
+      // A bow tie: edges 0-1 and 2-3 cross at (1, 1).
+      {{{0, 0}, {2, 2}, {2, 0}, {0, 2}}, Outline_defect::not_simple,
+       "edge 0-1 and edge 2-3 intersect at (1, 1)"},
+      // A vertex touching a non-adjacent edge.
+      {{{0, 0}, {4, 0}, {4, 4}, {2, 0}, {0, 4}}, Outline_defect::not_simple, "intersect at (2, 0)"},
+      // A zero-angle spike: the ring doubles back along edge 1-2.
+      {{{0, 0}, {4, 0}, {4, 4}, {4, 2}, {0, 4}}, Outline_defect::not_simple, "overlap"},
+      // A vertex repeated later in the ring (pinched).
+      {{{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 1}}, Outline_defect::not_simple, "(1, 1)"},
+  };
+  for (const Case& c : cases) {
+    const Outline_check check = check_outline(to_polygon<K>(c.ring));
+    BOOST_TEST(static_cast<int>(check.defect) == static_cast<int>(c.defect), check.reason);
+    BOOST_TEST(contains(check.reason, c.says), check.reason);
+    BOOST_CHECK_THROW(normalize_outline(to_polygon<K>(c.ring)), Invalid_outline_error);
+    std::string reason;
+    BOOST_TEST(!is_valid_outline(to_polygon<K>(c.ring), &reason));
+    BOOST_TEST(reason == check.reason);
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(intersection_is_reported_in_input_indices, K, Kernels) {
+  // Duplicates before the crossing shift the distinct numbering, not the
+  // numbers the user sees.
+  const Ring ring = {{0, 0}, {0, 0}, {2, 2}, {2, 2}, {2, 0}, {0, 2}};
+  const Outline_check check = check_outline(to_polygon<K>(ring));
+  BOOST_TEST(static_cast<int>(check.defect) == static_cast<int>(Outline_defect::not_simple));
+  BOOST_TEST(check.first_edge == 0u);
+  BOOST_TEST(check.second_edge == 4u);
+  BOOST_TEST(check.x == 1.0);
+  BOOST_TEST(check.y == 1.0);
+  BOOST_TEST(contains(check.reason, "edge 0-2 and edge 4-5"), check.reason);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(accepts_degenerate_but_valid_outlines, K, Kernels) {
+  const std::vector<Ring> rings = {
+      {{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}},                  // exact 180-degree vertex
+      {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}, {4, 1}, {0, 1}},  // a run of collinear vertices
+      {{0, 0}, {10, 0}, {10, 1}, {0, 1e-6}},                     // a sliver
+      {{0, 0}, {1, 0}, {1, 1e-9}, {1, 1}, {0, 1}},               // a very short edge
+      {{0, 0}, {10, 0}, {5, 1e-3}, {10, 2e-3}, {10, 1}, {0, 1}},  // spike close to 360
+      {{0, 0}, {0, 1}, {1, 1}, {1, 0}},                          // clockwise
+  };
+  for (const Ring& ring : rings) {
+    const Outline_check check = check_outline(to_polygon<K>(ring));
+    BOOST_TEST(check.is_valid(), check.reason);
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(non_finite_coordinates_are_rejected, K, Kernels) {
+  if constexpr (std::is_floating_point_v<typename K::FT>) {
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity()}) {
+      const Ring ring = {{0, 0}, {1, 0}, {1, bad}, {0, 1}};
+      const Outline_check check = check_outline(to_polygon<K>(ring));
+      BOOST_TEST(static_cast<int>(check.defect) ==
+                 static_cast<int>(Outline_defect::non_finite_coordinate));
+      BOOST_TEST(contains(check.reason, "vertex 2"), check.reason);
+    }
+  } else {
+    // An exact number type cannot hold NaN; the readers reject it before.
+    BOOST_TEST(true);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(normalization)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(drops_duplicates_and_keeps_the_map_to_input_indices, K, Kernels) {
+  // Input: 0 A, 1 A, 2 B, 3 C, 4 C, 5 D, 6 A (closing), 7 A.
+  const Ring ring = {{0, 0}, {0, 0}, {3, 0}, {3, 2}, {3, 2}, {0, 2}, {0, 0}, {0, 0}};
+  const Normalized_outline<K> n = normalize_outline(to_polygon<K>(ring));
+  BOOST_TEST(n.size() == 4u);
+  BOOST_TEST(!n.reversed);
+  BOOST_TEST(n.input_index == (std::vector<std::size_t>{0, 2, 3, 5}), boost::test_tools::per_element());
+  BOOST_TEST(n.normalized_index == (std::vector<std::size_t>{0, 0, 1, 2, 2, 3, 0, 0}),
+             boost::test_tools::per_element());
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(orients_counter_clockwise_keeping_vertex_zero, K, Kernels) {
+  const Ring clockwise = {{0, 0}, {0, 2}, {3, 2}, {3, 0}};
+  const Normalized_outline<K> n = normalize_outline(to_polygon<K>(clockwise));
+  BOOST_TEST(n.reversed);
+  BOOST_TEST(n.polygon.is_counterclockwise_oriented());
+  BOOST_TEST(n.input_index == (std::vector<std::size_t>{0, 3, 2, 1}), boost::test_tools::per_element());
+  BOOST_TEST(n.normalized_index == (std::vector<std::size_t>{0, 3, 2, 1}), boost::test_tools::per_element());
+  for (std::size_t k = 0; k < n.size(); ++k)
+    BOOST_TEST((n.polygon[k] == to_polygon<K>(clockwise)[n.input_index[k]]));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
