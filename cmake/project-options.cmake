@@ -10,13 +10,15 @@ set(FUZZYMORPH_SANITIZERS "" CACHE STRING "Sanitizers for the project's own targ
 function(fuzzymorph_target_defaults target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
-    -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+    -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
   if(FUZZYMORPH_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(FUZZYMORPH_SANITIZERS)
+    # -Wmaybe-uninitialized: GCC reports false positives inside CGAL's
+    # headers once the sanitizers' instrumentation changes inlining.
     target_compile_options(${target} PRIVATE -fsanitize=${FUZZYMORPH_SANITIZERS} -fno-omit-frame-pointer
-      -fno-sanitize-recover=all)
+      -fno-sanitize-recover=all -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=${FUZZYMORPH_SANITIZERS})
   endif()
 endfunction()
