@@ -3,7 +3,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_executable(fuzzymorph_cli
   cli/main.cpp
-  cli/correspond_command.cpp)
+  cli/arguments.cpp
+  cli/correspond_command.cpp
+  cli/morph_command.cpp)
 set_target_properties(fuzzymorph_cli PROPERTIES
   OUTPUT_NAME fuzzymorph
   RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

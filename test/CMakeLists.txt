@@ -5,7 +5,8 @@ add_executable(fuzzymorph_tests
   test_main.cpp
   input_tests.cpp
   similarity_tests.cpp
-  correspondence_tests.cpp)
+  correspondence_tests.cpp
+  interpolation_tests.cpp)
 target_link_libraries(fuzzymorph_tests PRIVATE fuzzymorph::fuzzymorph Boost::unit_test_framework)
 target_compile_definitions(fuzzymorph_tests PRIVATE
   BOOST_TEST_DYN_LINK
@@ -16,7 +17,8 @@ fuzzymorph_target_defaults(fuzzymorph_tests)
 set(suites
   wkt outline_validation normalization
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
-  solvers invariance degenerate_outlines reference_cases bad_arguments)
+  solvers invariance degenerate_outlines reference_cases bad_arguments
+  polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)

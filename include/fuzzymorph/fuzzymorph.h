@@ -7,6 +7,7 @@
 #include <fuzzymorph/version.h>
 
 #include <fuzzymorph/io/read_wkt_polygon.h>
+#include <fuzzymorph/io/write_wkt_polygon.h>
 
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
@@ -16,5 +17,12 @@
 #include <fuzzymorph/correspondence/polygon_similarity.h>
 #include <fuzzymorph/correspondence/similarity_graph.h>
 #include <fuzzymorph/correspondence/triangle_similarity.h>
+
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/interpolation/affine_transformation.h>
+#include <fuzzymorph/interpolation/angle_smoothness.h>
+#include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/interpolate_transformation.h>
+#include <fuzzymorph/interpolation/polar_decomposition.h>
 
 #endif  // FUZZYMORPH_FUZZYMORPH_H

@@ -28,6 +28,9 @@ using Command_action = std::function<void()>;
 /// `fuzzymorph correspond SRC DST ...`: prints the vertex correspondence as JSON.
 Command_action add_correspond_command(CLI::App& app);
 
+/// `fuzzymorph morph SRC DST ...`: prints the in-between polygons.
+Command_action add_morph_command(CLI::App& app);
+
 }  // namespace fuzzymorph::cli
 
 #endif  // FUZZYMORPH_CLI_COMMANDS_H

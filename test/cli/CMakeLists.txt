@@ -72,3 +72,25 @@ foreach(case IN ITEMS
   cli_test(bad_input_${file} EXIT 3 ARGS correspond ${E} ${data}/bad/${file}.wkt
     STDERR "^fuzzymorph: [^\n]*bad/${file}\\.wkt: [^\n]*${message}" FORBID_STDOUT ".")
 endforeach()
+
+# fuzzymorph morph: frames as WKT lines, exact endpoints, the explanation.
+set(e_wkt [=[POLYGON \(\(201 0, 1163 0, 1163 170, 403 170, 403 711, 1114 711, 1114 881, 403 881, 403 1323, 1145 1323, 1145 1493, 201 1493, 201 0\)\)]=])
+set(f_wkt_from_9 [=[POLYGON \(\(201 1493, 201 0, 403 0, 403 713, 995 713, 995 883, 403 883, 403 1323, 1059 1323, 1059 1493, 201 1493\)\)]=])
+cli_test(morph_frames EXIT 0 ARGS morph ${E} ${F} --frames 3
+  STDOUT "^${e_wkt}\nPOLYGON \\(\\([^\n]+\\)\\)\n${f_wkt_from_9}\n$")
+cli_test(morph_single_t EXIT 0 ARGS morph ${E} ${F} --t 0.5 STDOUT "^POLYGON \\(\\([^\n]+\\)\\)\n$")
+cli_test(morph_t_zero_is_the_source EXIT 0 ARGS morph ${E} ${F} --t 0 STDOUT "^${e_wkt}\n$")
+cli_test(morph_paper_options EXIT 0 ARGS morph ${E} ${F} --frames 4 --matrix-blend paper --pivot origin
+  --collapse spread --area-units input --hint 0:0 --solver dijkstra
+  STDOUT "^POLYGON [^\n]+\nPOLYGON [^\n]+\nPOLYGON [^\n]+\nPOLYGON [^\n]+\n$")
+cli_test(morph_explain EXIT 0 ARGS morph ${E} ${F} --explain
+  STDOUT "\"control_triple\".*\"rule\": \"smoothness\".*\"smooth_t\".*\"decomposition\".*\"theta_degrees\".*\"similarity\"")
+cli_test(morph_help EXIT 0 ARGS morph --help STDOUT "--frames.*--matrix-blend.*--explain")
+cli_test(morph_needs_frames_or_t EXIT 2 ARGS morph ${E} ${F} STDERR "exactly one of --frames N and --t T")
+cli_test(morph_frames_and_t EXIT 2 ARGS morph ${E} ${F} --frames 3 --t 0.5 STDERR "excludes")
+cli_test(morph_one_frame EXIT 2 ARGS morph ${E} ${F} --frames 1 STDERR "at least 2 frames")
+cli_test(morph_t_out_of_range EXIT 2 ARGS morph ${E} ${F} --t 1.5 STDERR "--t: expected a number in \\[0, 1\\]")
+cli_test(morph_t_not_a_number EXIT 2 ARGS morph ${E} ${F} --t half STDERR "--t")
+cli_test(morph_bad_blend EXIT 2 ARGS morph ${E} ${F} --frames 3 --matrix-blend linear STDERR "linear")
+cli_test(morph_bad_input EXIT 3 ARGS morph ${E} ${data}/bad/bow_tie.wkt --frames 3
+  STDERR "bad/bow_tie\\.wkt: the ring is not simple" FORBID_STDOUT ".")

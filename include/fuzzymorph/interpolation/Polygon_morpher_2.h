@@ -1,0 +1,325 @@
+// Polygon_morpher_2: the fuzzy morph of one outline into another (Zhang
+// 1996). It computes the vertex correspondence, the control triple and the
+// affine transformation once, and then gives the in-between polygon at any t
+// in [0, 1].
+//
+// In-betweens (the paper's "normalized local coordinates"): the control
+// triple gives a frame (B; A - B, C - B) on each outline. Every corresponding
+// pair (X1, X2) gets affine coordinates (u1, v1) of X1 in the source frame and
+// (u2, v2) of X2 in the target frame. At t the frame is carried by T_t
+// (`interpolate_transformation`), the coordinates are blended linearly, and
+//   X(t) = B_t + u (A_t - B_t) + v (C_t - B_t).
+// Equivalently X(t) = T_t((1 - t) X1 + t T^-1 X2).
+//
+// Frame t = 0 is the source and t = 1 the target, exactly (their own
+// vertices, starting at the first pair, consecutive coincident vertices
+// merged). In between there is one vertex per pair. Where several vertices
+// of one outline go to one vertex of the other, their paths converge on it
+// (`Collapse_rule::converge`, the paper's) or end spread along the edges next
+// to it (`Collapse_rule::spread`).
+//
+// Kernel requirements: those of `compute_vertex_correspondence` and
+// `affine_transformation`; `Point_2` constructible from two doubles.
+#ifndef FUZZYMORPH_INTERPOLATION_POLYGON_MORPHER_2_H
+#define FUZZYMORPH_INTERPOLATION_POLYGON_MORPHER_2_H
+
+#include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/affine_transformation.h>
+#include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/interpolate_transformation.h>
+#include <fuzzymorph/interpolation/polar_decomposition.h>
+#include <fuzzymorph/polygon/normalize_outline.h>
+
+#include <CGAL/Aff_transformation_2.h>
+#include <CGAL/Polygon_2.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fuzzymorph {
+
+enum class Collapse_rule {
+  converge,  ///< vertices mapped to one vertex meet on it (the paper)
+  spread     ///< they end spread along the edges next to it
+};
+
+struct Morph_options {
+  Correspondence_options correspondence{};
+  Smoothness_weights smoothness{};
+  Matrix_blend blend = Matrix_blend::shoemake_duff;
+  Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
+  Collapse_rule collapse = Collapse_rule::converge;
+};
+
+template <class K>
+class Polygon_morpher_2 {
+public:
+  using Point = std::array<double, 2>;
+
+  /// Correspondence, control triple and transformation computed here.
+  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                    const Morph_options& options = {})
+      : options_(options) {
+    const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
+    source_ = problem.source();
+    target_ = problem.target();
+    correspondence_ = problem.solve(options.correspondence.hint, options.correspondence.solver);
+    control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
+    prepare();
+  }
+
+  /// With the caller's correspondence (`pairs` in input indices, as
+  /// `compute_vertex_correspondence` returns them); `control`, if given,
+  /// holds three indices into `pairs` for the control triple.
+  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                    const std::vector<Vertex_pair>& pairs,
+                    const std::optional<std::array<std::size_t, 3>>& control = std::nullopt,
+                    const Morph_options& options = {})
+      : options_(options), source_(normalize_outline(source)), target_(normalize_outline(target)) {
+    if (pairs.size() < 3) throw Invalid_argument_error("a correspondence needs at least 3 pairs");
+    correspondence_.pairs = pairs;
+    correspondence_.start = pairs.front();
+    correspondence_.source_vertices = source_.size();
+    correspondence_.target_vertices = target_.size();
+    const internal::Pair_frames<K> frames =
+        internal::pair_frames(source_, target_, pairs, options.smoothness);
+    double cost = 0;
+    for (const Vertex_pair& p : pairs)
+      cost += 1 - triangle_similarity(vertex_triangle_of(source_, p.source),
+                                      vertex_triangle_of(target_, p.target), options.correspondence.weights);
+    correspondence_.cost = cost;
+    correspondence_.similarity = 1 - cost / static_cast<double>(pairs.size());
+    if (control) {
+      for (std::size_t k : *control)
+        if (k >= pairs.size())
+          throw Invalid_argument_error("control triple index " + std::to_string(k) + " is out of range");
+      const auto& c = *control;
+      if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !frames.is_valid(c[0], c[1], c[2]))
+        throw Invalid_argument_error(
+            "the given control triple is degenerate: its source or target points are collinear, or "
+            "their orientations differ");
+      control_ = internal::make_control_triple(frames, pairs, *control, Control_triple_rule::given);
+    } else {
+      control_ = choose_control_triple(source_, target_, pairs, options.smoothness);
+    }
+    prepare();
+  }
+
+  const Vertex_correspondence& correspondence() const noexcept { return correspondence_; }
+  const Control_triple& control_triple() const noexcept { return control_; }
+  /// T, taking the source control points onto the target ones.
+  const CGAL::Aff_transformation_2<K>& transformation() const noexcept { return transformation_; }
+  const Polar_decomposition& decomposition() const noexcept { return decomposition_; }
+  /// The point that travels on a straight line (see `Interpolation_pivot`).
+  Point pivot() const noexcept { return pivot_; }
+  const Morph_options& options() const noexcept { return options_; }
+
+  /// T_t as a CGAL transformation.
+  CGAL::Aff_transformation_2<K> transformation_at(double t) const {
+    return interpolate_transformation(map_, t, pivot_, options_.blend).template to_cgal<K>();
+  }
+
+  /// One position per pair (no merging), in pair order. At t = 0 and 1 these
+  /// are the source and target vertices (spread points with
+  /// `Collapse_rule::spread`).
+  std::vector<Point> vertices_at(double t) const {
+    check_t(t);
+    std::vector<Point> out;
+    out.reserve(local_.size());
+    if (t == 0.0 || t == 1.0) {
+      for (const Local& l : local_) out.push_back(t == 0.0 ? l.source_point : l.target_point);
+      return out;
+    }
+    const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
+    const std::array<double, 2> image = map_(pivot_[0], pivot_[1]);
+    const Point moved_pivot{(1 - t) * pivot_[0] + t * image[0], (1 - t) * pivot_[1] + t * image[1]};
+    const auto carry = [&](const Point& x) {
+      const double dx = x[0] - pivot_[0], dy = x[1] - pivot_[1];
+      return Point{moved_pivot[0] + m[0][0] * dx + m[0][1] * dy, moved_pivot[1] + m[1][0] * dx + m[1][1] * dy};
+    };
+    const Point a = carry(frame_[0]), b = carry(frame_[1]), c = carry(frame_[2]);
+    for (const Local& l : local_) {
+      const double u = (1 - t) * l.u1 + t * l.u2;
+      const double v = (1 - t) * l.v1 + t * l.v2;
+      out.push_back({b[0] + u * (a[0] - b[0]) + v * (c[0] - b[0]), b[1] + u * (a[1] - b[1]) + v * (c[1] - b[1])});
+    }
+    return out;
+  }
+
+  /// The in-between polygon at t in [0, 1]: exactly the source at 0 and the
+  /// target at 1.
+  CGAL::Polygon_2<K> polygon_at(double t) const {
+    check_t(t);
+    CGAL::Polygon_2<K> polygon;
+    if (t == 0.0 || t == 1.0) {
+      const Normalized_outline<K>& outline = t == 0.0 ? source_ : target_;
+      std::vector<std::size_t> vertices;
+      for (const Vertex_pair& p : correspondence_.pairs) {
+        const std::size_t v = outline.normalized_index[t == 0.0 ? p.source : p.target];
+        if (vertices.empty() || vertices.back() != v) vertices.push_back(v);
+      }
+      while (vertices.size() > 1 && vertices.back() == vertices.front()) vertices.pop_back();
+      for (std::size_t v : vertices) polygon.push_back(outline.polygon[v]);
+      return polygon;
+    }
+    for (const Point& p : vertices_at(t)) polygon.push_back(typename K::Point_2(p[0], p[1]));
+    return polygon;
+  }
+
+  /// `count` >= 2 frames at t = k / (count - 1).
+  std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const {
+    if (count < 2) throw Invalid_argument_error("a morph needs at least 2 frames, got " + std::to_string(count));
+    std::vector<CGAL::Polygon_2<K>> result;
+    result.reserve(count);
+    for (std::size_t k = 0; k < count; ++k)
+      result.push_back(polygon_at(k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1)));
+    return result;
+  }
+
+private:
+  struct Local {
+    double u1, v1, u2, v2;
+    Point source_point, target_point;
+  };
+
+  static Point plain(const typename K::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+
+  static Vertex_triangle vertex_triangle_of(const Normalized_outline<K>& o, std::size_t input_index) {
+    if (input_index >= o.normalized_index.size())
+      throw Invalid_argument_error("a corresponding pair names vertex " + std::to_string(input_index) +
+                                   ", out of range");
+    const std::size_t n = o.size(), k = o.normalized_index[input_index];
+    return vertex_triangle(o.polygon[(k + n - 1) % n], o.polygon[k], o.polygon[(k + 1) % n]);
+  }
+
+  static void check_t(double t) {
+    if (!(t >= 0.0 && t <= 1.0)) throw Invalid_argument_error("t must lie in [0, 1], got " + std::to_string(t));
+  }
+
+  /// Affine coordinates of x in the frame (b; a - b, c - b).
+  static std::array<double, 2> local_coordinates(const Point& x, const std::array<Point, 3>& f) {
+    const double ax = f[0][0] - f[1][0], ay = f[0][1] - f[1][1];
+    const double cx = f[2][0] - f[1][0], cy = f[2][1] - f[1][1];
+    const double dx = x[0] - f[1][0], dy = x[1] - f[1][1];
+    const double det = ax * cy - ay * cx;
+    return {(dx * cy - dy * cx) / det, (ax * dy - ay * dx) / det};
+  }
+
+  void prepare() {
+    const auto& pairs = correspondence_.pairs;
+    std::array<typename K::Point_2, 3> s, d;
+    for (int k = 0; k < 3; ++k) {
+      s[k] = source_.polygon[source_.normalized_index[control_.pairs[k].source]];
+      d[k] = target_.polygon[target_.normalized_index[control_.pairs[k].target]];
+    }
+    transformation_ = affine_transformation<K>(s, d);
+    map_ = Affine_map_2::from(transformation_);
+    decomposition_ = polar_decomposition(map_.linear);  // throws on a reflection
+    if (options_.pivot == Interpolation_pivot::source_centroid) {
+      pivot_ = area_centroid(source_.polygon);
+    } else {
+      pivot_ = {0.0, 0.0};
+    }
+    // The paper's frames: B is the middle pair of the triple.
+    std::array<Point, 3> source_frame{plain(s[0]), plain(s[1]), plain(s[2])};
+    std::array<Point, 3> target_frame{plain(d[0]), plain(d[1]), plain(d[2])};
+    frame_ = source_frame;
+
+    std::vector<Point> x1, x2;
+    for (const Vertex_pair& p : pairs) {
+      x1.push_back(plain(source_.polygon[source_.normalized_index[p.source]]));
+      x2.push_back(plain(target_.polygon[target_.normalized_index[p.target]]));
+    }
+    if (options_.collapse == Collapse_rule::spread) {
+      spread_collapsed(x2, [&](const Vertex_pair& p) { return target_.normalized_index[p.target]; }, target_);
+      spread_collapsed(x1, [&](const Vertex_pair& p) { return source_.normalized_index[p.source]; }, source_);
+    }
+    local_.clear();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto l1 = local_coordinates(x1[k], source_frame);
+      const auto l2 = local_coordinates(x2[k], target_frame);
+      local_.push_back({l1[0], l1[1], l2[0], l2[1], x1[k], x2[k]});
+    }
+  }
+
+  /// Runs of consecutive pairs on one vertex of `outline`: the middle pair
+  /// keeps the vertex, the others move along the incoming (before) and
+  /// outgoing (after) edges, at most halfway, in order.
+  template <class Vertex_of>
+  void spread_collapsed(std::vector<Point>& points, const Vertex_of& vertex_of, const Normalized_outline<K>& outline) {
+    const auto& pairs = correspondence_.pairs;
+    const std::size_t count = pairs.size(), n = outline.size();
+    // Start the scan at a pair that begins a run.
+    std::size_t first = 0;
+    while (first < count && vertex_of(pairs[first]) == vertex_of(pairs[(first + count - 1) % count])) ++first;
+    if (first == count) return;  // every pair on one vertex: nothing sensible to spread
+    for (std::size_t start = first, scanned = 0; scanned < count;) {
+      std::size_t length = 1;
+      while (length < count && vertex_of(pairs[(start + length) % count]) == vertex_of(pairs[start])) ++length;
+      if (length > 1) {
+        const std::size_t v = vertex_of(pairs[start]);
+        const Point here = plain(outline.polygon[v]);
+        const Point before = plain(outline.polygon[(v + n - 1) % n]);
+        const Point after = plain(outline.polygon[(v + 1) % n]);
+        const std::size_t middle = (length - 1) / 2;
+        for (std::size_t k = 0; k < length; ++k) {
+          Point& p = points[(start + k) % count];
+          if (k < middle) {
+            const double f = 0.5 * static_cast<double>(middle - k) / static_cast<double>(middle + 1);
+            p = {here[0] + f * (before[0] - here[0]), here[1] + f * (before[1] - here[1])};
+          } else if (k > middle) {
+            const double f = 0.5 * static_cast<double>(k - middle) / static_cast<double>(length - middle);
+            p = {here[0] + f * (after[0] - here[0]), here[1] + f * (after[1] - here[1])};
+          }
+        }
+      }
+      start = (start + length) % count;
+      scanned += length;
+    }
+  }
+
+  static Point area_centroid(const CGAL::Polygon_2<K>& polygon) {
+    // Shoelace centroid, about the first vertex for precision far from the origin.
+    const Point o = plain(polygon[0]);
+    double area2 = 0, cx = 0, cy = 0;
+    const std::size_t n = polygon.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Point p = plain(polygon[k]), q = plain(polygon[(k + 1) % n]);
+      const double px = p[0] - o[0], py = p[1] - o[1], qx = q[0] - o[0], qy = q[1] - o[1];
+      const double cross = px * qy - qx * py;
+      area2 += cross;
+      cx += (px + qx) * cross;
+      cy += (py + qy) * cross;
+    }
+    return {o[0] + cx / (3 * area2), o[1] + cy / (3 * area2)};
+  }
+
+  Morph_options options_;
+  Normalized_outline<K> source_;
+  Normalized_outline<K> target_;
+  Vertex_correspondence correspondence_;
+  Control_triple control_;
+  CGAL::Aff_transformation_2<K> transformation_;
+  Affine_map_2 map_;
+  Polar_decomposition decomposition_;
+  Point pivot_{0, 0};
+  std::array<Point, 3> frame_{};
+  std::vector<Local> local_;
+};
+
+/// The frames of the fuzzy morph of `source` into `target`, at
+/// t = k / (count - 1), k = 0..count-1.
+template <class K>
+std::vector<CGAL::Polygon_2<K>> morph_frames(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                                             std::size_t count, const Morph_options& options = {}) {
+  return Polygon_morpher_2<K>(source, target, options).frames(count);
+}
+
+}  // namespace fuzzymorph
+
+#endif  // FUZZYMORPH_INTERPOLATION_POLYGON_MORPHER_2_H

@@ -1,0 +1,81 @@
+#include "arguments.h"
+
+#include "exit_codes.h"
+
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/read_wkt_polygon.h>
+
+#include <charconv>
+#include <optional>
+
+namespace fuzzymorph::cli {
+namespace {
+
+std::optional<std::size_t> parse_index(const std::string& text) {
+  std::size_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+Vertex_pair parse_vertex_pair(const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  if (colon != std::string::npos) {
+    const auto source = parse_index(text.substr(0, colon));
+    const auto target = parse_index(text.substr(colon + 1));
+    if (source && target) return Vertex_pair{*source, *target};
+  }
+  throw Command_error(option + ": expected I:J with two vertex indices (0-based), got '" + text + "'",
+                      exit_usage_error);
+}
+
+Similarity_weights parse_similarity_weights(const std::string& text) {
+  const auto comma = text.find(',');
+  if (comma != std::string::npos) {
+    try {
+      std::size_t used_1 = 0, used_2 = 0;
+      const std::string first = text.substr(0, comma), second = text.substr(comma + 1);
+      const double w1 = std::stod(first, &used_1);
+      const double w2 = std::stod(second, &used_2);
+      if (used_1 == first.size() && used_2 == second.size()) {
+        Similarity_weights weights{w1, w2};
+        check_similarity_weights(weights);
+        return weights;
+      }
+    } catch (const Invalid_argument_error& e) {
+      throw Command_error(std::string("--weights: ") + e.what(), exit_usage_error);
+    } catch (const std::exception&) {
+    }
+  }
+  throw Command_error("--weights: expected W1,W2 (two numbers in [0, 1] summing to 1), got '" + text + "'",
+                      exit_usage_error);
+}
+
+CGAL::Polygon_2<Kernel> read_outline(const std::string& path) {
+  try {
+    return read_wkt_polygon_file<Kernel>(path);
+  } catch (const Error& e) {
+    throw Command_error(path + ": " + e.what(), exit_input_error);
+  }
+}
+
+void run_reporting_files(const std::function<void()>& compute, const std::string& source_path,
+                         const std::string& target_path) {
+  try {
+    compute();
+  } catch (const Invalid_outline_error& e) {
+    const std::string message = e.what();
+    const bool is_source = message.rfind("source: ", 0) == 0;
+    const bool is_target = message.rfind("target: ", 0) == 0;
+    const std::string& path = is_source ? source_path : target_path;
+    const std::string reason = is_source || is_target ? message.substr(8) : message;
+    throw Command_error(path + ": " + reason, exit_input_error);
+  } catch (const Invalid_argument_error& e) {
+    throw Command_error(e.what(), exit_usage_error);
+  }
+}
+
+}  // namespace fuzzymorph::cli

@@ -1,0 +1,38 @@
+// Parsing and reading shared by the subcommands: vertex pairs, weights, and
+// outlines from files, each failure turned into a Command_error that names
+// the option or the file.
+#ifndef FUZZYMORPH_CLI_ARGUMENTS_H
+#define FUZZYMORPH_CLI_ARGUMENTS_H
+
+#include "commands.h"
+
+#include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+
+#include <functional>
+#include <string>
+
+namespace fuzzymorph::cli {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// "I:J" -> the pair (I, J); `option` names the flag in messages.
+Vertex_pair parse_vertex_pair(const std::string& text, const std::string& option);
+
+/// "W1,W2" -> sim_t weights (checked).
+Similarity_weights parse_similarity_weights(const std::string& text);
+
+/// Reads a WKT outline; errors name the file.
+CGAL::Polygon_2<Kernel> read_outline(const std::string& path);
+
+/// Runs `compute`, turning library errors into Command_errors: an invalid
+/// outline names its file (the message starts with "source: " or
+/// "target: "), a bad argument is a usage error.
+void run_reporting_files(const std::function<void()>& compute, const std::string& source_path,
+                         const std::string& target_path);
+
+}  // namespace fuzzymorph::cli
+
+#endif  // FUZZYMORPH_CLI_ARGUMENTS_H

@@ -1,0 +1,153 @@
+// fuzzymorph morph SRC DST (--frames N | --t T) [options]: the in-between
+// polygons, one WKT POLYGON per line; --explain prints why instead.
+#include "arguments.h"
+#include "commands.h"
+#include "exit_codes.h"
+
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/io/write_wkt_polygon.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace fuzzymorph::cli {
+namespace {
+
+struct Morph_command_options {
+  std::string source_path;
+  std::string target_path;
+  std::optional<std::size_t> frames;
+  std::optional<double> t;
+  std::string hint;
+  std::string solver = "dp";
+  std::string weights;
+  std::string blend = "shoemake-duff";
+  std::string pivot = "centroid";
+  std::string collapse = "converge";
+  std::string area_units = "normalized";
+  std::string format = "wkt";
+  bool explain = false;
+};
+
+const char* rule_name(Control_triple_rule rule) {
+  switch (rule) {
+    case Control_triple_rule::smoothness: return "smoothness";
+    case Control_triple_rule::largest_frame: return "largest-frame fallback (no valid triple had smooth_t > 0)";
+    case Control_triple_rule::given: return "given";
+  }
+  return "";
+}
+
+nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph_command_options& options) {
+  const Control_triple& triple = morpher.control_triple();
+  nlohmann::json pairs = nlohmann::json::array();
+  for (int k = 0; k < 3; ++k)
+    pairs.push_back({{"source", triple.pairs[k].source},
+                     {"target", triple.pairs[k].target},
+                     {"smooth_a", triple.smoothness[k]}});
+  const auto& t = morpher.transformation();
+  const Polar_decomposition& d = morpher.decomposition();
+  const Vertex_correspondence& c = morpher.correspondence();
+  return {
+      {"similarity", c.similarity},
+      {"source_vertices", c.source_vertices},
+      {"target_vertices", c.target_vertices},
+      {"pairs", c.pairs.size()},
+      {"control_triple", {{"pairs", pairs}, {"smooth_t", triple.product}, {"rule", rule_name(triple.rule)}}},
+      {"affine", {{"matrix", {{CGAL::to_double(t.cartesian(0, 0)), CGAL::to_double(t.cartesian(0, 1))},
+                              {CGAL::to_double(t.cartesian(1, 0)), CGAL::to_double(t.cartesian(1, 1))}}},
+                  {"translation", {CGAL::to_double(t.cartesian(0, 2)), CGAL::to_double(t.cartesian(1, 2))}}}},
+      {"decomposition", {{"theta_degrees", d.theta},
+                         {"stretch", {{d.stretch[0][0], d.stretch[0][1]}, {d.stretch[1][0], d.stretch[1][1]}}}}},
+      {"pivot", {morpher.pivot()[0], morpher.pivot()[1]}},
+      {"matrix_blend", options.blend},
+      {"collapse", options.collapse},
+  };
+}
+
+void run_morph(const Morph_command_options& options) {
+  if (!options.explain && options.frames.has_value() == options.t.has_value())
+    throw Command_error("morph: give exactly one of --frames N and --t T (or --explain)", exit_usage_error);
+  if (options.frames && *options.frames < 2)
+    throw Command_error("--frames: a morph needs at least 2 frames (t = 0 and t = 1)", exit_usage_error);
+  if (options.t && !(*options.t >= 0.0 && *options.t <= 1.0))
+    throw Command_error("--t: expected a number in [0, 1]", exit_usage_error);
+
+  Morph_options settings;
+  if (!options.hint.empty()) settings.correspondence.hint = parse_vertex_pair(options.hint, "--hint");
+  if (!options.weights.empty()) settings.correspondence.weights = parse_similarity_weights(options.weights);
+  settings.correspondence.solver = options.solver == "dijkstra" ? Correspondence_solver::dijkstra
+                                                                : Correspondence_solver::dynamic_programming;
+  settings.blend = options.blend == "paper" ? Matrix_blend::paper : Matrix_blend::shoemake_duff;
+  settings.pivot = options.pivot == "origin" ? Interpolation_pivot::origin : Interpolation_pivot::source_centroid;
+  settings.collapse = options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
+  settings.smoothness.area_units = options.area_units == "input" ? Area_units::input : Area_units::normalized;
+
+  const auto source = read_outline(options.source_path);
+  const auto target = read_outline(options.target_path);
+  std::optional<Polygon_morpher_2<Kernel>> morpher;
+  run_reporting_files([&] { morpher.emplace(source, target, settings); }, options.source_path,
+                      options.target_path);
+
+  if (options.explain) {
+    std::cout << explanation(*morpher, options).dump(2) << '\n';
+  } else if (options.t) {
+    std::cout << write_wkt_polygon(morpher->polygon_at(*options.t)) << '\n';
+  } else {
+    for (const auto& frame : morpher->frames(*options.frames)) std::cout << write_wkt_polygon(frame) << '\n';
+  }
+  std::cout << std::flush;
+  if (!std::cout) throw Command_error("cannot write the result to standard output", exit_output_error);
+}
+
+}  // namespace
+
+Command_action add_morph_command(CLI::App& app) {
+  auto options = std::make_shared<Morph_command_options>();
+  CLI::App* command = app.add_subcommand(
+      "morph",
+      "Morph SRC into DST by the fuzzy method and print the frames, one WKT POLYGON per line,\n"
+      "for t = k / (N - 1), k = 0..N-1 (or the one frame at --t). Frame 0 is SRC and the last DST,\n"
+      "exactly; in between there is one vertex per corresponding pair.");
+  command->add_option("SRC", options->source_path, "source outline (WKT POLYGON file)")->required();
+  command->add_option("DST", options->target_path, "target outline (WKT POLYGON file)")->required();
+  auto* frames = command->add_option("--frames", options->frames, "number of frames N >= 2");
+  auto* t = command->add_option("--t", options->t, "a single frame at T in [0, 1]");
+  frames->excludes(t);
+  command->add_option("--hint", options->hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
+  command->add_option("--solver", options->solver, "correspondence search: dp or dijkstra (reference)")
+      ->check(CLI::IsMember({"dp", "dijkstra"}))
+      ->capture_default_str();
+  command->add_option("--weights", options->weights, "sim_t weights W1,W2 (default 0.5,0.5)");
+  command->add_option("--matrix-blend", options->blend,
+                      "shoemake-duff: R(t theta)((1-t)I + tC), rigid stays rigid; paper: (1-t)I + R(t theta)(tC)")
+      ->check(CLI::IsMember({"shoemake-duff", "paper"}))
+      ->capture_default_str();
+  command->add_option("--pivot", options->pivot,
+                      "centroid: turn about the source's area centroid; origin: about (0, 0), as in the paper")
+      ->check(CLI::IsMember({"centroid", "origin"}))
+      ->capture_default_str();
+  command->add_option("--collapse", options->collapse,
+                      "vertices sharing a partner: converge on it, or spread along its edges")
+      ->check(CLI::IsMember({"converge", "spread"}))
+      ->capture_default_str();
+  command->add_option("--area-units", options->area_units,
+                      "smooth_a area term: normalized (scale invariant) or input (the paper's literal units)")
+      ->check(CLI::IsMember({"normalized", "input"}))
+      ->capture_default_str();
+  command->add_option("--format", options->format, "output format: wkt")
+      ->check(CLI::IsMember({"wkt"}))
+      ->capture_default_str();
+  command->add_flag("--explain", options->explain,
+                    "print the control triple, the transformation and its decomposition as JSON instead");
+  command->footer(exit_codes_help);
+  return [options] { run_morph(*options); };
+}
+
+}  // namespace fuzzymorph::cli

@@ -1,0 +1,546 @@
+// The fuzzy interpolation: smooth_a, the control triple, the affine map, its
+// polar decomposition and interpolation, and the in-betweens.
+#include "test_support.h"
+
+#include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/interpolation/affine_transformation.h>
+#include <fuzzymorph/interpolation/angle_smoothness.h>
+#include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/interpolate_transformation.h>
+#include <fuzzymorph/interpolation/polar_decomposition.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <tuple>
+#include <vector>
+
+using namespace fuzzymorph;
+using namespace fuzzymorph::test;
+namespace tt = boost::test_tools;
+
+namespace {
+
+using Point = std::array<double, 2>;
+
+std::vector<Point> points_of(const Ring& ring) { return {ring.begin(), ring.end()}; }
+
+template <class K>
+std::vector<Point> points_of(const CGAL::Polygon_2<K>& polygon) {
+  std::vector<Point> out;
+  for (const auto& p : polygon) out.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+  return out;
+}
+
+double shoelace_area(const std::vector<Point>& p) {
+  double a = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Point& u = p[k];
+    const Point& v = p[(k + 1) % p.size()];
+    a += u[0] * v[1] - v[0] * u[1];
+  }
+  return a / 2;
+}
+
+Point shoelace_centroid(const std::vector<Point>& p) {
+  double a = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Point& u = p[k];
+    const Point& v = p[(k + 1) % p.size()];
+    const double cross = u[0] * v[1] - v[0] * u[1];
+    a += cross;
+    cx += (u[0] + v[0]) * cross;
+    cy += (u[1] + v[1]) * cross;
+  }
+  return {cx / (3 * a), cy / (3 * a)};
+}
+
+double edge_length(const std::vector<Point>& p, std::size_t k) {
+  const Point& u = p[k];
+  const Point& v = p[(k + 1) % p.size()];
+  return std::hypot(v[0] - u[0], v[1] - u[1]);
+}
+
+Ring apply(const Matrix_2& a, const Point& shift, const Ring& ring) {
+  Ring out;
+  for (const auto& p : ring)
+    out.push_back({a[0][0] * p[0] + a[0][1] * p[1] + shift[0], a[1][0] * p[0] + a[1][1] * p[1] + shift[1]});
+  return out;
+}
+
+std::vector<Vertex_pair> identity_pairs(std::size_t n) {
+  std::vector<Vertex_pair> pairs;
+  for (std::size_t k = 0; k < n; ++k) pairs.push_back({k, k});
+  return pairs;
+}
+
+/// The rotation of a 2x2 matrix with positive determinant by another route
+/// than the paper's closed form: Q = A (A^T A)^(-1/2), with the square root of
+/// a symmetric positive definite 2x2 matrix M = (M + sqrt(det M) I) / sqrt(tr M + 2 sqrt(det M)).
+Matrix_2 independent_rotation(const Matrix_2& a, Matrix_2& stretch) {
+  const Matrix_2 at{{{a[0][0], a[1][0]}, {a[0][1], a[1][1]}}};
+  const Matrix_2 m = multiply(at, a);
+  const double s = std::sqrt(m[0][0] * m[1][1] - m[0][1] * m[1][0]);
+  const double norm = std::sqrt(m[0][0] + m[1][1] + 2 * s);
+  stretch = {{{(m[0][0] + s) / norm, m[0][1] / norm}, {m[1][0] / norm, (m[1][1] + s) / norm}}};
+  const double det = stretch[0][0] * stretch[1][1] - stretch[0][1] * stretch[1][0];
+  const Matrix_2 inverse{{{stretch[1][1] / det, -stretch[0][1] / det}, {-stretch[1][0] / det, stretch[0][0] / det}}};
+  return multiply(a, inverse);
+}
+
+double max_distance(const std::vector<Point>& a, const std::vector<Point>& b) {
+  BOOST_REQUIRE_EQUAL(a.size(), b.size());
+  double d = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::hypot(a[k][0] - b[k][0], a[k][1] - b[k][1]));
+  return d;
+}
+
+double diameter(const std::vector<Point>& p) {
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const Point& q : p) {
+    xmin = std::min(xmin, q[0]);
+    xmax = std::max(xmax, q[0]);
+    ymin = std::min(ymin, q[1]);
+    ymax = std::max(ymax, q[1]);
+  }
+  return std::hypot(xmax - xmin, ymax - ymin);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(polar_decomposition_and_blend)
+
+BOOST_AUTO_TEST_CASE(closed_form_matches_an_independent_polar_decomposition) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> entry(-3, 3);
+  for (int k = 0; k < 1000; ++k) {
+    const Matrix_2 a{{{entry(random), entry(random)}, {entry(random), entry(random)}}};
+    if (a[0][0] * a[1][1] - a[0][1] * a[1][0] < 1e-3) continue;
+    Matrix_2 stretch{};
+    const Matrix_2 q = independent_rotation(a, stretch);
+    const Polar_decomposition d = polar_decomposition(a);
+    BOOST_TEST(d.theta > -180.0);
+    BOOST_TEST(d.theta <= 180.0);
+    const Matrix_2 r = rotation_matrix(d.theta);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        BOOST_TEST(r[i][j] == q[i][j], tt::tolerance(1e-9) << " " << k);
+        BOOST_TEST(d.stretch[i][j] == stretch[i][j], tt::tolerance(1e-9));
+      }
+    // B C = A.
+    const Matrix_2 back = multiply(r, d.stretch);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) BOOST_TEST(back[i][j] == a[i][j], tt::tolerance(1e-9));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(reflections_have_no_rotation) {
+  BOOST_CHECK_THROW(polar_decomposition(Matrix_2{{{1, 0}, {0, -1}}}), Invalid_argument_error);
+  BOOST_CHECK_THROW(polar_decomposition(Matrix_2{{{1, 2}, {2, 4}}}), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE(shoemake_duff_keeps_a_rotation_rigid_and_the_paper_blend_shrinks_it) {
+  for (const double degrees : {150.0, 180.0}) {
+    const Matrix_2 r = rotation_matrix(degrees);
+    Affine_map_2 map;
+    map.linear = r;
+    const Polar_decomposition d = polar_decomposition(r);
+    BOOST_TEST(std::abs(d.theta) == degrees, tt::tolerance(1e-12));
+    for (const double t : {0.25, 0.5, 0.75}) {
+      const Matrix_2 m = blend_matrix(d, t, Matrix_blend::shoemake_duff);
+      BOOST_TEST(m[0][0] * m[1][1] - m[0][1] * m[1][0] == 1.0, tt::tolerance(1e-12));
+      BOOST_TEST(std::atan2(m[1][0], m[0][0]) * 180 / M_PI == t * d.theta, tt::tolerance(1e-9));
+      // The paper's blend: (1 - t) I + t R(t theta) scales by |1 - t + t e^{i t theta}|.
+      const Matrix_2 p = blend_matrix(d, t, Matrix_blend::paper);
+      const double radians = t * d.theta * M_PI / 180;
+      const double expected = std::hypot(1 - t + t * std::cos(radians), t * std::sin(radians));
+      BOOST_TEST(std::sqrt(p[0][0] * p[1][1] - p[0][1] * p[1][0]) == expected, tt::tolerance(1e-12));
+    }
+    if (degrees == 180.0) {
+      const Matrix_2 p = blend_matrix(d, 0.5, Matrix_blend::paper);
+      BOOST_TEST(std::sqrt(p[0][0] * p[1][1] - p[0][1] * p[1][0]) == std::sqrt(0.5), tt::tolerance(1e-12));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(interpolation_runs_from_identity_to_the_map_about_the_pivot) {
+  Affine_map_2 map;
+  map.linear = multiply(rotation_matrix(40), Matrix_2{{{2, 0.3}, {0.3, 0.5}}});
+  map.translation = {7, -3};
+  const Point pivot{100, 50};
+  const Affine_map_2 start = interpolate_transformation(map, 0.0, pivot);
+  const Affine_map_2 end = interpolate_transformation(map, 1.0, pivot);
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      BOOST_TEST(start.linear[i][j] == (i == j ? 1.0 : 0.0), tt::tolerance(1e-12));
+      BOOST_TEST(end.linear[i][j] == map.linear[i][j], tt::tolerance(1e-12));
+    }
+    BOOST_TEST(end.translation[i] == map.translation[i], tt::tolerance(1e-9));
+  }
+  // The pivot travels on the straight line from p to T(p).
+  const Point image = map(pivot[0], pivot[1]);
+  for (const double t : {0.2, 0.5, 0.9}) {
+    const Point moved = interpolate_transformation(map, t, pivot)(pivot[0], pivot[1]);
+    BOOST_TEST(moved[0] == (1 - t) * pivot[0] + t * image[0], tt::tolerance(1e-12));
+    BOOST_TEST(moved[1] == (1 - t) * pivot[1] + t * image[1], tt::tolerance(1e-12));
+  }
+  BOOST_CHECK_THROW(interpolate_transformation(map, 1.5, pivot), Invalid_argument_error);
+  BOOST_CHECK_THROW(interpolate_transformation(map, std::nan(""), pivot), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(affine_transformation_of_three_pairs)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(uses_column_vectors_on_a_non_symmetric_shear_and_stretch, K, Kernels) {
+  using P = typename K::Point_2;
+  // x' = x + 0.75 y (a shear that is not its own transpose), then a strongly
+  // anisotropic stretch rotated by 30 degrees.
+  const Matrix_2 shear{{{1, 0.75}, {0, 1}}};
+  const Matrix_2 stretch = multiply(rotation_matrix(30), Matrix_2{{{3, 0}, {0, 0.2}}});
+  for (const Matrix_2& a : {shear, stretch}) {
+    const std::array<P, 3> s{P(0, 0), P(2, 0), P(1, 3)};
+    std::array<P, 3> d;
+    for (int k = 0; k < 3; ++k) {
+      const double x = CGAL::to_double(s[k].x()), y = CGAL::to_double(s[k].y());
+      d[k] = P(a[0][0] * x + a[0][1] * y + 5, a[1][0] * x + a[1][1] * y - 2);
+    }
+    const CGAL::Aff_transformation_2<K> t = affine_transformation<K>(s, d);
+    for (int k = 0; k < 3; ++k) {
+      BOOST_TEST(CGAL::to_double(t.transform(s[k]).x()) == CGAL::to_double(d[k].x()), tt::tolerance(1e-12));
+      BOOST_TEST(CGAL::to_double(t.transform(s[k]).y()) == CGAL::to_double(d[k].y()), tt::tolerance(1e-12));
+    }
+    const Matrix_2 linear = linear_part(t);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) BOOST_TEST(linear[i][j] == a[i][j], tt::tolerance(1e-12));
+  }
+  const Polar_decomposition d = polar_decomposition(stretch);
+  BOOST_TEST(d.theta == 30.0, tt::tolerance(1e-12));
+  BOOST_TEST(d.stretch[0][0] == 3.0, tt::tolerance(1e-12));
+  BOOST_TEST(d.stretch[1][1] == 0.2, tt::tolerance(1e-12));
+  BOOST_TEST(std::abs(d.stretch[0][1]) < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(rejects_collinear_source_points) {
+  using P = Epick::Point_2;
+  BOOST_CHECK_THROW((affine_transformation<Epick>({P(0, 0), P(1, 1), P(2, 2)}, {P(0, 0), P(1, 0), P(0, 1)})),
+                    Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(control_triple)
+
+BOOST_AUTO_TEST_CASE(smooth_a_is_one_for_congruent_corners_and_zero_for_reflex) {
+  using P = Epick::Point_2;
+  // Congruent corners with areas far above d: S = 1, R = 0, A / (A + d) near 1.
+  const double s = angle_smoothness<Epick>(P(0, 0), P(10, 0), P(10, 10), P(5, 5), P(15, 5), P(15, 15),
+                                           {0.4, 0.4, 0.2, 2.0, 0.5, 0.5, Area_units::input});
+  BOOST_TEST(s == 0.4 + 0.4 + 0.2 * 100.0 / 102.0, tt::tolerance(1e-12));
+  // Reflex or straight on either side: 0.
+  BOOST_TEST(angle_smoothness<Epick>(P(0, 0), P(10, 0), P(10, -10), P(0, 0), P(10, 0), P(10, 10)) == 0.0);
+  BOOST_TEST(angle_smoothness<Epick>(P(0, 0), P(10, 0), P(20, 0), P(0, 0), P(10, 0), P(10, 10)) == 0.0);
+  // A rotated copy loses b R / 180.
+  const Ring corner = {{0, 0}, {10, 0}, {10, 10}};
+  const Ring turned = similarity_transform(corner, 1.0, 90.0, 0, 0);
+  const double r = angle_smoothness<Epick>(P(0, 0), P(10, 0), P(10, 10), P(turned[0][0], turned[0][1]),
+                                           P(turned[1][0], turned[1][1]), P(turned[2][0], turned[2][1]),
+                                           {0.4, 0.4, 0.2, 2.0, 0.5, 0.5, Area_units::input});
+  BOOST_TEST(r == 0.4 + 0.4 * 0.5 + 0.2 * 100.0 / 102.0, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(smooth_a_is_scale_invariant_by_default_and_not_in_input_units) {
+  using P = Epick::Point_2;
+  const auto at = [](double scale, Area_units units) {
+    Smoothness_weights w;
+    w.area_units = units;
+    const double area_scale = smoothness_area_scale(units, 4 * scale * scale, 6 * scale * scale);
+    return angle_smoothness<Epick>(P(0, 0), P(scale, 0), P(scale, scale), P(0, 0), P(2 * scale, 0),
+                                   P(2 * scale, scale), w, area_scale);
+  };
+  BOOST_TEST(at(1e-3, Area_units::normalized) == at(1e3, Area_units::normalized), tt::tolerance(1e-12));
+  BOOST_TEST(at(1e-3, Area_units::input) < at(1e3, Area_units::input) - 0.1);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(search_equals_the_exhaustive_oracle, K, Kernels) {
+  std::mt19937 random(99);
+  for (int round = 0; round < 40; ++round) {
+    const std::size_t m = 4 + round % 9, n = 3 + round % 7;
+    const auto source = to_polygon<K>(random_star_polygon(m, random));
+    const auto target = to_polygon<K>(random_star_polygon(n, random));
+    const Vertex_correspondence c = compute_vertex_correspondence(source, target);
+    const auto ns = normalize_outline(source);
+    const auto nt = normalize_outline(target);
+    const internal::Pair_frames<K> frames = internal::pair_frames(ns, nt, c.pairs, Smoothness_weights{});
+    const double oracle = internal::exhaustive_best_product(frames);
+    const Control_triple triple = choose_control_triple(ns, nt, c.pairs);
+    if (oracle > 0) {
+      BOOST_TEST((triple.rule == Control_triple_rule::smoothness));
+      BOOST_TEST(triple.product == oracle, tt::tolerance(1e-12));
+    } else {
+      BOOST_TEST((triple.rule == Control_triple_rule::largest_frame));
+    }
+    const auto& k = triple.pair_index;
+    BOOST_TEST(frames.is_valid(k[0], k[1], k[2]));
+    BOOST_TEST(k[0] < k[1]);
+    BOOST_TEST(k[1] < k[2]);
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(falls_back_to_the_largest_frame_when_no_pair_is_convex_on_both_sides, K, Kernels) {
+  // A star against a copy of itself, every tip (convex) paired with a notch
+  // (reflex): every smooth_a is 0.
+  const Ring star = load_ring("prim_star5");
+  std::vector<Vertex_pair> shifted;
+  for (std::size_t k = 0; k < star.size(); ++k) shifted.push_back({k, (k + 1) % star.size()});
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(star), to_polygon<K>(star), shifted);
+  BOOST_TEST((morpher.control_triple().rule == Control_triple_rule::largest_frame));
+  BOOST_TEST(morpher.control_triple().product == 0.0);
+  const auto frames = morpher.frames(5);
+  BOOST_TEST(frames.size() == 5u);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(in_betweens)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(rigid_motion_stays_rigid_and_turns_linearly, K, Kernels) {
+  const Ring e = load_ring("glyph_sans_E");
+  const Ring moved = similarity_transform(e, 1.0, 150.0, 3000.0, -1200.0);
+  const std::vector<Point> source = points_of(e);
+  const double area = shoelace_area(source);
+  for (const Matrix_blend blend : {Matrix_blend::shoemake_duff, Matrix_blend::paper}) {
+    Morph_options options;
+    options.blend = blend;
+    const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
+    BOOST_TEST(morpher.correspondence().similarity == 1.0, tt::tolerance(1e-12));
+    BOOST_TEST(morpher.decomposition().theta == 150.0, tt::tolerance(1e-9));
+    for (int k = 0; k <= 10; ++k) {
+      const double t = k / 10.0;
+      const std::vector<Point> frame = points_of(morpher.polygon_at(t));
+      BOOST_REQUIRE_EQUAL(frame.size(), source.size());
+      const double turned = std::atan2(frame[1][1] - frame[0][1], frame[1][0] - frame[0][0]) -
+                            std::atan2(source[1][1] - source[0][1], source[1][0] - source[0][0]);
+      const double turned_degrees = std::remainder(turned * 180 / M_PI, 360.0);
+      if (blend == Matrix_blend::shoemake_duff) {
+        for (std::size_t v = 0; v < frame.size(); ++v)
+          BOOST_TEST(edge_length(frame, v) == edge_length(source, v), tt::tolerance(1e-9));
+        BOOST_TEST(shoelace_area(frame) == area, tt::tolerance(1e-9));
+        BOOST_TEST(turned_degrees == std::remainder(150.0 * t, 360.0), tt::tolerance(1e-9));
+      } else if (k == 5) {
+        // The printed formula: scale |0.5 + 0.5 e^{i 75 deg}| = cos(37.5 deg) at t = 0.5.
+        const double scale = std::cos(37.5 * M_PI / 180);
+        BOOST_TEST(shoelace_area(frame) == area * scale * scale, tt::tolerance(1e-9));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(affine_images_interpolate_as_the_transformation, K, Kernels) {
+  std::mt19937 random(31);
+  std::uniform_real_distribution<double> entry(-2, 2), shift(-500, 500);
+  const Ring f = load_ring("glyph_sans_F");
+  const Point centroid = shoelace_centroid(points_of(f));
+  int tried = 0;
+  while (tried < 12) {
+    const Matrix_2 a{{{entry(random), entry(random)}, {entry(random), entry(random)}}};
+    const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+    if (det < 0.05) continue;
+    ++tried;
+    const Point offset{shift(random), shift(random)};
+    const Ring image = apply(a, offset, f);
+    const Polygon_morpher_2<K> morpher(to_polygon<K>(f), to_polygon<K>(image), identity_pairs(f.size()));
+    Matrix_2 stretch{};
+    const Matrix_2 q = independent_rotation(a, stretch);
+    const double theta = std::atan2(q[1][0], q[0][0]) * 180 / M_PI;
+    for (const double t : {0.1, 0.37, 0.5, 0.8}) {
+      // T_t(X) = R(t theta) ((1 - t) I + t C) (X - c) + c + t (T(c) - c).
+      const Matrix_2 m = multiply(rotation_matrix(t * theta),
+                                  Matrix_2{{{1 - t + t * stretch[0][0], t * stretch[0][1]},
+                                            {t * stretch[1][0], 1 - t + t * stretch[1][1]}}});
+      const Point tc{a[0][0] * centroid[0] + a[0][1] * centroid[1] + offset[0],
+                     a[1][0] * centroid[0] + a[1][1] * centroid[1] + offset[1]};
+      std::vector<Point> expected;
+      for (const auto& x : f) {
+        const double dx = x[0] - centroid[0], dy = x[1] - centroid[1];
+        expected.push_back({m[0][0] * dx + m[0][1] * dy + centroid[0] + t * (tc[0] - centroid[0]),
+                            m[1][0] * dx + m[1][1] * dy + centroid[1] + t * (tc[1] - centroid[1])});
+      }
+      const std::vector<Point> got = points_of(morpher.polygon_at(t));
+      BOOST_TEST(max_distance(got, expected) < 1e-9 * diameter(expected), "t " << t << " det " << det);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(frames_do_not_depend_on_where_the_outlines_sit, K, Kernels) {
+  const Ring e = load_ring("glyph_sans_E"), f = load_ring("glyph_sans_F");
+  const Polygon_morpher_2<K> here(to_polygon<K>(e), to_polygon<K>(f));
+  for (const Point v : {Point{1e6, -2e6}, Point{-3.5e5, 7.25e5}, Point{12.5, 0.25}}) {
+    const Ring ev = similarity_transform(e, 1, 0, v[0], v[1]);
+    const Ring fv = similarity_transform(f, 1, 0, v[0], v[1]);
+    const Polygon_morpher_2<K> there(to_polygon<K>(ev), to_polygon<K>(fv));
+    BOOST_TEST((there.correspondence().pairs == here.correspondence().pairs));
+    for (const double t : {0.0, 0.3, 0.5, 0.9, 1.0}) {
+      std::vector<Point> expected = points_of(here.polygon_at(t));
+      for (Point& p : expected) p = {p[0] + v[0], p[1] + v[1]};
+      const std::vector<Point> got = points_of(there.polygon_at(t));
+      BOOST_TEST(max_distance(got, expected) <= 1e-9 * diameter(expected), "t " << t << " v " << v[0]);
+    }
+  }
+  // About the origin (the paper's pivot) a turning morph does depend on v:
+  // the shape swings around the origin.
+  Morph_options paper;
+  paper.pivot = Interpolation_pivot::origin;
+  const Ring turned = similarity_transform(e, 1, 90, 0, 0);
+  const Polygon_morpher_2<K> near(to_polygon<K>(e), to_polygon<K>(turned), paper);
+  BOOST_TEST(near.decomposition().theta == 90.0, tt::tolerance(1e-9));
+  const Polygon_morpher_2<K> far(to_polygon<K>(similarity_transform(e, 1, 0, 1e4, 0)),
+                                 to_polygon<K>(similarity_transform(turned, 1, 0, 1e4, 0)), paper);
+  std::vector<Point> shifted = points_of(near.polygon_at(0.5));
+  for (Point& p : shifted) p[0] += 1e4;
+  BOOST_TEST(max_distance(points_of(far.polygon_at(0.5)), shifted) > 1000.0);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(endpoints_are_exactly_source_and_target, K, Kernels) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"glyph_sans_E", "glyph_sans_F"},  // m > n
+      {"glyph_sans_F", "glyph_sans_E"},  // m < n
+      {"glyph_sans_N", "glyph_sans_F"},  // m = n
+      {"prim_square", "prim_triangle"}};
+  for (const auto& [a, b] : cases) {
+    const auto source = load<K>(a);
+    const auto target = load<K>(b);
+    for (const Collapse_rule collapse : {Collapse_rule::converge, Collapse_rule::spread}) {
+      Morph_options options;
+      options.collapse = collapse;
+      const Polygon_morpher_2<K> morpher(source, target, options);
+      const auto first = morpher.polygon_at(0.0);
+      const auto last = morpher.polygon_at(1.0);
+      BOOST_TEST_REQUIRE(first.size() == source.size());
+      BOOST_TEST_REQUIRE(last.size() == target.size());
+      // Same ring, started at the first pair's vertex.
+      const std::size_t s0 = morpher.correspondence().pairs.front().source;
+      const std::size_t t0 = morpher.correspondence().pairs.front().target;
+      for (std::size_t k = 0; k < source.size(); ++k) BOOST_TEST((first[k] == source[(s0 + k) % source.size()]));
+      for (std::size_t k = 0; k < target.size(); ++k) BOOST_TEST((last[k] == target[(t0 + k) % target.size()]));
+    }
+  }
+  // m = n: a square against a rotated square.
+  const Ring square = load_ring("prim_square");
+  const auto a = to_polygon<K>(square);
+  const auto b = to_polygon<K>(similarity_transform(square, 2, 30, 5, 5));
+  const Polygon_morpher_2<K> morpher(a, b);
+  const auto first = morpher.polygon_at(0.0), last = morpher.polygon_at(1.0);
+  const std::size_t s0 = morpher.correspondence().pairs.front().source;
+  const std::size_t t0 = morpher.correspondence().pairs.front().target;
+  for (std::size_t k = 0; k < 4; ++k) {
+    BOOST_TEST((first[k] == a[(s0 + k) % 4]));
+    BOOST_TEST((last[k] == b[(t0 + k) % 4]));
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(collapsed_vertices_converge_or_spread_along_target_edges, K, Kernels) {
+  const auto e = load<K>("glyph_sans_E");
+  const auto f = load<K>("glyph_sans_F");
+  Morph_options spread;
+  spread.collapse = Collapse_rule::spread;
+  const Polygon_morpher_2<K> converging(e, f);
+  const Polygon_morpher_2<K> spreading(e, f, spread);
+  const auto near_end = converging.vertices_at(1.0);
+  const auto spread_end = spreading.vertices_at(1.0);
+  const auto& pairs = converging.correspondence().pairs;
+  const std::vector<Point> fp = points_of(f);
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    // Converging: every path ends on its target vertex.
+    BOOST_TEST(max_distance({near_end[k]}, {fp[pairs[k].target]}) == 0.0);
+    // Spreading: it ends on the boundary of F, next to its target vertex.
+    const Point& p = spread_end[k];
+    const Point& v = fp[pairs[k].target];
+    if (p != v) {
+      ++moved;
+      const Point& before = fp[(pairs[k].target + fp.size() - 1) % fp.size()];
+      const Point& after = fp[(pairs[k].target + 1) % fp.size()];
+      const auto on = [&](const Point& q) {
+        const double cross = (q[0] - v[0]) * (p[1] - v[1]) - (q[1] - v[1]) * (p[0] - v[0]);
+        return std::abs(cross) <= 1e-9 * std::hypot(q[0] - v[0], q[1] - v[1]) * std::hypot(p[0] - v[0], p[1] - v[1]) + 1e-9;
+      };
+      BOOST_TEST((on(before) || on(after)));
+    }
+  }
+  BOOST_TEST(moved == 2u);  // E has 12 vertices, F 10: two collapse
+  // Both end exactly on F.
+  BOOST_TEST((spreading.polygon_at(1.0) == converging.polygon_at(1.0)));
+}
+
+// The paper's experiments: E to F automatically; cow to deer and chicken to
+// rooster from one given pair, as in the paper (here the tips of the noses,
+// the rightmost vertices, found from the data), and automatically too. Every
+// frame of an 11-frame morph is computed; how many are simple is reported
+// (run with --log_level=message), not asserted: that is the quality
+// benchmark's job.
+BOOST_AUTO_TEST_CASE_TEMPLATE(paper_experiments_produce_every_frame, K, Kernels) {
+  const auto rightmost = [](const Ring& ring) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < ring.size(); ++k)
+      if (ring[k][0] > ring[best][0]) best = k;
+    return best;
+  };
+  const std::vector<std::tuple<std::string, std::string, bool>> cases = {
+      {"glyph_sans_E", "glyph_sans_F", false}, {"icon_cow", "icon_deer", true},
+      {"icon_cow", "icon_deer", false},        {"icon_chicken", "icon_rooster", true},
+      {"icon_chicken", "icon_rooster", false}};
+  for (const auto& [a, b, hinted] : cases) {
+    if (std::is_same_v<K, Epeck> && a != "glyph_sans_E") continue;  // slow, and the same numbers
+    const Ring ra = load_ring(a), rb = load_ring(b);
+    Morph_options options;
+    if (hinted) options.correspondence.hint = Vertex_pair{rightmost(ra), rightmost(rb)};
+    const Polygon_morpher_2<K> morpher(to_polygon<K>(ra), to_polygon<K>(rb), options);
+    const auto frames = morpher.frames(11);
+    BOOST_TEST_REQUIRE(frames.size() == 11u);
+    std::size_t simple = 0;
+    for (const auto& frame : frames) {
+      BOOST_TEST(frame.size() >= std::min(ra.size(), rb.size()));
+      for (const auto& p : frame) {
+        BOOST_TEST(std::isfinite(CGAL::to_double(p.x())));
+        BOOST_TEST(std::isfinite(CGAL::to_double(p.y())));
+      }
+      if (check_outline(frame).is_valid()) ++simple;
+    }
+    BOOST_TEST(check_outline(frames.front()).is_valid());
+    BOOST_TEST(check_outline(frames.back()).is_valid());
+    const auto& triple = morpher.control_triple();
+    BOOST_TEST_MESSAGE(a << " to " << b << (hinted ? " (nose hint)" : " (automatic)") << ": " << simple
+                         << " of 11 frames simple; sim_p " << morpher.correspondence().similarity
+                         << "; control pairs " << triple.pair_index[0] << ", " << triple.pair_index[1] << ", "
+                         << triple.pair_index[2] << "; theta " << morpher.decomposition().theta);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_arguments_are_rejected) {
+  const auto e = load<Epick>("glyph_sans_E");
+  const auto f = load<Epick>("glyph_sans_F");
+  const Polygon_morpher_2<Epick> morpher(e, f);
+  BOOST_CHECK_THROW(morpher.polygon_at(-0.1), Invalid_argument_error);
+  BOOST_CHECK_THROW(morpher.polygon_at(1.0000001), Invalid_argument_error);
+  BOOST_CHECK_THROW(morpher.frames(1), Invalid_argument_error);
+  // A control triple whose target points are collinear (three pairs on F's left side).
+  const auto& pairs = morpher.correspondence().pairs;
+  BOOST_CHECK_THROW(Polygon_morpher_2<Epick>(e, f, pairs, std::array<std::size_t, 3>{0, 11, 11}),
+                    Invalid_argument_error);
+  BOOST_CHECK_THROW(Polygon_morpher_2<Epick>(e, f, pairs, std::array<std::size_t, 3>{0, 1, 40}),
+                    Invalid_argument_error);
+  // A reflected target cannot be reached by a rotation and a stretch.
+  const Ring er = load_ring("glyph_sans_E");
+  Ring mirrored;
+  for (const auto& p : er) mirrored.push_back({-p[0], p[1]});
+  BOOST_CHECK_THROW(Polygon_morpher_2<Epick>(e, to_polygon<Epick>(mirrored), identity_pairs(er.size()),
+                                             std::array<std::size_t, 3>{0, 1, 2}),
+                    Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
