@@ -54,6 +54,24 @@ Similarity_weights parse_similarity_weights(const std::string& text) {
                       exit_usage_error);
 }
 
+void Correspondence_arguments::add_to(CLI::App& command) {
+  command.add_option("SRC", source_path, "source outline (WKT POLYGON file)")->required();
+  command.add_option("DST", target_path, "target outline (WKT POLYGON file)")->required();
+  command.add_option("--hint", hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
+  command.add_option("--solver", solver, "correspondence search: dp (banded dynamic program) or dijkstra (reference)")
+      ->check(CLI::IsMember({"dp", "dijkstra"}))
+      ->capture_default_str();
+  command.add_option("--weights", weights, "sim_t weights W1,W2 for edge ratio and angle (default 0.5,0.5)");
+}
+
+Correspondence_options Correspondence_arguments::options() const {
+  Correspondence_options result;
+  if (!hint.empty()) result.hint = parse_vertex_pair(hint, "--hint");
+  if (!weights.empty()) result.weights = parse_similarity_weights(weights);
+  result.solver = solver == "dijkstra" ? Correspondence_solver::dijkstra : Correspondence_solver::dynamic_programming;
+  return result;
+}
+
 CGAL::Polygon_2<Kernel> read_outline(const std::string& path) {
   try {
     return read_wkt_polygon_file<Kernel>(path);

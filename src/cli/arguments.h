@@ -10,6 +10,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
+#include <CLI/CLI.hpp>
 
 #include <functional>
 #include <string>
@@ -17,6 +18,21 @@
 namespace fuzzymorph::cli {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// The arguments every subcommand that corresponds two outlines takes:
+/// SRC DST [--hint I:J] [--solver dp|dijkstra] [--weights W1,W2].
+struct Correspondence_arguments {
+  std::string source_path;
+  std::string target_path;
+  std::string hint;
+  std::string solver = "dp";
+  std::string weights;
+
+  /// Registers them on `command`.
+  void add_to(CLI::App& command);
+  /// Parses them into library options (a Command_error on bad values).
+  Correspondence_options options() const;
+};
 
 /// "I:J" -> the pair (I, J); `option` names the flag in messages.
 Vertex_pair parse_vertex_pair(const std::string& text, const std::string& option);

@@ -16,20 +16,8 @@
 namespace fuzzymorph::cli {
 namespace {
 
-struct Correspond_options {
-  std::string source_path;
-  std::string target_path;
-  std::string hint;
-  std::string solver = "dp";
-  std::string weights;
-};
-
-void run_correspond(const Correspond_options& options) {
-  Correspondence_options settings;
-  if (!options.hint.empty()) settings.hint = parse_vertex_pair(options.hint, "--hint");
-  if (!options.weights.empty()) settings.weights = parse_similarity_weights(options.weights);
-  settings.solver = options.solver == "dijkstra" ? Correspondence_solver::dijkstra
-                                                 : Correspondence_solver::dynamic_programming;
+void run_correspond(const Correspondence_arguments& options) {
+  const Correspondence_options settings = options.options();
 
   const auto source = read_outline(options.source_path);
   const auto target = read_outline(options.target_path);
@@ -56,22 +44,13 @@ void run_correspond(const Correspond_options& options) {
 }  // namespace
 
 Command_action add_correspond_command(CLI::App& app) {
-  auto options = std::make_shared<Correspond_options>();
+  auto options = std::make_shared<Correspondence_arguments>();
   CLI::App* command = app.add_subcommand(
       "correspond",
       "Find the fuzzy vertex correspondence of two outlines and print it as JSON:\n"
       "{\"source_vertices\":M,\"target_vertices\":N,\"pairs\":[[i,j],...],\"similarity\":S,"
       "\"cost\":C,...}\nwith 0-based vertex indices in input order (closing point excluded).");
-  command->add_option("SRC", options->source_path, "source outline (WKT POLYGON file)")->required();
-  command->add_option("DST", options->target_path, "target outline (WKT POLYGON file)")->required();
-  command->add_option("--hint", options->hint,
-                      "a known pair I:J (source vertex I corresponds to target vertex J)");
-  command->add_option("--solver", options->solver,
-                      "shortest-path search: dp (banded dynamic program) or dijkstra (reference)")
-      ->check(CLI::IsMember({"dp", "dijkstra"}))
-      ->capture_default_str();
-  command->add_option("--weights", options->weights,
-                      "sim_t weights W1,W2 for edge ratio and angle (default 0.5,0.5)");
+  options->add_to(*command);
   command->footer(exit_codes_help);
   return [options] { run_correspond(*options); };
 }

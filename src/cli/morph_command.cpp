@@ -19,14 +19,9 @@
 namespace fuzzymorph::cli {
 namespace {
 
-struct Morph_command_options {
-  std::string source_path;
-  std::string target_path;
+struct Morph_command_options : Correspondence_arguments {
   std::optional<std::size_t> frames;
   std::optional<double> t;
-  std::string hint;
-  std::string solver = "dp";
-  std::string weights;
   std::string blend = "shoemake-duff";
   std::string pivot = "centroid";
   std::string collapse = "converge";
@@ -80,10 +75,7 @@ void run_morph(const Morph_command_options& options) {
     throw Command_error("--t: expected a number in [0, 1]", exit_usage_error);
 
   Morph_options settings;
-  if (!options.hint.empty()) settings.correspondence.hint = parse_vertex_pair(options.hint, "--hint");
-  if (!options.weights.empty()) settings.correspondence.weights = parse_similarity_weights(options.weights);
-  settings.correspondence.solver = options.solver == "dijkstra" ? Correspondence_solver::dijkstra
-                                                                : Correspondence_solver::dynamic_programming;
+  settings.correspondence = options.options();
   settings.blend = options.blend == "paper" ? Matrix_blend::paper : Matrix_blend::shoemake_duff;
   settings.pivot = options.pivot == "origin" ? Interpolation_pivot::origin : Interpolation_pivot::source_centroid;
   settings.collapse = options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
@@ -115,16 +107,10 @@ Command_action add_morph_command(CLI::App& app) {
       "Morph SRC into DST by the fuzzy method and print the frames, one WKT POLYGON per line,\n"
       "for t = k / (N - 1), k = 0..N-1 (or the one frame at --t). Frame 0 is SRC and the last DST,\n"
       "exactly; in between there is one vertex per corresponding pair.");
-  command->add_option("SRC", options->source_path, "source outline (WKT POLYGON file)")->required();
-  command->add_option("DST", options->target_path, "target outline (WKT POLYGON file)")->required();
+  options->add_to(*command);
   auto* frames = command->add_option("--frames", options->frames, "number of frames N >= 2");
   auto* t = command->add_option("--t", options->t, "a single frame at T in [0, 1]");
   frames->excludes(t);
-  command->add_option("--hint", options->hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
-  command->add_option("--solver", options->solver, "correspondence search: dp or dijkstra (reference)")
-      ->check(CLI::IsMember({"dp", "dijkstra"}))
-      ->capture_default_str();
-  command->add_option("--weights", options->weights, "sim_t weights W1,W2 (default 0.5,0.5)");
   command->add_option("--matrix-blend", options->blend,
                       "shoemake-duff: R(t theta)((1-t)I + tC), rigid stays rigid; paper: (1-t)I + R(t theta)(tC)")
       ->check(CLI::IsMember({"shoemake-duff", "paper"}))

@@ -18,7 +18,7 @@ add_test(NAME package.consumer
 set_tests_properties(package.consumer PROPERTIES
   FIXTURES_REQUIRED installed_package
   LABELS package
-  PASS_REGULAR_EXPRESSION "sim_p = 0\\.937")
+  PASS_REGULAR_EXPRESSION "0 -> 9\n.*POLYGON \\(\\(.*sim_p = 0\\.937")
 
 # The installed CLI runs.
 add_test(NAME package.installed_cli
@@ -27,9 +27,9 @@ set_tests_properties(package.installed_cli PROPERTIES
   FIXTURES_REQUIRED installed_package LABELS package
   PASS_REGULAR_EXPRESSION "^fuzzymorph ${PROJECT_VERSION}")
 
-# CI runs the README's test command (the brief's contract).
-add_test(NAME package.ci_runs_readme_test_command
+# CI runs the README's Quick start commands.
+add_test(NAME package.ci_runs_readme_commands
   COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
           -DCI_SCRIPT=${PROJECT_SOURCE_DIR}/.ci/run
           -P "${CMAKE_CURRENT_SOURCE_DIR}/check_readme_commands.cmake")
-set_tests_properties(package.ci_runs_readme_test_command PROPERTIES LABELS package)
+set_tests_properties(package.ci_runs_readme_commands PROPERTIES LABELS package)

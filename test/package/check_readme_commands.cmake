@@ -1,5 +1,5 @@
 # The README's Quick start has exactly two commands, each a one-line ```sh
-# block: the demo, then the tests. .ci/run must contain the second verbatim.
+# block: the demo, then the tests. .ci/run must run both, verbatim.
 file(READ "${README}" readme)
 file(READ "${CI_SCRIPT}" ci)
 string(FIND "${readme}" "\n## Quick start\n" begin)
@@ -17,11 +17,13 @@ list(LENGTH blocks count)
 if(NOT count EQUAL 2)
   message(FATAL_ERROR "the Quick start must have exactly two one-line sh commands, found ${count}")
 endif()
-list(GET blocks 1 test_block)
-string(REGEX REPLACE "```sh\n([^\n]+)\n```" "\\1" test_command "${test_block}")
-# As a whole line of its own.
-string(FIND "\n${ci}\n" "\n${test_command}\n" where)
-if(where EQUAL -1)
-  message(FATAL_ERROR ".ci/run does not run the README's test command:\n  ${test_command}")
-endif()
-message(STATUS "README test command found in .ci/run: ${test_command}")
+foreach(index IN ITEMS 0 1)
+  list(GET blocks ${index} block)
+  string(REGEX REPLACE "```sh\n([^\n]+)\n```" "\\1" command "${block}")
+  # As a whole line of its own.
+  string(FIND "\n${ci}\n" "\n${command}\n" where)
+  if(where EQUAL -1)
+    message(FATAL_ERROR ".ci/run does not run the README's Quick start command:\n  ${command}")
+  endif()
+  message(STATUS "README command found in .ci/run: ${command}")
+endforeach()

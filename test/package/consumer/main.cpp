@@ -9,7 +9,8 @@ int main(int argc, char** argv) {
   if (argc != 3) return 2;
   auto e = fuzzymorph::read_wkt_polygon_file<K>(argv[1]);
   auto f = fuzzymorph::read_wkt_polygon_file<K>(argv[2]);
-  auto c = fuzzymorph::compute_vertex_correspondence(e, f);
-  for (auto [i, j] : c.pairs) std::cout << i << " -> " << j << '\n';
-  std::cout << "sim_p = " << c.similarity << '\n';
+  fuzzymorph::Polygon_morpher_2<K> morph(e, f);
+  for (auto [i, j] : morph.correspondence().pairs) std::cout << i << " -> " << j << '\n';
+  std::cout << fuzzymorph::write_wkt_polygon(morph.polygon_at(0.5)) << '\n';
+  std::cout << "sim_p = " << morph.correspondence().similarity << '\n';
 }
