@@ -9,6 +9,7 @@ include(cmake/project-options.cmake)
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/fuzzymorph/version.h" @ONLY)
 
@@ -20,13 +21,17 @@ target_include_directories(fuzzymorph INTERFACE
   "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_features(fuzzymorph INTERFACE cxx_std_17)
-target_link_libraries(fuzzymorph INTERFACE CGAL::CGAL Boost::graph)
+target_link_libraries(fuzzymorph INTERFACE CGAL::CGAL Boost::graph nlohmann_json::nlohmann_json)
 
 if(FUZZYMORPH_BUILD_CLI)
   add_subdirectory(src)
 endif()
 
 include(cmake/install-rules.cmake)
+
+if(PROJECT_IS_TOP_LEVEL)
+  add_subdirectory(doc)
+endif()
 
 if(FUZZYMORPH_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,8 @@ add_executable(fuzzymorph_tests
   input_tests.cpp
   similarity_tests.cpp
   correspondence_tests.cpp
-  interpolation_tests.cpp)
+  interpolation_tests.cpp
+  io_tests.cpp)
 target_link_libraries(fuzzymorph_tests PRIVATE fuzzymorph::fuzzymorph Boost::unit_test_framework)
 target_compile_definitions(fuzzymorph_tests PRIVATE
   BOOST_TEST_DYN_LINK
@@ -15,7 +16,7 @@ fuzzymorph_target_defaults(fuzzymorph_tests)
 
 # One CTest entry per top-level suite, so failures are reported by topic.
 set(suites
-  wkt outline_validation normalization
+  wkt geojson svg_path outline_validation normalization
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
   solvers invariance degenerate_outlines reference_cases bad_arguments
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens)
@@ -32,3 +33,10 @@ set_tests_properties(unit.every_suite_registered PROPERTIES LABELS unit)
 
 add_subdirectory(cli)
 add_subdirectory(package)
+
+# The demo gallery in a real browser (headless Chromium); skipped when
+# Chromium is missing outside CI.
+add_test(NAME browser.demo_gallery
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/browser/check_gallery.sh" "$<TARGET_FILE:fuzzymorph_cli>"
+          "${CMAKE_CURRENT_BINARY_DIR}/browser")
+set_tests_properties(browser.demo_gallery PROPERTIES LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -6,7 +6,11 @@
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/version.h>
 
+#include <fuzzymorph/io/read_geojson_polygon.h>
+#include <fuzzymorph/io/read_outline.h>
+#include <fuzzymorph/io/read_svg_path_polygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
+#include <fuzzymorph/io/write_frames.h>
 #include <fuzzymorph/io/write_wkt_polygon.h>
 
 #include <fuzzymorph/polygon/check_outline.h>

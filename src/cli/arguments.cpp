@@ -3,7 +3,10 @@
 #include "exit_codes.h"
 
 #include <fuzzymorph/exceptions.h>
-#include <fuzzymorph/io/read_wkt_polygon.h>
+#include <fuzzymorph/io/read_outline.h>
+
+#include <iostream>
+#include <iterator>
 
 #include <charconv>
 #include <optional>
@@ -55,8 +58,13 @@ Similarity_weights parse_similarity_weights(const std::string& text) {
 }
 
 void Correspondence_arguments::add_to(CLI::App& command) {
-  command.add_option("SRC", source_path, "source outline (WKT POLYGON file)")->required();
-  command.add_option("DST", target_path, "target outline (WKT POLYGON file)")->required();
+  command.add_option("SRC", source_path, "source outline file (WKT, GeoJSON, SVG, SVG path data; - for stdin)")
+      ->required();
+  command.add_option("DST", target_path, "target outline file (as SRC)")->required();
+  command.add_option("--input-format", input_format,
+                     "format of SRC and DST: wkt, geojson, svg, svgpath (default: by extension; needed for -)")
+      ->check(CLI::IsMember({"wkt", "geojson", "svg", "svgpath"}));
+  command.add_option("--feature", feature, "GeoJSON: the feature of a FeatureCollection to read (0-based)");
   command.add_option("--hint", hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
   command.add_option("--solver", solver, "correspondence search: dp (banded dynamic program) or dijkstra (reference)")
       ->check(CLI::IsMember({"dp", "dijkstra"}))
@@ -72,11 +80,30 @@ Correspondence_options Correspondence_arguments::options() const {
   return result;
 }
 
-CGAL::Polygon_2<Kernel> read_outline(const std::string& path) {
+std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_arguments::read_outlines() const {
+  if (source_path == "-" && target_path == "-")
+    throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
+  return {read_outline(source_path, input_format, feature), read_outline(target_path, input_format, feature)};
+}
+
+CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format,
+                                     std::optional<std::size_t> feature) {
+  const std::string name = path == "-" ? "standard input" : path;
   try {
-    return read_wkt_polygon_file<Kernel>(path);
+    if (path == "-") {
+      if (format.empty())
+        throw Command_error("reading standard input needs --input-format (wkt, geojson, svg, svgpath)",
+                            exit_usage_error);
+      const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+      return fuzzymorph::read_outline<Kernel>(text, outline_format_named(format), feature);
+    }
+    const std::optional<Outline_format> chosen =
+        format.empty() ? std::nullopt : std::optional<Outline_format>(outline_format_named(format));
+    return read_outline_file<Kernel>(path, chosen, feature);
+  } catch (const Invalid_argument_error& e) {
+    throw Command_error(name + ": " + e.what(), exit_usage_error);
   } catch (const Error& e) {
-    throw Command_error(path + ": " + e.what(), exit_input_error);
+    throw Command_error(name + ": " + e.what(), exit_input_error);
   }
 }
 

@@ -13,6 +13,8 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <optional>
+#include <utility>
 #include <string>
 
 namespace fuzzymorph::cli {
@@ -27,11 +29,15 @@ struct Correspondence_arguments {
   std::string hint;
   std::string solver = "dp";
   std::string weights;
+  std::string input_format;            ///< empty: by extension
+  std::optional<std::size_t> feature;  ///< GeoJSON FeatureCollection member
 
   /// Registers them on `command`.
   void add_to(CLI::App& command);
   /// Parses them into library options (a Command_error on bad values).
   Correspondence_options options() const;
+  /// Reads SRC and DST (either may be "-", standard input).
+  std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> read_outlines() const;
 };
 
 /// "I:J" -> the pair (I, J); `option` names the flag in messages.
@@ -40,8 +46,10 @@ Vertex_pair parse_vertex_pair(const std::string& text, const std::string& option
 /// "W1,W2" -> sim_t weights (checked).
 Similarity_weights parse_similarity_weights(const std::string& text);
 
-/// Reads a WKT outline; errors name the file.
-CGAL::Polygon_2<Kernel> read_outline(const std::string& path);
+/// Reads an outline (format by extension unless named; "-" is standard
+/// input and needs a named format); errors name the file.
+CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format = "",
+                                     std::optional<std::size_t> feature = std::nullopt);
 
 /// Runs `compute`, turning library errors into Command_errors: an invalid
 /// outline names its file (the message starts with "source: " or

@@ -31,6 +31,12 @@ Command_action add_correspond_command(CLI::App& app);
 /// `fuzzymorph morph SRC DST ...`: prints the in-between polygons.
 Command_action add_morph_command(CLI::App& app);
 
+/// `fuzzymorph demo [--out DIR]`: the gallery of the bundled morphs.
+Command_action add_demo_command(CLI::App& app);
+
+/// `fuzzymorph batch PAIRS.tsv --out DIR`: many morphs in parallel.
+Command_action add_batch_command(CLI::App& app);
+
 }  // namespace fuzzymorph::cli
 
 #endif  // FUZZYMORPH_CLI_COMMANDS_H

@@ -19,8 +19,9 @@ namespace {
 void run_correspond(const Correspondence_arguments& options) {
   const Correspondence_options settings = options.options();
 
-  const auto source = read_outline(options.source_path);
-  const auto target = read_outline(options.target_path);
+  const auto outlines = options.read_outlines();
+  const auto& source = outlines.first;
+  const auto& target = outlines.second;
 
   Vertex_correspondence result;
   run_reporting_files([&] { result = compute_vertex_correspondence(source, target, settings); },

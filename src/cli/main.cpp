@@ -24,13 +24,15 @@ int main(int argc, char** argv) {
 
   const Command_action correspond = add_correspond_command(app);
   const Command_action morph = add_morph_command(app);
+  const Command_action demo = add_demo_command(app);
+  const Command_action batch = add_batch_command(app);
 
   // CLI11 would only say that a subcommand is required.
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* command) {
                                           return command->get_name() == argv[1];
                                         }).empty()) {
     std::cerr << "fuzzymorph: unknown subcommand '" << argv[1]
-              << "' (available: correspond, morph; run 'fuzzymorph --help')\n";
+              << "' (available: correspond, morph, demo, batch; run 'fuzzymorph --help')\n";
     return exit_usage_error;
   }
 
@@ -50,6 +52,8 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("correspond")) correspond();
     if (app.got_subcommand("morph")) morph();
+    if (app.got_subcommand("demo")) demo();
+    if (app.got_subcommand("batch")) batch();
     return exit_ok;
   } catch (const Command_error& e) {
     std::cerr << "fuzzymorph: " << e.what() << '\n';

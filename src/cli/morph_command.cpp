@@ -3,9 +3,9 @@
 #include "arguments.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "frames_output.h"
 
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
-#include <fuzzymorph/io/write_wkt_polygon.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -27,6 +27,8 @@ struct Morph_command_options : Correspondence_arguments {
   std::string collapse = "converge";
   std::string area_units = "normalized";
   std::string format = "wkt";
+  std::string output;
+  bool lines = false;
   bool explain = false;
 };
 
@@ -81,21 +83,19 @@ void run_morph(const Morph_command_options& options) {
   settings.collapse = options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
   settings.smoothness.area_units = options.area_units == "input" ? Area_units::input : Area_units::normalized;
 
-  const auto source = read_outline(options.source_path);
-  const auto target = read_outline(options.target_path);
+  const auto outlines = options.read_outlines();
+  const auto& source = outlines.first;
+  const auto& target = outlines.second;
   std::optional<Polygon_morpher_2<Kernel>> morpher;
   run_reporting_files([&] { morpher.emplace(source, target, settings); }, options.source_path,
                       options.target_path);
 
   if (options.explain) {
-    std::cout << explanation(*morpher, options).dump(2) << '\n';
-  } else if (options.t) {
-    std::cout << write_wkt_polygon(morpher->polygon_at(*options.t)) << '\n';
-  } else {
-    for (const auto& frame : morpher->frames(*options.frames)) std::cout << write_wkt_polygon(frame) << '\n';
+    write_output(explanation(*morpher, options).dump(2) + "\n", options.output);
+    return;
   }
-  std::cout << std::flush;
-  if (!std::cout) throw Command_error("cannot write the result to standard output", exit_output_error);
+  const std::vector<double> ts = options.t ? std::vector<double>{*options.t} : frame_times(*options.frames);
+  write_output(render_frames(*morpher, options.format, ts, options.lines), options.output);
 }
 
 }  // namespace
@@ -127,9 +127,13 @@ Command_action add_morph_command(CLI::App& app) {
                       "smooth_a area term: normalized (scale invariant) or input (the paper's literal units)")
       ->check(CLI::IsMember({"normalized", "input"}))
       ->capture_default_str();
-  command->add_option("--format", options->format, "output format: wkt")
-      ->check(CLI::IsMember({"wkt"}))
+  command->add_option("--format", options->format,
+                      "wkt (a POLYGON per line), geojson (a FeatureCollection, property t), svg (a filmstrip),\n"
+                      "svg-anim (an animated SVG, looping)")
+      ->check(CLI::IsMember(frame_formats))
       ->capture_default_str();
+  command->add_option("-o,--output", options->output, "write to this file instead of standard output");
+  command->add_flag("--lines", options->lines, "svg: also draw the correspondence as lines");
   command->add_flag("--explain", options->explain,
                     "print the control triple, the transformation and its decomposition as JSON instead");
   command->footer(exit_codes_help);

@@ -1,0 +1,329 @@
+// read_geojson_polygon: a GeoJSON (RFC 7946) polygon into a CGAL::Polygon_2.
+//
+// Accepted documents:
+// - a `Polygon` geometry object;
+// - a `MultiPolygon` geometry object with exactly one polygon;
+// - a `Feature` whose geometry is one of the two above;
+// - a `FeatureCollection`: with a feature index, that feature (0-based);
+//   without one, the collection must hold exactly one feature.
+// Only the selected feature is examined, so the other features of a
+// collection may be of any kind. Members other than `type`, `features`,
+// `geometry` and `coordinates` (`properties`, `bbox`, `id`, ...) are ignored.
+//
+// Positions must be `[x, y]`: two numbers, read as the nearest double (a
+// third coordinate is rejected). The outer ring comes first; further rings are
+// holes and are rejected. A ring need not be closed: a closing point equal to
+// the first is dropped, so vertex k of the result is position k of the ring.
+//
+// Errors:
+// - `Parse_error` for text that is not JSON, with the 1-based line and column
+//   of the offending character (columns count UTF-8 characters), and for
+//   numbers beyond the range of a double, at the number;
+// - `Parse_error` for valid JSON that is not an accepted document. These are
+//   reported at line 1, column 1 (the parsed document keeps no positions); the
+//   message names the JSON path of the offending value instead, e.g.
+//   "expected a number at features[0].geometry.coordinates[0][3][1], found a
+//   string";
+// - `Invalid_outline_error` (defect `has_holes`) for interior rings;
+// - `Invalid_argument_error` when the feature index is out of range, is given
+//   for a document that is not a FeatureCollection, or is missing for a
+//   collection of several features.
+//
+// Kernel requirements: `K::Point_2` constructible from two doubles.
+// Depends on nlohmann-json 3.
+#ifndef FUZZYMORPH_IO_READ_GEOJSON_POLYGON_H
+#define FUZZYMORPH_IO_READ_GEOJSON_POLYGON_H
+
+#include <fuzzymorph/exceptions.h>
+
+#include <CGAL/Polygon_2.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace fuzzymorph {
+namespace internal {
+
+/// A ring as read: the positions exactly as written, closing point included.
+using Geojson_ring = std::vector<std::array<double, 2>>;
+
+class Geojson_polygon_reader {
+public:
+  Geojson_polygon_reader(std::string_view text, std::optional<std::size_t> feature)
+      : text_(text), feature_(feature) {}
+
+  /// Outer ring first, then the holes.
+  std::vector<Geojson_ring> read() {
+    const nlohmann::json document = parse();
+    if (!document.is_object()) fail("a GeoJSON object", "", describe(document));
+    const std::string type = type_of(document, "");
+    if (type == "FeatureCollection") return read_collection(document);
+    if (type != "Feature" && type != "Polygon" && type != "MultiPolygon")
+      fail("a Polygon, MultiPolygon, Feature or FeatureCollection", "",
+           "type '" + type + "'");
+    if (feature_)
+      throw Invalid_argument_error("a feature index (" + std::to_string(*feature_) +
+                                   ") was given, but the GeoJSON document is a " + type +
+                                   ", not a FeatureCollection");
+    if (type == "Feature") return read_feature(document, "");
+    return read_geometry(document, type, "");
+  }
+
+private:
+  using Json = nlohmann::json;
+
+  /// A SAX handler that only keeps the parse error: run on text known not to
+  /// parse, to learn where and why (the DOM parser does not say where).
+  class Error_locator : public nlohmann::json_sax<Json> {
+  public:
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t position, const std::string& last_token,
+                     const Json::exception& error) override {
+      position_ = position;
+      last_token_ = last_token;
+      what_ = error.what();
+      overflow_ = error.id == 406;
+      return false;
+    }
+
+    std::size_t position_ = 0;
+    std::string last_token_;
+    std::string what_;
+    bool overflow_ = false;
+  };
+
+  Json parse() const {
+    if (text_.find_first_not_of(" \t\n\r") == std::string_view::npos)
+      fail_at(text_.size(), "a GeoJSON object, found empty input");
+    Json document = Json::parse(text_.begin(), text_.end(), nullptr, /*allow_exceptions=*/false);
+    if (!document.is_discarded()) return document;
+
+    Error_locator locator;
+    Json::sax_parse(text_.begin(), text_.end(), &locator);
+    if (locator.overflow_) {
+      // The position is just past the number.
+      const std::size_t length = locator.last_token_.size();
+      const std::size_t end = locator.position_;
+      fail_at(end >= length ? end - length : 0,
+              "a number within the range of a double, found '" + locator.last_token_ + "'");
+    }
+    // Syntax errors: the position is the 1-based index of the offending byte.
+    const std::string& what = locator.what_;
+    std::string reason = what;
+    const std::size_t dash = what.find(" - ");
+    if (dash != std::string::npos) reason = what.substr(dash + 3);
+    fail_at(locator.position_ > 0 ? locator.position_ - 1 : 0, "valid JSON: " + reason);
+  }
+
+  std::vector<Geojson_ring> read_collection(const Json& collection) const {
+    const Json& features = member(collection, "features", "");
+    if (!features.is_array()) fail("an array", "features", describe(features));
+    const std::size_t count = features.size();
+    std::size_t index = 0;
+    if (feature_) {
+      if (*feature_ >= count)
+        throw Invalid_argument_error("feature index " + std::to_string(*feature_) +
+                                     " is out of range: the FeatureCollection has " +
+                                     feature_count(count));
+      index = *feature_;
+    } else if (count == 0) {
+      fail("a FeatureCollection with a feature", "features", "an empty array");
+    } else if (count > 1) {
+      throw Invalid_argument_error("the FeatureCollection has " + feature_count(count) +
+                                   "; pass a feature index (0 to " + std::to_string(count - 1) +
+                                   ") to choose the one to read");
+    }
+    const std::string path = "features[" + std::to_string(index) + "]";
+    const Json& feature = features[index];
+    if (!feature.is_object()) fail("a Feature object", path, describe(feature));
+    const std::string type = type_of(feature, path);
+    if (type != "Feature") fail("a Feature", path, "type '" + type + "'");
+    return read_feature(feature, path);
+  }
+
+  std::vector<Geojson_ring> read_feature(const Json& feature, const std::string& path) const {
+    const std::string geometry_path = join(path, "geometry");
+    const Json& geometry = member(feature, "geometry", path);
+    if (geometry.is_null())
+      fail("a Polygon or MultiPolygon geometry", geometry_path, "null (a Feature without geometry)");
+    if (!geometry.is_object()) fail("a geometry object", geometry_path, describe(geometry));
+    const std::string type = type_of(geometry, geometry_path);
+    if (type != "Polygon" && type != "MultiPolygon")
+      fail("a Polygon or MultiPolygon geometry", geometry_path, "type '" + type + "'");
+    return read_geometry(geometry, type, geometry_path);
+  }
+
+  std::vector<Geojson_ring> read_geometry(const Json& geometry, const std::string& type,
+                                          const std::string& path) const {
+    const std::string coordinates_path = join(path, "coordinates");
+    const Json& coordinates = member(geometry, "coordinates", path);
+    if (type == "Polygon") return read_rings(coordinates, coordinates_path);
+    if (!coordinates.is_array())
+      fail("an array of polygons", coordinates_path, describe(coordinates));
+    if (coordinates.empty())
+      fail("a MultiPolygon with one polygon", coordinates_path, "an empty array");
+    if (coordinates.size() > 1)
+      fail("a MultiPolygon with one polygon", coordinates_path,
+           std::to_string(coordinates.size()) + " polygons (pass the one to morph)");
+    return read_rings(coordinates[0], coordinates_path + "[0]");
+  }
+
+  std::vector<Geojson_ring> read_rings(const Json& rings, const std::string& path) const {
+    if (!rings.is_array()) fail("an array of linear rings", path, describe(rings));
+    if (rings.empty()) fail("a polygon with at least one linear ring", path, "an empty array");
+    std::vector<Geojson_ring> result;
+    for (std::size_t i = 0; i < rings.size(); ++i)
+      result.push_back(read_ring(rings[i], path + "[" + std::to_string(i) + "]"));
+    return result;
+  }
+
+  Geojson_ring read_ring(const Json& ring, const std::string& path) const {
+    if (!ring.is_array()) fail("a linear ring (an array of positions)", path, describe(ring));
+    if (ring.empty()) fail("a linear ring with positions", path, "an empty array");
+    Geojson_ring result;
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      result.push_back(read_position(ring[k], path + "[" + std::to_string(k) + "]"));
+    return result;
+  }
+
+  std::array<double, 2> read_position(const Json& position, const std::string& path) const {
+    if (!position.is_array()) fail("a position [x, y]", path, describe(position));
+    if (position.size() > 2)
+      fail("2D coordinates", path,
+           std::to_string(position.size()) + " values (a third coordinate is not supported)");
+    if (position.size() < 2)
+      fail("a position [x, y]", path, position.empty() ? "an empty array" : "1 value");
+    std::array<double, 2> point{};
+    for (std::size_t j = 0; j < 2; ++j) {
+      const Json& value = position[j];
+      if (!value.is_number())
+        fail("a number", path + "[" + std::to_string(j) + "]", describe(value));
+      point[j] = value.get<double>();
+    }
+    return point;
+  }
+
+  static const Json& member(const Json& object, const char* name, const std::string& path) {
+    const auto it = object.find(name);
+    if (it == object.end()) fail(std::string("a member '") + name + "'", path, "");
+    return *it;
+  }
+
+  static std::string type_of(const Json& object, const std::string& path) {
+    const Json& type = member(object, "type", path);
+    if (!type.is_string()) fail("a string", join(path, "type"), describe(type));
+    return type.get<std::string>();
+  }
+
+  static std::string join(const std::string& path, const char* name) {
+    return path.empty() ? std::string(name) : path + "." + name;
+  }
+
+  static std::string feature_count(std::size_t count) {
+    if (count == 0) return "no features";
+    return std::to_string(count) + (count == 1 ? " feature" : " features");
+  }
+
+  static std::string describe(const Json& value) {
+    switch (value.type()) {
+      case Json::value_t::object: return "an object";
+      case Json::value_t::array: return "an array";
+      case Json::value_t::string: return "a string";
+      case Json::value_t::boolean: return "a boolean";
+      case Json::value_t::null: return "null";
+      default: return "a number";
+    }
+  }
+
+  /// A structural error: `expected` at the JSON `path`, having `found`.
+  [[noreturn]] static void fail(const std::string& expected, const std::string& path,
+                                const std::string& found) {
+    std::string message = "expected " + expected + " at " + (path.empty() ? "the top level" : path);
+    if (!found.empty()) message += ", found " + found;
+    throw Parse_error(message, 1, 1);
+  }
+
+  [[noreturn]] void fail_at(std::size_t where, const std::string& expected) const {
+    const auto [line, column] = position_of(where);
+    throw Parse_error("expected " + expected, line, column);
+  }
+
+  /// 1-based line and column of byte `where`; a leading byte order mark is
+  /// not a column.
+  std::pair<std::size_t, std::size_t> position_of(std::size_t where) const {
+    std::size_t line = 1, column = 1;
+    std::size_t k = text_.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+    for (; k < where && k < text_.size(); ++k) {
+      const unsigned char c = static_cast<unsigned char>(text_[k]);
+      if (c == '\n') line++, column = 1;
+      else if ((c & 0xC0) != 0x80) ++column;
+    }
+    return {line, column};
+  }
+
+  std::string_view text_;
+  std::optional<std::size_t> feature_;
+};
+
+}  // namespace internal
+
+/// Reads the GeoJSON text `text` (see the file comment for what is accepted);
+/// `feature` selects a feature of a FeatureCollection. Throws `Parse_error`,
+/// `Invalid_outline_error` (holes) or `Invalid_argument_error` (feature
+/// index). The result is not validated: pass it to `check_outline()`.
+template <class Kernel>
+CGAL::Polygon_2<Kernel> read_geojson_polygon(std::string_view text,
+                                             std::optional<std::size_t> feature = std::nullopt) {
+  const std::vector<internal::Geojson_ring> rings =
+      internal::Geojson_polygon_reader(text, feature).read();
+  if (rings.size() > 1)
+    throw Invalid_outline_error(
+        Outline_defect::has_holes,
+        "the polygon has " + std::to_string(rings.size() - 1) +
+            " interior ring(s); holes are not supported, pass the outer ring only");
+  internal::Geojson_ring ring = rings.front();
+  if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+  CGAL::Polygon_2<Kernel> polygon;
+  for (const auto& p : ring) polygon.push_back(typename Kernel::Point_2(p[0], p[1]));
+  return polygon;
+}
+
+/// Reads a GeoJSON polygon from the file at `path`. Throws `Error` when the
+/// file cannot be read, and as `read_geojson_polygon` otherwise.
+template <class Kernel>
+CGAL::Polygon_2<Kernel> read_geojson_polygon_file(
+    const std::string& path, std::optional<std::size_t> feature = std::nullopt) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw Error("'" + path + "' is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open '" + path + "' for reading");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw Error("cannot read '" + path + "'");
+  return read_geojson_polygon<Kernel>(content.str(), feature);
+}
+
+}  // namespace fuzzymorph
+
+#endif  // FUZZYMORPH_IO_READ_GEOJSON_POLYGON_H

@@ -1,0 +1,157 @@
+// fuzzymorph demo [--out DIR]: the paper's experiments on bundled real
+// outlines, written as a gallery (DIR/index.html) with a filmstrip, an
+// animation and the frames as WKT for each morph.
+#include "arguments.h"
+#include "commands.h"
+#include "exit_codes.h"
+#include "frames_output.h"
+
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/io/read_wkt_polygon.h>
+#include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/version.h>
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace fuzzymorph::cli {
+
+// Defined in the generated demo_data.cpp.
+const std::vector<std::pair<std::string_view, std::string_view>>& embedded_files();
+
+namespace {
+
+struct Demo_pair {
+  const char* id;
+  const char* title;
+  const char* source;
+  const char* target;
+  std::optional<Vertex_pair> hint;
+  const char* note;
+};
+
+// The paper's experiments (Zhang 1996, figures 6 to 10) on real outlines,
+// plus a generalization morph of a coastline. The hints are the one given
+// pair the paper uses for its animal and dancer figures.
+const std::vector<Demo_pair>& demo_pairs() {
+  static const std::vector<Demo_pair> pairs = {
+      {"e-to-f", "E to F", "glyph_sans_E.wkt", "glyph_sans_F.wkt", std::nullopt,
+       "DejaVu Sans letters, fully automatic correspondence (the paper's figure 6)."},
+      {"cow-to-deer", "Cow to deer", "icon_cow.wkt", "icon_deer.wkt", Vertex_pair{153, 99},
+       "One given pair: the tips of the noses (the paper's figure 7)."},
+      {"chicken-to-rooster", "Chicken to rooster", "icon_chicken.wkt", "icon_rooster.wkt", Vertex_pair{225, 217},
+       "One given pair: the tips of the beaks (the paper's figure 9)."},
+      {"high-kick-to-body-balance", "High kick to body balance", "icon_high_kick.wkt", "icon_body_balance.wkt",
+       Vertex_pair{142, 178}, "Two human poses, one given pair: the tops of the heads (the paper's figure 8)."},
+      {"circle-to-hexagon", "Circle to hexagon", "prim_circle64.wkt", "prim_hexagon.wkt", std::nullopt,
+       "A 64-gon into a hexagon, automatic (the paper's figure 10 uses curves; this is the polygon version)."},
+      {"italy-110m-to-10m", "Italy, 1:110m to 1:10m", "country_italy_110m.wkt", "country_italy_10m.wkt", std::nullopt,
+       "A generalization morph: 65 to 1934 vertices, automatic."},
+  };
+  return pairs;
+}
+
+std::string_view embedded(std::string_view name) {
+  for (const auto& [file, content] : embedded_files())
+    if (file == name) return content;
+  throw Command_error("demo: no bundled file '" + std::string(name) + "'", exit_internal_error);
+}
+
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else out += c;
+  }
+  return out;
+}
+
+
+void run_demo(const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  fs::create_directories(out_dir, error);
+  if (error) throw Command_error("cannot create '" + out_dir + "': " + error.message(), exit_output_error);
+
+  std::string sections;
+  std::string summary;
+  for (const Demo_pair& pair : demo_pairs()) {
+    const auto started = std::chrono::steady_clock::now();
+    const auto source = read_wkt_polygon<Kernel>(embedded(pair.source));
+    const auto target = read_wkt_polygon<Kernel>(embedded(pair.target));
+    Morph_options options;
+    options.correspondence.hint = pair.hint;
+    const Polygon_morpher_2<Kernel> morpher(source, target, options);
+    const std::vector<double> strip_times = frame_times(9);
+    const std::string filmstrip = render_frames(morpher, "svg", strip_times, true);
+    const std::string animation = render_frames(morpher, "svg-anim", frame_times(41));
+    const std::string wkt = render_frames(morpher, "wkt", frame_times(11));
+    std::size_t simple = 0;
+    for (double t : frame_times(11))
+      if (check_outline(morpher.polygon_at(t)).is_valid()) ++simple;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+    const fs::path dir = fs::path(out_dir) / pair.id;
+    fs::create_directories(dir, error);
+    if (error) throw Command_error("cannot create '" + dir.string() + "': " + error.message(), exit_output_error);
+    write_output(filmstrip, (dir / "filmstrip.svg").string());
+    write_output(animation, (dir / "animation.svg").string());
+    write_output(wkt, (dir / "frames.wkt").string());
+
+    char facts[512];
+    std::snprintf(facts, sizeof facts,
+                  "%zu to %zu vertices; sim_p %.4f; control triple smooth_t %.3f; rotation %.1f degrees; "
+                  "%zu of 11 frames simple; %.2f s",
+                  morpher.correspondence().source_vertices, morpher.correspondence().target_vertices,
+                  morpher.correspondence().similarity, morpher.control_triple().product, morpher.decomposition().theta,
+                  simple, seconds);
+    std::string hint_text;
+    if (pair.hint) hint_text = " (--hint " + std::to_string(pair.hint->source) + ":" + std::to_string(pair.hint->target) + ")";
+    sections += "<section id=\"" + std::string(pair.id) + "\">\n<h2>" + html_escape(pair.title) + "</h2>\n<p>" +
+                html_escape(pair.note) + html_escape(hint_text) + "<br><small>" + facts + "</small></p>\n" +
+                "<div class=\"filmstrip\">\n" + filmstrip + "</div>\n<div class=\"animation\">\n" + animation +
+                "</div>\n<p><a href=\"" + pair.id + "/frames.wkt\">frames as WKT</a> &middot; <a href=\"" + pair.id +
+                "/filmstrip.svg\">filmstrip.svg</a> &middot; <a href=\"" + pair.id + "/animation.svg\">animation.svg</a></p>\n" +
+                "</section>\n";
+    summary += std::string("  ") + pair.id + ": " + facts + "\n";
+  }
+  write_output(std::string(embedded("SOURCES.md")), (fs::path(out_dir) / "SOURCES.md").string());
+  const std::string page =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>fuzzymorph demo</title>\n"
+      "<style>body{font-family:sans-serif;max-width:1400px;margin:2em auto;padding:0 1em}"
+      ".filmstrip{overflow-x:auto}.animation svg{border:1px solid #ddd}section{margin-bottom:3em}</style>\n"
+      "</head>\n<body>\n<h1>fuzzymorph " FUZZYMORPH_VERSION " demo</h1>\n"
+      "<p>Fuzzy morphs (Zhang 1996) of real outlines: each row shows the correspondence (first cell, source in "
+      "orange, target in green), the frames from t = 0 to 1, and a looping animation.</p>\n" +
+      sections +
+      "<footer><p>Outlines: DejaVu fonts, game-icons.net (CC BY 3.0: Delapouite, Caro Asercion), Natural Earth. "
+      "See <a href=\"SOURCES.md\">SOURCES.md</a>.</p></footer>\n</body>\n</html>\n";
+  const std::string index = (fs::path(out_dir) / "index.html").string();
+  write_output(page, index);
+  std::cout << "fuzzymorph demo: wrote " << index << " (" << demo_pairs().size() << " morphs)\n" << summary << std::flush;
+}
+
+}  // namespace
+
+Command_action add_demo_command(CLI::App& app) {
+  auto out_dir = std::make_shared<std::string>("fuzzymorph-demo");
+  CLI::App* command = app.add_subcommand(
+      "demo", "Morph the bundled outlines (the paper's experiments) and write a gallery, DIR/index.html,\n"
+              "with a filmstrip, an animation and the frames as WKT for each morph.");
+  command->add_option("--out", *out_dir, "the folder to write")->capture_default_str();
+  command->footer(exit_codes_help);
+  return [out_dir] { run_demo(*out_dir); };
+}
+
+}  // namespace fuzzymorph::cli

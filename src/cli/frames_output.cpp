@@ -1,0 +1,52 @@
+#include "frames_output.h"
+
+#include "exit_codes.h"
+
+#include <fuzzymorph/io/write_frames.h>
+
+#include <fstream>
+#include <iostream>
+
+namespace fuzzymorph::cli {
+
+std::vector<double> frame_times(std::size_t count) {
+  std::vector<double> ts;
+  for (std::size_t k = 0; k < count; ++k)
+    ts.push_back(k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1));
+  return ts;
+}
+
+std::string render_frames(const Polygon_morpher_2<Kernel>& morpher, const std::string& format,
+                          const std::vector<double>& ts, bool lines) {
+  if (format == "svg-anim") {
+    if (ts.size() < 2) throw Command_error("svg-anim: an animation needs --frames N >= 2", exit_usage_error);
+    std::vector<Frame_points> frames;
+    for (double t : ts) frames.push_back(morpher.vertices_at(t));
+    return write_svg_animation(frames);
+  }
+  std::vector<Frame_points> frames;
+  for (double t : ts) frames.push_back(frame_points(morpher.polygon_at(t)));
+  if (format == "wkt") return write_wkt_frames(frames);
+  if (format == "geojson") return write_geojson_frames(frames, ts);
+  std::vector<std::pair<std::array<double, 2>, std::array<double, 2>>> pairs;
+  if (lines) {
+    const auto start = morpher.vertices_at(0.0), end = morpher.vertices_at(1.0);
+    for (std::size_t k = 0; k < start.size(); ++k) pairs.push_back({start[k], end[k]});
+  }
+  return write_svg_filmstrip(frames, frame_points(morpher.polygon_at(0.0)), frame_points(morpher.polygon_at(1.0)),
+                             ts, pairs);
+}
+
+void write_output(const std::string& text, const std::string& path) {
+  if (path.empty() || path == "-") {
+    std::cout << text << std::flush;
+    if (!std::cout) throw Command_error("cannot write to standard output", exit_output_error);
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw Command_error("cannot write '" + path + "'", exit_output_error);
+}
+
+}  // namespace fuzzymorph::cli
