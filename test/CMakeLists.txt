@@ -16,7 +16,7 @@ fuzzymorph_target_defaults(fuzzymorph_tests)
 
 # One CTest entry per top-level suite, so failures are reported by topic.
 set(suites
-  wkt geojson svg_path outline_validation normalization
+  wkt geojson svg_path frame_writers outline_validation normalization
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
   solvers invariance degenerate_outlines reference_cases bad_arguments
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens)

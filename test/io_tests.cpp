@@ -434,3 +434,70 @@ BOOST_AUTO_TEST_CASE(missing_and_directory_files_are_errors) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/io/write_frames.h>
+
+#include <sstream>
+
+BOOST_AUTO_TEST_SUITE(frame_writers)
+
+namespace {
+
+std::vector<fuzzymorph::Frame_points> e_to_f_frames(std::size_t count, std::vector<double>& ts) {
+  using namespace fuzzymorph;
+  const Polygon_morpher_2<test::Epick> morpher(test::load<test::Epick>("glyph_sans_E"),
+                                              test::load<test::Epick>("glyph_sans_F"));
+  std::vector<Frame_points> frames;
+  for (std::size_t k = 0; k < count; ++k) {
+    ts.push_back(k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1));
+    frames.push_back(frame_points(morpher.polygon_at(ts.back())));
+  }
+  return frames;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(wkt_and_geojson_round_trip_exactly) {
+  using namespace fuzzymorph;
+  std::vector<double> ts;
+  const std::vector<Frame_points> frames = e_to_f_frames(7, ts);
+  std::istringstream lines(write_wkt_frames(frames));
+  const std::string geojson = write_geojson_frames(frames, ts);
+  std::string line;
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    BOOST_TEST_REQUIRE(static_cast<bool>(std::getline(lines, line)));
+    const Frame_points from_wkt = frame_points(read_wkt_polygon<test::Epick>(line));
+    const Frame_points from_geojson = frame_points(read_geojson_polygon<test::Epick>(geojson, k));
+    BOOST_TEST((from_wkt == frames[k]), "frame " << k);
+    BOOST_TEST((from_geojson == frames[k]), "frame " << k);
+  }
+  BOOST_TEST(!std::getline(lines, line));
+  BOOST_TEST(geojson.find("\"t\":0.5") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(svg_filmstrip_and_animation_have_every_frame) {
+  using namespace fuzzymorph;
+  std::vector<double> ts;
+  const std::vector<Frame_points> frames = e_to_f_frames(5, ts);
+  const std::string strip = write_svg_filmstrip(frames, frames.front(), frames.back(), ts);
+  std::size_t groups = 0;
+  for (std::size_t at = strip.find("<g class=\"frame\">"); at != std::string::npos;
+       at = strip.find("<g class=\"frame\">", at + 1))
+    ++groups;
+  BOOST_TEST(groups == 5u);
+  BOOST_TEST(strip.rfind("<svg ", 0) == 0);
+  BOOST_TEST(strip.find("</svg>") != std::string::npos);
+
+  // The animation needs equal point counts; the ends of E to F have 12 and 10.
+  BOOST_CHECK_THROW(write_svg_animation(frames), Invalid_argument_error);
+  std::vector<Frame_points> equal(3, frames[2]);
+  const std::string animation = write_svg_animation(equal);
+  const std::size_t values = animation.find("values=\"");
+  BOOST_TEST_REQUIRE(values != std::string::npos);
+  const std::string list = animation.substr(values, animation.find("\"/>", values) - values);
+  BOOST_TEST(std::count(list.begin(), list.end(), ';') == 4);  // there and back: 3 + 2 = 5 values
+  BOOST_CHECK_THROW(write_geojson_frames(frames, {0.0}), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

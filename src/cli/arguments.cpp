@@ -64,7 +64,9 @@ void Correspondence_arguments::add_to(CLI::App& command) {
   command.add_option("--input-format", input_format,
                      "format of SRC and DST: wkt, geojson, svg, svgpath (default: by extension; needed for -)")
       ->check(CLI::IsMember({"wkt", "geojson", "svg", "svgpath"}));
-  command.add_option("--feature", feature, "GeoJSON: the feature of a FeatureCollection to read (0-based)");
+  command.add_option("--feature", feature, "GeoJSON: the feature of a FeatureCollection to read (0-based), both files");
+  command.add_option("--source-feature", source_feature, "GeoJSON: the same for SRC only");
+  command.add_option("--target-feature", target_feature, "GeoJSON: the same for DST only");
   command.add_option("--hint", hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
   command.add_option("--solver", solver, "correspondence search: dp (banded dynamic program) or dijkstra (reference)")
       ->check(CLI::IsMember({"dp", "dijkstra"}))
@@ -83,7 +85,8 @@ Correspondence_options Correspondence_arguments::options() const {
 std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_arguments::read_outlines() const {
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
-  return {read_outline(source_path, input_format, feature), read_outline(target_path, input_format, feature)};
+  return {read_outline(source_path, input_format, source_feature ? source_feature : feature),
+          read_outline(target_path, input_format, target_feature ? target_feature : feature)};
 }
 
 CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format,

@@ -30,7 +30,9 @@ struct Correspondence_arguments {
   std::string solver = "dp";
   std::string weights;
   std::string input_format;            ///< empty: by extension
-  std::optional<std::size_t> feature;  ///< GeoJSON FeatureCollection member
+  std::optional<std::size_t> feature;         ///< GeoJSON FeatureCollection member, both files
+  std::optional<std::size_t> source_feature;  ///< ... of SRC only
+  std::optional<std::size_t> target_feature;  ///< ... of DST only
 
   /// Registers them on `command`.
   void add_to(CLI::App& command);

@@ -4,7 +4,7 @@ set(E "${data}/glyph_sans_E.wkt")
 set(F "${data}/glyph_sans_F.wkt")
 
 function(cli_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;FORBID_STDOUT" "ARGS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXIT;STDOUT;STDERR;FORBID_STDOUT;STDIN;FILE;FILE_CONTENT" "ARGS")
   set(defines "-DEXPECT_EXIT=${arg_EXIT}")
   if(DEFINED arg_STDOUT)
     list(APPEND defines "-DEXPECT_STDOUT=${arg_STDOUT}")
@@ -14,6 +14,15 @@ function(cli_test name)
   endif()
   if(DEFINED arg_FORBID_STDOUT)
     list(APPEND defines "-DFORBID_STDOUT=${arg_FORBID_STDOUT}")
+  endif()
+  if(DEFINED arg_STDIN)
+    list(APPEND defines "-DSTDIN_FILE=${arg_STDIN}")
+  endif()
+  if(DEFINED arg_FILE)
+    list(APPEND defines "-DEXPECT_FILE=${arg_FILE}")
+  endif()
+  if(DEFINED arg_FILE_CONTENT)
+    list(APPEND defines "-DEXPECT_FILE_CONTENT=${arg_FILE_CONTENT}")
   endif()
   # The command travels as one argument with @@ between its words.
   list(JOIN arg_ARGS "@@" words)
@@ -94,3 +103,58 @@ cli_test(morph_t_not_a_number EXIT 2 ARGS morph ${E} ${F} --t half STDERR "--t")
 cli_test(morph_bad_blend EXIT 2 ARGS morph ${E} ${F} --frames 3 --matrix-blend linear STDERR "linear")
 cli_test(morph_bad_input EXIT 3 ARGS morph ${E} ${data}/bad/bow_tie.wkt --frames 3
   STDERR "bad/bow_tie\\.wkt: the ring is not simple" FORBID_STDOUT ".")
+
+# Formats in: the same E and F in WKT, GeoJSON and SVG give the same correspondence.
+set(io "${data}/io")
+cli_test(correspond_geojson_and_svg_inputs EXIT 0 ARGS correspond ${io}/glyph_sans_E_feature.geojson
+  ${io}/glyph_sans_EF_collection.geojson --target-feature 1 STDOUT "\"pairs\":${e_to_f_pairs}")
+cli_test(correspond_svgpath_input EXIT 0 ARGS correspond ${io}/glyph_sans_E.svgpath ${F}
+  STDOUT "\"pairs\":${e_to_f_pairs}")
+cli_test(correspond_svg_document_input EXIT 0 ARGS correspond ${io}/glyph_sans_E.svg ${F}
+  STDOUT "\"pairs\":${e_to_f_pairs}")
+cli_test(correspond_stdin EXIT 0 ARGS correspond - ${F} --input-format wkt STDIN ${E}
+  STDOUT "\"pairs\":${e_to_f_pairs}")
+cli_test(stdin_needs_a_format EXIT 2 ARGS correspond - ${F} STDIN ${E} STDERR "reading standard input needs --input-format")
+cli_test(stdin_only_once EXIT 2 ARGS morph - - --input-format wkt --frames 2 STDIN ${E} STDERR "only one of SRC and DST")
+cli_test(unknown_extension EXIT 2 ARGS correspond ${data}/SOURCES.md ${F} STDERR "SOURCES\\.md: cannot tell the format")
+cli_test(feature_out_of_range EXIT 2 ARGS correspond ${E} ${io}/glyph_sans_EF_collection.geojson --feature 5
+  STDERR "feature index 5 is out of range")
+cli_test(geojson_collection_needs_a_feature EXIT 2 ARGS correspond ${E} ${io}/glyph_sans_EF_collection.geojson
+  STDERR "pass a feature index")
+cli_test(bad_svg_curve EXIT 3 ARGS correspond ${E} ${io}/bad_curve.svg STDERR "bad_curve\\.svg: line [0-9]+, column [0-9]+: expected a polygonal command")
+cli_test(bad_geojson_syntax EXIT 3 ARGS correspond ${E} ${data}/bad/truncated.geojson
+  STDERR "truncated\\.geojson: line 1, column [0-9]+: expected valid JSON")
+
+# Formats out.
+cli_test(morph_geojson EXIT 0 ARGS morph ${E} ${F} --frames 3 --format geojson
+  STDOUT "^{\"features\":\\[{\"geometry\":{\"coordinates\":\\[\\[\\[201\\.0,0\\.0\\],.*\"t\":0\\.5.*\"type\":\"FeatureCollection\"}\n$")
+cli_test(morph_svg_filmstrip EXIT 0 ARGS morph ${E} ${F} --frames 4 --format svg --lines
+  STDOUT "^<svg .*class=\"correspondence\".*<g class=\"frame\">.*<g class=\"frame\">.*<g class=\"frame\">.*<g class=\"frame\">.*</svg>\n$")
+cli_test(morph_svg_animation EXIT 0 ARGS morph ${E} ${F} --frames 5 --format svg-anim
+  STDOUT "^<svg .*<animate attributeName=\"d\" dur=\"8s\" repeatCount=\"indefinite\" values=\"M[^\"]+\"/>.*</svg>\n$")
+cli_test(morph_svg_animation_needs_frames EXIT 2 ARGS morph ${E} ${F} --t 0.5 --format svg-anim
+  STDERR "an animation needs --frames")
+cli_test(morph_output_file EXIT 0 ARGS morph ${E} ${F} --frames 2 -o ${CMAKE_CURRENT_BINARY_DIR}/two_frames.wkt
+  FORBID_STDOUT "." FILE ${CMAKE_CURRENT_BINARY_DIR}/two_frames.wkt FILE_CONTENT "^${e_wkt}\n${f_wkt_from_9}\n$")
+cli_test(morph_unwritable_output EXIT 4 ARGS morph ${E} ${F} --frames 2 -o /proc/no/such/dir/x.wkt
+  STDERR "cannot write '/proc/no/such/dir/x\\.wkt'")
+
+# demo and batch.
+cli_test(demo EXIT 0 ARGS demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo
+  STDOUT "wrote [^\n]*/demo/index\\.html \\(6 morphs\\)\n  e-to-f: 12 to 10 vertices"
+  FILE ${CMAKE_CURRENT_BINARY_DIR}/demo/e-to-f/frames.wkt FILE_CONTENT "^${e_wkt}\n")
+cli_test(demo_unwritable EXIT 4 ARGS demo --out /proc/no/such/dir STDERR "cannot create '/proc/no/such/dir'")
+cli_test(batch_ok EXIT 0 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_ok --jobs 2 --max-vertices 100
+  STDOUT "\\| e_to_f \\| ok \\| 12 to 10 \\| 0\\.9375.*\\| cow_to_deer \\| skipped \\|.*2 ok, 0 failed, 1 skipped"
+  FILE ${CMAKE_CURRENT_BINARY_DIR}/batch_ok/e_to_f.wkt FILE_CONTENT "^${e_wkt}\n")
+cli_test(batch_errors_do_not_stop_the_rest EXIT 3 ARGS batch ${data}/batch/mixed.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_mixed
+  STDOUT "\\| missing \\| failed \\|[^\n]*cannot open.*\\| bow_tie \\| failed \\|[^\n]*not simple.*\\| f_to_e \\| ok \\|.*1 ok, 2 failed, 0 skipped"
+  STDERR "2 of 3 pairs failed")
+cli_test(batch_bad_header EXIT 3 ARGS batch ${data}/batch/bad_header.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_bad
+  STDERR "line 1: expected the columns pair_id, source_file and target_file")
+cli_test(batch_zero_jobs EXIT 2 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_zero --jobs 0
+  STDERR "--jobs: expected at least 1")
+cli_test(batch_missing_file EXIT 3 ARGS batch ${data}/batch/none.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_none
+  STDERR "none\\\\.tsv: cannot open")
+cli_test(batch_help EXIT 0 ARGS batch --help STDOUT "--jobs.*--max-vertices")
+cli_test(demo_help EXIT 0 ARGS demo --help STDOUT "--out")
