@@ -155,6 +155,6 @@ cli_test(batch_bad_header EXIT 3 ARGS batch ${data}/batch/bad_header.tsv --out $
 cli_test(batch_zero_jobs EXIT 2 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_zero --jobs 0
   STDERR "--jobs: expected at least 1")
 cli_test(batch_missing_file EXIT 3 ARGS batch ${data}/batch/none.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_none
-  STDERR "none\\\\.tsv: cannot open")
+  STDERR "none\\.tsv: cannot open for reading")
 cli_test(batch_help EXIT 0 ARGS batch --help STDOUT "--jobs.*--max-vertices")
 cli_test(demo_help EXIT 0 ARGS demo --help STDOUT "--out")
