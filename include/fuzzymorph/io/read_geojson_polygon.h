@@ -35,6 +35,7 @@
 #define FUZZYMORPH_IO_READ_GEOJSON_POLYGON_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/internal/ring_input.h>
 
 #include <CGAL/Polygon_2.h>
 
@@ -55,7 +56,7 @@ namespace fuzzymorph {
 namespace internal {
 
 /// A ring as read: the positions exactly as written, closing point included.
-using Geojson_ring = std::vector<std::array<double, 2>>;
+using Geojson_ring = Plain_ring;
 
 class Geojson_polygon_reader {
 public:
@@ -295,18 +296,7 @@ private:
 template <class Kernel>
 CGAL::Polygon_2<Kernel> read_geojson_polygon(std::string_view text,
                                              std::optional<std::size_t> feature = std::nullopt) {
-  const std::vector<internal::Geojson_ring> rings =
-      internal::Geojson_polygon_reader(text, feature).read();
-  if (rings.size() > 1)
-    throw Invalid_outline_error(
-        Outline_defect::has_holes,
-        "the polygon has " + std::to_string(rings.size() - 1) +
-            " interior ring(s); holes are not supported, pass the outer ring only");
-  internal::Geojson_ring ring = rings.front();
-  if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-  CGAL::Polygon_2<Kernel> polygon;
-  for (const auto& p : ring) polygon.push_back(typename Kernel::Point_2(p[0], p[1]));
-  return polygon;
+  return internal::polygon_from_rings<Kernel>(internal::Geojson_polygon_reader(text, feature).read());
 }
 
 /// Reads a GeoJSON polygon from the file at `path`. Throws `Error` when the
@@ -314,14 +304,7 @@ CGAL::Polygon_2<Kernel> read_geojson_polygon(std::string_view text,
 template <class Kernel>
 CGAL::Polygon_2<Kernel> read_geojson_polygon_file(
     const std::string& path, std::optional<std::size_t> feature = std::nullopt) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw Error("'" + path + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "' for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read '" + path + "'");
-  return read_geojson_polygon<Kernel>(content.str(), feature);
+  return read_geojson_polygon<Kernel>(internal::read_text_file(path), feature);
 }
 
 }  // namespace fuzzymorph

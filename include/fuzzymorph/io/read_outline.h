@@ -11,6 +11,7 @@
 #define FUZZYMORPH_IO_READ_OUTLINE_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/internal/ring_input.h>
 #include <fuzzymorph/io/read_geojson_polygon.h>
 #include <fuzzymorph/io/read_svg_path_polygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
@@ -68,24 +69,12 @@ CGAL::Polygon_2<K> read_outline(std::string_view text, Outline_format format,
   throw Invalid_argument_error("unknown outline format");
 }
 
-/// Reads the whole file at `path` (throws `Error` when it cannot).
-inline std::string read_text_file(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw Error("'" + path + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "' for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read '" + path + "'");
-  return content.str();
-}
-
 /// Reads the outline in the file at `path`, in `format` or, without one, in
 /// the format its extension names.
 template <class K>
 CGAL::Polygon_2<K> read_outline_file(const std::string& path, std::optional<Outline_format> format = std::nullopt,
                                      std::optional<std::size_t> feature = std::nullopt) {
-  const std::string text = read_text_file(path);  // a missing file is reported before its extension
+  const std::string text = internal::read_text_file(path);  // a missing file is reported before its extension
   return read_outline<K>(text, format ? *format : outline_format_of(path), feature);
 }
 

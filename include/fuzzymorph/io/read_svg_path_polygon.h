@@ -37,6 +37,7 @@
 #define FUZZYMORPH_IO_READ_SVG_PATH_POLYGON_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/internal/ring_input.h>
 
 #include <CGAL/Polygon_2.h>
 
@@ -57,7 +58,7 @@ namespace fuzzymorph {
 namespace internal {
 
 /// The points a subpath visits, in order, closing point included if written.
-using Svg_ring = std::vector<std::array<double, 2>>;
+using Svg_ring = Plain_ring;
 
 /// Positions and error reporting over a whole text (a file or bare path data).
 class Svg_text {
@@ -355,11 +356,8 @@ private:
 };
 
 template <class Kernel>
-CGAL::Polygon_2<Kernel> svg_ring_to_polygon(Svg_ring ring) {
-  if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-  CGAL::Polygon_2<Kernel> polygon;
-  for (const auto& p : ring) polygon.push_back(typename Kernel::Point_2(p[0], p[1]));
-  return polygon;
+CGAL::Polygon_2<Kernel> svg_ring_to_polygon(const Svg_ring& ring) {
+  return polygon_from_rings<Kernel>({ring});
 }
 
 }  // namespace internal
@@ -390,14 +388,7 @@ CGAL::Polygon_2<Kernel> read_svg_polygon(std::string_view document) {
 /// `Parse_error` (positions in the file) otherwise.
 template <class Kernel>
 CGAL::Polygon_2<Kernel> read_svg_path_polygon_file(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw Error("'" + path + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "' for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read '" + path + "'");
-  const std::string text = content.str();
+  const std::string text = internal::read_text_file(path);
   const std::size_t first = text.find_first_not_of(
       " \t\n\r\f", text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0);
   if (first != std::string::npos && text[first] == '<') return read_svg_polygon<Kernel>(text);

@@ -19,6 +19,7 @@
 #define FUZZYMORPH_IO_READ_WKT_POLYGON_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/internal/ring_input.h>
 
 #include <CGAL/Polygon_2.h>
 
@@ -26,9 +27,6 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,8 +34,7 @@
 namespace fuzzymorph {
 namespace internal {
 
-/// A ring as read: the points exactly as written, closing point included.
-using Wkt_ring = std::vector<std::array<double, 2>>;
+using Wkt_ring = Plain_ring;
 
 class Wkt_polygon_parser {
 public:
@@ -194,31 +191,14 @@ private:
 /// `compute_vertex_correspondence()` do so.
 template <class Kernel>
 CGAL::Polygon_2<Kernel> read_wkt_polygon(std::string_view wkt) {
-  const std::vector<internal::Wkt_ring> rings = internal::Wkt_polygon_parser(wkt).parse();
-  if (rings.size() > 1)
-    throw Invalid_outline_error(
-        Outline_defect::has_holes,
-        "the polygon has " + std::to_string(rings.size() - 1) +
-            " interior ring(s); holes are not supported, pass the outer ring only");
-  internal::Wkt_ring ring = rings.front();
-  if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-  CGAL::Polygon_2<Kernel> polygon;
-  for (const auto& p : ring) polygon.push_back(typename Kernel::Point_2(p[0], p[1]));
-  return polygon;
+  return internal::polygon_from_rings<Kernel>(internal::Wkt_polygon_parser(wkt).parse());
 }
 
 /// Reads a WKT polygon from the file at `path`. Throws `Error` when the file
 /// cannot be read, and as `read_wkt_polygon` otherwise.
 template <class Kernel>
 CGAL::Polygon_2<Kernel> read_wkt_polygon_file(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw Error("'" + path + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "' for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read '" + path + "'");
-  return read_wkt_polygon<Kernel>(content.str());
+  return read_wkt_polygon<Kernel>(internal::read_text_file(path));
 }
 
 }  // namespace fuzzymorph

@@ -1,0 +1,57 @@
+// What every reader shares: reading a whole file, and turning the rings it
+// parsed into a CGAL::Polygon_2 (holes rejected, closing point dropped).
+#ifndef FUZZYMORPH_IO_INTERNAL_RING_INPUT_H
+#define FUZZYMORPH_IO_INTERNAL_RING_INPUT_H
+
+#include <fuzzymorph/exceptions.h>
+
+#include <CGAL/Polygon_2.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fuzzymorph {
+namespace internal {
+
+/// A ring as read: the points exactly as written, closing point included if written.
+using Plain_ring = std::vector<std::array<double, 2>>;
+
+/// The whole file at `path`; throws `Error` when it cannot be read.
+inline std::string read_text_file(const std::string& path) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(path, ignored)) throw Error("'" + path + "' is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open '" + path + "' for reading");
+  std::ostringstream content;
+  content << in.rdbuf();
+  if (in.bad()) throw Error("cannot read '" + path + "'");
+  return content.str();
+}
+
+/// The outer ring as a polygon (vertex k = point k as written, a closing
+/// point equal to the first dropped). More rings are holes: rejected with
+/// `Invalid_outline_error` (`has_holes`).
+template <class K>
+CGAL::Polygon_2<K> polygon_from_rings(const std::vector<Plain_ring>& rings) {
+  if (rings.size() > 1)
+    throw Invalid_outline_error(
+        Outline_defect::has_holes,
+        "the polygon has " + std::to_string(rings.size() - 1) +
+            " interior ring(s); holes are not supported, pass the outer ring only");
+  CGAL::Polygon_2<K> polygon;
+  if (rings.empty()) return polygon;
+  const Plain_ring& ring = rings.front();
+  std::size_t count = ring.size();
+  if (count > 1 && ring.front() == ring.back()) --count;
+  for (std::size_t k = 0; k < count; ++k) polygon.push_back(typename K::Point_2(ring[k][0], ring[k][1]));
+  return polygon;
+}
+
+}  // namespace internal
+}  // namespace fuzzymorph
+
+#endif  // FUZZYMORPH_IO_INTERNAL_RING_INPUT_H
