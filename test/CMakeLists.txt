@@ -18,7 +18,7 @@ fuzzymorph_target_defaults(fuzzymorph_tests)
 set(suites
   wkt geojson svg_path frame_writers outline_validation normalization
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
-  solvers invariance degenerate_outlines reference_cases bad_arguments
+  solvers solver_agreement invariance degenerate_outlines reference_cases bad_arguments
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)

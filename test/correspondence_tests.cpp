@@ -8,6 +8,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -30,6 +32,7 @@ Correspondence_options with(Correspondence_solver solver,
 /// Costs are sums of up to a few hundred terms in [0, 1]: equal up to rounding.
 bool same_cost(double a, double b) { return std::abs(a - b) <= 1e-12; }
 
+constexpr Correspondence_solver dc = Correspondence_solver::divide_and_conquer;
 constexpr Correspondence_solver dp = Correspondence_solver::dynamic_programming;
 constexpr Correspondence_solver dijkstra = Correspondence_solver::dijkstra;
 
@@ -44,7 +47,7 @@ void check_against_brute_force(const Ring& source_ring, const Ring& target_ring,
   const std::size_t small = std::min(source_ring.size(), target_ring.size());
 
   const Brute_force_optimum oracle = brute_force_optimum(problem.similarity_matrix());
-  for (const Correspondence_solver solver : {dp, dijkstra}) {
+  for (const Correspondence_solver solver : {dc, dp, dijkstra}) {
     const Vertex_correspondence c = compute_vertex_correspondence(source, target, with(solver));
     BOOST_TEST(same_cost(c.cost, oracle.cost), label << ": " << c.cost << " vs " << oracle.cost);
     BOOST_TEST(legality_problem(c.pairs, source_ring.size(), target_ring.size()) == "", label);
@@ -58,7 +61,7 @@ void check_against_brute_force(const Ring& source_ring, const Ring& target_ring,
       const long start = static_cast<long>(swapped ? i : j);
       const Brute_force_optimum hinted =
           brute_force_optimum(problem.similarity_matrix(), row_shift, start);
-      for (const Correspondence_solver solver : {dp, dijkstra}) {
+      for (const Correspondence_solver solver : {dc, dp, dijkstra}) {
         const Vertex_correspondence c =
             compute_vertex_correspondence(source, target, with(solver, Vertex_pair{i, j}));
         BOOST_TEST(same_cost(c.cost, hinted.cost), label << " hint " << i << ":" << j);
@@ -98,9 +101,11 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(match_brute_force_on_regular_polygons, K, Kernels)
       const Ring b = similarity_transform(regular_polygon(n), 0.5, 10.0, 3.0, -1.0);
       check_against_brute_force<K>(a, b, "regular " + std::to_string(m) + " vs " + std::to_string(n));
       const auto pa = to_polygon<K>(a), pb = to_polygon<K>(b);
+      const Vertex_correspondence by_dc = compute_vertex_correspondence(pa, pb, with(dc));
       const Vertex_correspondence by_dp = compute_vertex_correspondence(pa, pb, with(dp));
       const Vertex_correspondence by_dijkstra = compute_vertex_correspondence(pa, pb, with(dijkstra));
       BOOST_TEST((by_dp.start == by_dijkstra.start));
+      BOOST_TEST((by_dc.start == by_dijkstra.start));
       if (m == n) BOOST_TEST((by_dp.start == Vertex_pair{0, 0}));
     }
   }
@@ -115,10 +120,14 @@ BOOST_AUTO_TEST_CASE(agree_on_real_outlines) {
   for (const auto& [a, b] : pairs) {
     const auto source = load<Epick>(a);
     const auto target = load<Epick>(b);
+    const Vertex_correspondence by_dc = compute_vertex_correspondence(source, target, with(dc));
     const Vertex_correspondence by_dp = compute_vertex_correspondence(source, target, with(dp));
     const Vertex_correspondence by_dijkstra =
         compute_vertex_correspondence(source, target, with(dijkstra));
     BOOST_TEST(same_cost(by_dp.cost, by_dijkstra.cost), a << " to " << b);
+    BOOST_TEST(same_cost(by_dc.cost, by_dijkstra.cost), a << " to " << b);
+    BOOST_TEST((by_dc.pairs == by_dp.pairs), a << " to " << b);
+    BOOST_TEST(legality_problem(by_dc.pairs, source.size(), target.size()) == "");
     BOOST_TEST((by_dp.start == by_dijkstra.start), a << " to " << b);
     BOOST_TEST(legality_problem(by_dp.pairs, source.size(), target.size()) == "");
     BOOST_TEST(legality_problem(by_dijkstra.pairs, source.size(), target.size()) == "");
@@ -137,6 +146,87 @@ BOOST_AUTO_TEST_CASE(with_a_hint_on_a_large_pair) {
   BOOST_TEST(legality_problem(by_dp.pairs, 248, 255) == "");
   const Vertex_correspondence free = compute_vertex_correspondence(cow, deer);
   BOOST_TEST(free.cost <= by_dp.cost + 1e-12);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The all-starts solvers on raw weights, independent of geometry: random and
+// tie-heavy ({0, 0.5, 1}) weights, m = n, m = n + 1, m >> n.
+BOOST_AUTO_TEST_SUITE(solver_agreement)
+
+namespace {
+
+struct Weights {
+  std::size_t m, n;
+  std::vector<double> w;
+  double operator()(std::size_t i, std::size_t j) const { return w[i * n + j]; }
+};
+
+Weights random_weights(std::size_t m, std::size_t n, bool ties, std::mt19937& random) {
+  std::uniform_real_distribution<double> uniform(0, 1);
+  std::uniform_int_distribution<int> level(0, 2);
+  Weights w{m, n, {}};
+  for (std::size_t k = 0; k < m * n; ++k) w.w.push_back(ties ? 0.5 * level(random) : uniform(random));
+  return w;
+}
+
+double path_cost(const Weights& w, const internal::Cyclic_path& p) {
+  double c = 0;
+  for (std::size_t i = 0; i < w.m; ++i) c += w(i, p.column[i]);
+  return c;
+}
+
+bool is_legal(const internal::Cyclic_path& p, std::size_t n) {
+  std::size_t advance = 0;
+  if (p.column[0] != p.start) return false;
+  for (std::size_t i = 0; i < p.column.size(); ++i) {
+    const std::size_t step = (p.column[(i + 1) % p.column.size()] + n - p.column[i]) % n;
+    if (step > 1) return false;
+    advance += step;
+  }
+  return advance == n || (n == 1 && advance == 0);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(divide_and_conquer_matches_one_band_per_start) {
+  std::mt19937 random(17);
+  const std::vector<std::pair<std::size_t, std::size_t>> sizes = {
+      {5, 5}, {9, 9}, {40, 40}, {6, 5}, {41, 40}, {60, 7}, {120, 3}, {33, 17}, {80, 64}, {3, 3}, {200, 150}};
+  for (const auto& [m, n] : sizes) {
+    for (const bool ties : {false, true}) {
+      const Weights w = random_weights(m, n, ties, random);
+      std::vector<double> per_start(n);
+      for (std::size_t s = 0; s < n; ++s) per_start[s] = internal::shortest_cyclic_path_dp(m, n, s, w, false).cost;
+      std::vector<bool> seen(n, false);
+      internal::all_starts_divide_and_conquer(m, n, w, [&](std::size_t s, double c, const internal::Column_path& path) {
+        BOOST_TEST(std::abs(c - per_start[s]) <= 1e-9, m << "x" << n << " ties " << ties << " start " << s);
+        const internal::Cyclic_path p = internal::to_cyclic_path(s, c, path, n);
+        BOOST_TEST(is_legal(p, n));
+        BOOST_TEST(std::abs(path_cost(w, p) - c) <= 1e-9);
+        seen[s] = true;
+      });
+      BOOST_TEST(std::count(seen.begin(), seen.end(), true) == static_cast<long>(n));
+      if (m <= 12) {
+        // And the brute force over every legal complete path.
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t s = 0; s < n; ++s) best = std::min(best, per_start[s]);
+        double brute = std::numeric_limits<double>::infinity();
+        for (std::size_t s = 0; s < n; ++s)
+          for (unsigned mask = 0; mask < (1u << m); ++mask) {
+            if (static_cast<std::size_t>(__builtin_popcount(mask)) != n) continue;
+            double c = w(0, s);
+            std::size_t column = s;
+            for (std::size_t row = 1; row < m; ++row) {
+              if (mask & (1u << (row - 1))) ++column;
+              c += w(row, column % n);
+            }
+            brute = std::min(brute, c);
+          }
+        BOOST_TEST(std::abs(best - brute) <= 1e-12);
+      }
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -182,7 +272,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(exact_straight_angles_pair_corners_with_corners, K
   // inverse edge ratio and scores 0.7).
   const Ring with_midpoints = {{0, 0}, {2, 0}, {4, 0}, {4, 1}, {4, 2}, {2, 2}, {0, 2}, {0, 1}};
   const Ring rectangle = {{5, 5}, {13, 5}, {13, 9}, {5, 9}};
-  for (const Correspondence_solver solver : {dp, dijkstra}) {
+  for (const Correspondence_solver solver : {dc, dp, dijkstra}) {
     const Vertex_correspondence c = compute_vertex_correspondence(
         to_polygon<K>(with_midpoints), to_polygon<K>(rectangle), with(solver));
     BOOST_TEST(legality_problem(c.pairs, 8, 4) == "");
@@ -211,8 +301,10 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(runs_of_collinear_vertices_spikes_and_short_edges,
         const Ring& b = flip ? ring : other;
         const auto pa = to_polygon<K>(a), pb = to_polygon<K>(b);
         const Vertex_correspondence by_dp = compute_vertex_correspondence(pa, pb, with(dp));
+        const Vertex_correspondence by_dc = compute_vertex_correspondence(pa, pb, with(dc));
         const Vertex_correspondence by_dijkstra = compute_vertex_correspondence(pa, pb, with(dijkstra));
         BOOST_TEST(same_cost(by_dp.cost, by_dijkstra.cost));
+        BOOST_TEST(same_cost(by_dc.cost, by_dijkstra.cost));
         BOOST_TEST(legality_problem(by_dp.pairs, a.size(), b.size()) == "");
         BOOST_TEST(by_dp.similarity >= 0.0);
         BOOST_TEST(by_dp.similarity <= 1.0);
@@ -278,7 +370,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(e_to_f_matches_the_checked_drawing, K, Kernels) {
   const auto f = load<K>("glyph_sans_F");
   const std::vector<Vertex_pair> expected = {{0, 9}, {1, 0}, {2, 1}, {3, 2}, {4, 2},  {5, 3},
                                              {6, 4}, {7, 5}, {8, 6}, {9, 7}, {10, 8}, {11, 9}};
-  for (const Correspondence_solver solver : {dp, dijkstra}) {
+  for (const Correspondence_solver solver : {dc, dp, dijkstra}) {
     const Vertex_correspondence c = compute_vertex_correspondence(e, f, with(solver));
     BOOST_TEST(legality_problem(c.pairs, 12, 10) == "");
     BOOST_TEST((c.pairs == expected));

@@ -68,8 +68,10 @@ void Correspondence_arguments::add_to(CLI::App& command) {
   command.add_option("--source-feature", source_feature, "GeoJSON: the same for SRC only");
   command.add_option("--target-feature", target_feature, "GeoJSON: the same for DST only");
   command.add_option("--hint", hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
-  command.add_option("--solver", solver, "correspondence search: dp (banded dynamic program) or dijkstra (reference)")
-      ->check(CLI::IsMember({"dp", "dijkstra"}))
+  command.add_option("--solver", solver,
+                     "correspondence search: dc (all starts by divide and conquer, O(mn log n)), dp (one banded\n"
+                     "dynamic program per start) or dijkstra (Boost.Graph, the paper's search, reference)")
+      ->check(CLI::IsMember({"dc", "dp", "dijkstra"}))
       ->capture_default_str();
   command.add_option("--weights", weights, "sim_t weights W1,W2 for edge ratio and angle (default 0.5,0.5)");
 }
@@ -78,7 +80,9 @@ Correspondence_options Correspondence_arguments::options() const {
   Correspondence_options result;
   if (!hint.empty()) result.hint = parse_vertex_pair(hint, "--hint");
   if (!weights.empty()) result.weights = parse_similarity_weights(weights);
-  result.solver = solver == "dijkstra" ? Correspondence_solver::dijkstra : Correspondence_solver::dynamic_programming;
+  result.solver = solver == "dijkstra" ? Correspondence_solver::dijkstra
+                  : solver == "dp"     ? Correspondence_solver::dynamic_programming
+                                       : Correspondence_solver::divide_and_conquer;
   return result;
 }
 

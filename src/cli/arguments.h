@@ -22,12 +22,12 @@ namespace fuzzymorph::cli {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 /// The arguments every subcommand that corresponds two outlines takes:
-/// SRC DST [--hint I:J] [--solver dp|dijkstra] [--weights W1,W2].
+/// SRC DST [--hint I:J] [--solver dc|dp|dijkstra] [--weights W1,W2] [--input-format F] [--feature K].
 struct Correspondence_arguments {
   std::string source_path;
   std::string target_path;
   std::string hint;
-  std::string solver = "dp";
+  std::string solver = "dc";
   std::string weights;
   std::string input_format;            ///< empty: by extension
   std::optional<std::size_t> feature;         ///< GeoJSON FeatureCollection member, both files

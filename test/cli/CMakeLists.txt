@@ -35,9 +35,11 @@ endfunction()
 # The JSON contract, with the E to F pairs checked in the unit tests.
 set(e_to_f_pairs [=[\[\[0,9\],\[1,0\],\[2,1\],\[3,2\],\[4,2\],\[5,3\],\[6,4\],\[7,5\],\[8,6\],\[9,7\],\[10,8\],\[11,9\]\]]=])
 cli_test(correspond_json EXIT 0 ARGS correspond ${E} ${F}
-  STDOUT "^{\"cost\":[0-9.e-]+,\"pairs\":${e_to_f_pairs},\"similarity\":0\\.937[0-9]*,\"solver\":\"dp\",\"source_vertices\":12,\"start\":\\[0,9\\],\"target_vertices\":10}\n$")
+  STDOUT "^{\"cost\":[0-9.e-]+,\"pairs\":${e_to_f_pairs},\"similarity\":0\\.937[0-9]*,\"solver\":\"dc\",\"source_vertices\":12,\"start\":\\[0,9\\],\"target_vertices\":10}\n$")
 cli_test(correspond_dijkstra EXIT 0 ARGS correspond ${E} ${F} --solver dijkstra
   STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"dijkstra\"")
+cli_test(correspond_dp EXIT 0 ARGS correspond ${E} ${F} --solver dp
+  STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"dp\"")
 cli_test(correspond_hint EXIT 0 ARGS correspond ${E} ${F} --hint 0:0
   STDOUT "\"pairs\":\\[\\[0,0\\],\\[1,0\\],.*\"start\":\\[0,0\\]")
 cli_test(correspond_swapped_roles EXIT 0 ARGS correspond ${F} ${E}

@@ -11,6 +11,7 @@
 
 #include <fuzzymorph/correspondence/internal/cyclic_path.h>
 #include <fuzzymorph/correspondence/internal/dijkstra_solver.h>
+#include <fuzzymorph/correspondence/internal/divide_and_conquer_solver.h>
 #include <fuzzymorph/correspondence/internal/dynamic_programming_solver.h>
 #include <fuzzymorph/correspondence/similarity_graph.h>
 #include <fuzzymorph/correspondence/triangle_similarity.h>
@@ -31,8 +32,9 @@ namespace fuzzymorph {
 /// Which shortest-path search finds the correspondence. Both return the same
 /// optimal cost; paths may differ only where several paths are optimal.
 enum class Correspondence_solver {
-  dynamic_programming,  ///< banded dynamic program (default)
-  dijkstra              ///< boost::dijkstra_shortest_paths, the paper's search (reference)
+  divide_and_conquer,   ///< all starts at once, Maes' divide and conquer, O(M N log N) (default)
+  dynamic_programming,  ///< one banded dynamic program per start, O(N M (M - N + 1))
+  dijkstra              ///< boost::dijkstra_shortest_paths per start, the paper's search (reference)
 };
 
 /// A pair known to correspond: input indices of a source and a target vertex.
@@ -49,7 +51,7 @@ struct Correspondence_options {
   Similarity_weights weights{};
   /// With a hint, only paths through this pair are considered.
   std::optional<Vertex_pair> hint;
-  Correspondence_solver solver = Correspondence_solver::dynamic_programming;
+  Correspondence_solver solver = Correspondence_solver::divide_and_conquer;
 };
 
 /// The result, from the caller's point of view (source first, input indices).
@@ -120,6 +122,14 @@ public:
       check_dijkstra_size(m, n);
       internal::Dijkstra_solver dijkstra(m, n, cost);
       for (std::size_t s : starts) keep_better(best, dijkstra.shortest_path(s), m);
+    } else if (solver == Correspondence_solver::divide_and_conquer && !hint) {
+      internal::all_starts_divide_and_conquer(
+          m, n, cost, [&](std::size_t s, double c, const internal::Column_path& path) {
+            internal::Cyclic_path candidate;
+            candidate.start = s;
+            candidate.cost = c;
+            if (is_better(best, candidate, m)) best = internal::to_cyclic_path(s, c, path, n);
+          });
     } else {
       for (std::size_t s : starts)
         keep_better(best, internal::shortest_cyclic_path_dp(m, n, s, cost, false), m);
@@ -172,17 +182,16 @@ private:
   /// Start ties (equal costs up to rounding) go to the smallest input index
   /// of the start vertex of P1, so the choice does not depend on the order
   /// of summation nor on the solver.
-  void keep_better(internal::Cyclic_path& best, internal::Cyclic_path candidate,
-                   std::size_t m) const {
+  bool is_better(const internal::Cyclic_path& best, const internal::Cyclic_path& candidate,
+                 std::size_t m) const {
+    if (std::isinf(best.cost)) return true;
     const double tolerance = 1e-12 * static_cast<double>(m);
-    if (std::isinf(best.cost)) {
-      best = std::move(candidate);
-      return;
-    }
     const auto input_of = [&](std::size_t s) { return smaller().input_index[s]; };
-    if (candidate.cost < best.cost - tolerance ||
-        (candidate.cost <= best.cost + tolerance && input_of(candidate.start) < input_of(best.start)))
-      best = std::move(candidate);
+    return candidate.cost < best.cost - tolerance ||
+           (candidate.cost <= best.cost + tolerance && input_of(candidate.start) < input_of(best.start));
+  }
+  void keep_better(internal::Cyclic_path& best, internal::Cyclic_path candidate, std::size_t m) const {
+    if (is_better(best, candidate, m)) best = std::move(candidate);
   }
 
   Vertex_correspondence to_result(const internal::Cyclic_path& path, std::size_t row_shift) const {

@@ -21,32 +21,45 @@
 #include <boost/graph/adjacency_list.hpp>
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace fuzzymorph {
 
 /// sim_t of every vertex pair: row i is vertex i of P0 (more vertices),
 /// column j vertex j of P1, both in normalized (counter-clockwise) order.
+/// Up to `dense_limit` pairs the values are computed once and cached (8
+/// bytes a pair); past it they are computed when asked, from the vertex
+/// triangles, so memory stays linear in M + N for the largest outlines.
 class Similarity_matrix {
 public:
-  Similarity_matrix(const std::vector<Vertex_triangle>& rows,
-                    const std::vector<Vertex_triangle>& columns, const Similarity_weights& w)
-      : rows_(rows.size()), columns_(columns.size()), values_(rows.size() * columns.size()) {
-    for (std::size_t i = 0; i < rows_; ++i)
-      for (std::size_t j = 0; j < columns_; ++j)
-        values_[i * columns_ + j] = triangle_similarity(rows[i], columns[j], w);
+  static constexpr std::size_t dense_limit = std::size_t{1} << 24;  // 16 M pairs, 128 MiB
+
+  Similarity_matrix(std::vector<Vertex_triangle> rows, std::vector<Vertex_triangle> columns,
+                    const Similarity_weights& w)
+      : rows_(std::move(rows)), columns_(std::move(columns)), weights_(w) {
+    const std::size_t m = rows_.size(), n = columns_.size();
+    if (m * n <= dense_limit) {
+      values_.resize(m * n);
+      for (std::size_t i = 0; i < m; ++i)
+        for (std::size_t j = 0; j < n; ++j) values_[i * n + j] = triangle_similarity(rows_[i], columns_[j], weights_);
+    }
   }
 
-  std::size_t rows() const noexcept { return rows_; }
-  std::size_t columns() const noexcept { return columns_; }
+  std::size_t rows() const noexcept { return rows_.size(); }
+  std::size_t columns() const noexcept { return columns_.size(); }
+  bool is_dense() const noexcept { return !values_.empty(); }
   /// s(i, j) in [0, 1].
-  double similarity(std::size_t i, std::size_t j) const { return values_[i * columns_ + j]; }
+  double similarity(std::size_t i, std::size_t j) const {
+    return values_.empty() ? triangle_similarity(rows_[i], columns_[j], weights_) : values_[i * columns_.size() + j];
+  }
   /// 1 - s(i, j): the node weight of the complement graph.
   double cost(std::size_t i, std::size_t j) const { return 1.0 - similarity(i, j); }
 
 private:
-  std::size_t rows_;
-  std::size_t columns_;
+  std::vector<Vertex_triangle> rows_;
+  std::vector<Vertex_triangle> columns_;
+  Similarity_weights weights_;
   std::vector<double> values_;
 };
 
