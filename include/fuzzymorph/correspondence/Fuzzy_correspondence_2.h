@@ -123,8 +123,9 @@ public:
       internal::Dijkstra_solver dijkstra(m, n, cost);
       for (std::size_t s : starts) keep_better(best, dijkstra.shortest_path(s), m);
     } else if (solver == Correspondence_solver::divide_and_conquer && !hint) {
-      internal::all_starts_divide_and_conquer(
-          m, n, cost, [&](std::size_t s, double c, const internal::Column_path& path) {
+      // Without a hint the rows are not shifted: the matrix gives whole rows.
+      internal::all_starts_divide_and_conquer_rows(
+          m, n, matrix_, [&](std::size_t s, double c, const internal::Column_path& path) {
             internal::Cyclic_path candidate;
             candidate.start = s;
             candidate.cost = c;

@@ -20,6 +20,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -55,6 +56,23 @@ public:
   }
   /// 1 - s(i, j): the node weight of the complement graph.
   double cost(std::size_t i, std::size_t j) const { return 1.0 - similarity(i, j); }
+  double at(std::size_t i, std::size_t j) const { return cost(i, j); }
+
+  /// The costs of row i for the columns from..to (inclusive; columns N..2N-1
+  /// repeat 0..N-1, as in the extended graph) into out[0..].
+  void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
+    const std::size_t n = columns_.size();
+    const std::size_t split = std::min(to + 1, n);
+    if (is_dense()) {
+      const double* row = values_.data() + i * n;
+      for (std::size_t j = from; j < split; ++j) *out++ = 1.0 - row[j];
+      for (std::size_t j = std::max(from, n); j <= to; ++j) *out++ = 1.0 - row[j - n];
+    } else {
+      for (std::size_t j = from; j < split; ++j) *out++ = 1.0 - triangle_similarity(rows_[i], columns_[j], weights_);
+      for (std::size_t j = std::max(from, n); j <= to; ++j)
+        *out++ = 1.0 - triangle_similarity(rows_[i], columns_[j - n], weights_);
+    }
+  }
 
 private:
   std::vector<Vertex_triangle> rows_;

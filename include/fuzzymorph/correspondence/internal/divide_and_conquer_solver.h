@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace fuzzymorph {
@@ -36,13 +37,19 @@ namespace internal {
 using Column_path = std::vector<std::uint32_t>;
 
 /// The lowest optimal path from column `start` that stays within
-/// [lower[i], upper[i]] in every row (both inclusive; empty bounds: only the
+/// [lower[i], upper[i]] in every row (both inclusive; no bounds: only the
 /// parallelogram). Returns its cost (weight of [0, start] included) and
 /// fills `path` (M + 1 absolute columns).
-template <class Cost>
+///
+/// `Row_costs` provides `fill(i, from, to, out)`: the node weights of row i
+/// for the absolute columns from..to (inclusive, below 2N) into out[0..].
+/// Rows of a band only widen or shift by one column from row to row, so one
+/// padding cell of +infinity on each side of the previous row replaces all
+/// bounds tests in the inner loop.
+template <class Row_costs>
 class Band_solver {
 public:
-  Band_solver(std::size_t m, std::size_t n, const Cost& cost) : m_(m), n_(n), cost_(cost) {}
+  Band_solver(std::size_t m, std::size_t n, const Row_costs& costs) : m_(m), n_(n), costs_(costs) {}
 
   double solve(std::size_t start, const Column_path* lower, const Column_path* upper, Column_path& path) {
     constexpr double infinity = std::numeric_limits<double>::infinity();
@@ -50,7 +57,7 @@ public:
     lo_.resize(m_ + 1);
     hi_.resize(m_ + 1);
     offset_.resize(m_ + 2);
-    std::size_t cells = 0, widest = 0;
+    std::size_t words = 0, widest = 1;
     for (std::size_t i = 0; i <= m_; ++i) {
       std::size_t lo = start + (i > slack ? i - slack : 0);
       std::size_t hi = start + std::min(i, n_);
@@ -58,43 +65,45 @@ public:
       if (upper) hi = std::min<std::size_t>(hi, (*upper)[i]);
       lo_[i] = lo;
       hi_[i] = hi;
-      offset_[i] = cells;
-      if (hi >= lo) {
-        cells += hi - lo + 1;
-        widest = std::max(widest, hi - lo + 1);
-      }
+      offset_[i] = words;  // each row starts on a 64-bit word
+      words += (hi - lo + 1 + 63) / 64;
+      widest = std::max(widest, hi - lo + 1);
     }
-    offset_[m_ + 1] = cells;
-    bits_.assign((cells + 63) / 64, 0);
-    previous_.assign(widest + 1, infinity);
-    current_.assign(widest + 1, infinity);
+    bits_.assign(words, 0);
+    previous_.assign(widest + 2, infinity);
+    current_.assign(widest + 2, infinity);
+    weights_.resize(widest);
 
-    previous_[0] = 0.0;  // row 0 holds `start` alone; its weight is added last
+    previous_[1] = 0.0;  // row 0 holds `start` alone; its weight is added last
     for (std::size_t i = 1; i <= m_; ++i) {
       const std::size_t lo = lo_[i], hi = hi_[i], plo = lo_[i - 1], phi = hi_[i - 1];
-      for (std::size_t j = lo; j <= hi; ++j) {
-        const double east = j >= plo && j <= phi ? previous_[j - plo] : infinity;
-        const double north_east = j >= plo + 1 && j - 1 <= phi ? previous_[j - 1 - plo] : infinity;
-        const bool take_north_east = north_east <= east;
-        std::size_t column = j;
-        while (column >= n_) column -= n_;
-        const double node = i == m_ ? 0.0 : cost_(i, column);
-        current_[j - lo] = (take_north_east ? north_east : east) + node;
-        if (take_north_east) {
-          const std::size_t bit = offset_[i] + (j - lo);
-          bits_[bit >> 6] |= std::uint64_t{1} << (bit & 63);
-        }
+      const std::size_t width = hi - lo + 1;
+      previous_[phi - plo + 2] = infinity;  // right padding of the previous row
+      if (i < m_) {
+        costs_.fill(i, lo, hi, weights_.data());
+      } else {
+        std::fill(weights_.begin(), weights_.begin() + static_cast<std::ptrdiff_t>(width), 0.0);
       }
+      const double* east = previous_.data() + 1 + (lo - plo);  // column lo + t of the previous row
+      const double* north_east = east - 1;                      // column lo + t - 1
+      double* out = current_.data() + 1;
+      std::uint64_t* row_bits = bits_.data() + offset_[i];
+      for (std::size_t t = 0; t < width; ++t) {
+        const bool take_north_east = north_east[t] <= east[t];
+        out[t] = (take_north_east ? north_east[t] : east[t]) + weights_[t];
+        row_bits[t >> 6] |= static_cast<std::uint64_t>(take_north_east) << (t & 63);
+      }
+      current_[0] = infinity;
       std::swap(previous_, current_);
     }
-    const double total = previous_[0] + cost_(0, start);
+    const double total = previous_[1] + costs_.at(0, start);
 
     path.resize(m_ + 1);
     std::size_t j = start + n_;
     path[m_] = static_cast<std::uint32_t>(j);
     for (std::size_t i = m_; i >= 1; --i) {
-      const std::size_t bit = offset_[i] + (j - lo_[i]);
-      if ((bits_[bit >> 6] >> (bit & 63)) & 1u) --j;
+      const std::size_t t = j - lo_[i];
+      if ((bits_[offset_[i] + (t >> 6)] >> (t & 63)) & 1u) --j;
       path[i - 1] = static_cast<std::uint32_t>(j);
     }
     return total;
@@ -102,17 +111,28 @@ public:
 
 private:
   std::size_t m_, n_;
-  const Cost& cost_;
+  const Row_costs& costs_;
   std::vector<std::size_t> lo_, hi_, offset_;
   std::vector<std::uint64_t> bits_;
-  std::vector<double> previous_, current_;
+  std::vector<double> previous_, current_, weights_;
+};
+
+/// Row costs from a callable cost(i, j), j in 0..N-1.
+template <class Cost>
+struct Callable_row_costs {
+  const Cost& cost;
+  std::size_t n;
+  void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
+    for (std::size_t j = from; j <= to; ++j) *out++ = cost(i, j >= n ? j - n : j);
+  }
+  double at(std::size_t i, std::size_t j) const { return cost(i, j); }
 };
 
 /// The cost of the best path of every start column, and the lowest optimal
 /// path of each, handed to `visit(start, cost, path)` as they are found.
-template <class Cost, class Visit>
-void all_starts_divide_and_conquer(std::size_t m, std::size_t n, const Cost& cost, Visit&& visit) {
-  Band_solver<Cost> band(m, n, cost);
+template <class Row_costs, class Visit>
+void all_starts_divide_and_conquer_rows(std::size_t m, std::size_t n, const Row_costs& costs, Visit&& visit) {
+  Band_solver<Row_costs> band(m, n, costs);
   Column_path first;
   visit(std::size_t{0}, band.solve(0, nullptr, nullptr, first), first);
   if (n == 1) return;
@@ -136,6 +156,13 @@ void all_starts_divide_and_conquer(std::size_t m, std::size_t n, const Cost& cos
     stack.push_back({mid, frame.hi, middle, std::move(frame.upper)});
     stack.push_back({frame.lo, mid, std::move(frame.lower), middle});
   }
+}
+
+/// The same with a callable cost(i, j).
+template <class Cost, class Visit>
+void all_starts_divide_and_conquer(std::size_t m, std::size_t n, const Cost& cost, Visit&& visit) {
+  const Callable_row_costs<Cost> rows{cost, n};
+  all_starts_divide_and_conquer_rows(m, n, rows, std::forward<Visit>(visit));
 }
 
 /// The path as `Cyclic_path` (columns wrapped to 0..N-1, rows 0..M-1).
