@@ -37,3 +37,7 @@ if(FUZZYMORPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
 endif()
+
+if(FUZZYMORPH_BUILD_BENCHMARKS)
+  add_subdirectory(test/benchmark)
+endif()

@@ -43,7 +43,7 @@ public:
     if (m * n <= dense_limit) {
       values_.resize(m * n);
       for (std::size_t i = 0; i < m; ++i)
-        for (std::size_t j = 0; j < n; ++j) values_[i * n + j] = triangle_similarity(rows_[i], columns_[j], weights_);
+        for (std::size_t j = 0; j < n; ++j) values_[index(i, j)] = triangle_similarity(rows_[i], columns_[j], weights_);
     }
   }
 
@@ -52,7 +52,7 @@ public:
   bool is_dense() const noexcept { return !values_.empty(); }
   /// s(i, j) in [0, 1].
   double similarity(std::size_t i, std::size_t j) const {
-    return values_.empty() ? triangle_similarity(rows_[i], columns_[j], weights_) : values_[i * columns_.size() + j];
+    return values_.empty() ? triangle_similarity(rows_[i], columns_[j], weights_) : values_[index(i, j)];
   }
   /// 1 - s(i, j): the node weight of the complement graph.
   double cost(std::size_t i, std::size_t j) const { return 1.0 - similarity(i, j); }
@@ -62,12 +62,15 @@ public:
   /// repeat 0..N-1, as in the extended graph) into out[0..].
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
     const std::size_t n = columns_.size();
-    const std::size_t split = std::min(to + 1, n);
     if (is_dense()) {
-      const double* row = values_.data() + i * n;
-      for (std::size_t j = from; j < split; ++j) *out++ = 1.0 - row[j];
-      for (std::size_t j = std::max(from, n); j <= to; ++j) *out++ = 1.0 - row[j - n];
+      const std::size_t m = rows_.size();
+      std::size_t skewed = index_column(i, from >= n ? from - n : from);
+      for (std::size_t j = from; j <= to; ++j) {
+        *out++ = 1.0 - values_[skewed * m + i];
+        if (++skewed == n) skewed = 0;
+      }
     } else {
+      const std::size_t split = std::min(to + 1, n);
       for (std::size_t j = from; j < split; ++j) *out++ = 1.0 - triangle_similarity(rows_[i], columns_[j], weights_);
       for (std::size_t j = std::max(from, n); j <= to; ++j)
         *out++ = 1.0 - triangle_similarity(rows_[i], columns_[j - n], weights_);
@@ -75,6 +78,18 @@ public:
   }
 
 private:
+  // Storage follows the bands: a complete path advances N columns over M
+  // rows, so column j of row i is stored in "skewed column" (j - iN/M) mod N,
+  // column-major. A band that walks down the rows then reads consecutive
+  // memory in each of its few skewed columns instead of one cache line per
+  // row of a row-major matrix.
+  std::size_t index_column(std::size_t i, std::size_t j) const {
+    const std::size_t n = columns_.size();
+    const std::size_t shift = (i * n / rows_.size()) % n;
+    return j >= shift ? j - shift : j + n - shift;
+  }
+  std::size_t index(std::size_t i, std::size_t j) const { return index_column(i, j) * rows_.size() + i; }
+
   std::vector<Vertex_triangle> rows_;
   std::vector<Vertex_triangle> columns_;
   Similarity_weights weights_;

@@ -69,7 +69,7 @@ public:
       words += (hi - lo + 1 + 63) / 64;
       widest = std::max(widest, hi - lo + 1);
     }
-    bits_.assign(words, 0);
+    bits_.resize(words);  // every word is written before it is read
     previous_.assign(widest + 2, infinity);
     current_.assign(widest + 2, infinity);
     weights_.resize(widest);
@@ -88,10 +88,17 @@ public:
       const double* north_east = east - 1;                      // column lo + t - 1
       double* out = current_.data() + 1;
       std::uint64_t* row_bits = bits_.data() + offset_[i];
-      for (std::size_t t = 0; t < width; ++t) {
-        const bool take_north_east = north_east[t] <= east[t];
-        out[t] = (take_north_east ? north_east[t] : east[t]) + weights_[t];
-        row_bits[t >> 6] |= static_cast<std::uint64_t>(take_north_east) << (t & 63);
+      // Bits gather in a register, 64 cells at a time: a read-modify-write
+      // of memory per cell would chain every cell to the previous one.
+      for (std::size_t base = 0; base < width; base += 64) {
+        const std::size_t end = std::min(width, base + 64);
+        std::uint64_t word = 0;
+        for (std::size_t t = base; t < end; ++t) {
+          const bool take_north_east = north_east[t] <= east[t];
+          out[t] = (take_north_east ? north_east[t] : east[t]) + weights_[t];
+          word |= static_cast<std::uint64_t>(take_north_east) << (t - base);
+        }
+        row_bits[base >> 6] = word;
       }
       current_[0] = infinity;
       std::swap(previous_, current_);

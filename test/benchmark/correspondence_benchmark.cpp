@@ -1,0 +1,146 @@
+// Speed of the correspondence solvers and of frame generation (Google
+// Benchmark). Targets are stated as ratios against baselines measured in the
+// same run; the ratios are printed after the table.
+//
+//   cmake --workflow --preset bench   (or build the bench preset and run
+//   build/bench/test/benchmark/fuzzymorph_benchmarks)
+#include "benchmark_support.h"
+
+#include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <random>
+#include <string>
+
+namespace {
+
+using namespace fuzzymorph;
+using fuzzymorph::benchmark::Kernel;
+using fuzzymorph::benchmark::resampled;
+
+// 2000 and 1500 vertices: Italy 1:10m and France 1:50m resampled by arc length.
+const Fuzzy_correspondence_2<Kernel>& real_problem() {
+  static const Fuzzy_correspondence_2<Kernel> problem(resampled("country_italy_10m", 2000),
+                                                      resampled("country_france_50m", 1500));
+  return problem;
+}
+
+struct Random_costs {
+  std::size_t n;
+  std::vector<double> w;
+  double operator()(std::size_t i, std::size_t j) const { return w[i * n + j]; }
+};
+
+const Random_costs& random_costs() {
+  static const Random_costs costs = [] {
+    std::mt19937 random(1);
+    std::uniform_real_distribution<double> uniform(0, 1);
+    Random_costs c{1500, {}};
+    c.w.resize(2000 * 1500);
+    for (double& v : c.w) v = uniform(random);
+    return c;
+  }();
+  return costs;
+}
+
+void all_starts_real(::benchmark::State& state) {
+  const auto& problem = real_problem();
+  for (auto _ : state) {
+    const Vertex_correspondence c = problem.solve(std::nullopt, Correspondence_solver::divide_and_conquer);
+    ::benchmark::DoNotOptimize(c.cost);
+  }
+}
+BENCHMARK(all_starts_real)->Name("divide_and_conquer/real/2000x1500")->Unit(::benchmark::kMillisecond);
+
+void all_starts_random(::benchmark::State& state) {
+  const auto& costs = random_costs();
+  for (auto _ : state) {
+    double best = 1e300;
+    internal::all_starts_divide_and_conquer(2000, 1500, costs, [&](std::size_t, double c, const internal::Column_path&) {
+      best = std::min(best, c);
+    });
+    ::benchmark::DoNotOptimize(best);
+  }
+}
+BENCHMARK(all_starts_random)->Name("divide_and_conquer/random/2000x1500")->Unit(::benchmark::kMillisecond);
+
+void one_band_per_start(::benchmark::State& state) {
+  const auto& costs = random_costs();
+  for (auto _ : state) {
+    double best = 1e300;
+    for (std::size_t s = 0; s < 1500; ++s)
+      best = std::min(best, internal::shortest_cyclic_path_dp(2000, 1500, s, costs, false).cost);
+    ::benchmark::DoNotOptimize(best);
+  }
+}
+BENCHMARK(one_band_per_start)->Name("one_band_per_start/random/2000x1500")->Unit(::benchmark::kMillisecond)->Iterations(1);
+
+void dijkstra_one_start(::benchmark::State& state) {
+  const auto& problem = real_problem();
+  const Similarity_matrix& matrix = problem.similarity_matrix();
+  const auto cost = [&](std::size_t i, std::size_t j) { return matrix.cost(i, j); };
+  internal::Dijkstra_solver dijkstra(matrix.rows(), matrix.columns(), cost);
+  std::size_t start = 0;
+  for (auto _ : state) {
+    const internal::Cyclic_path path = dijkstra.shortest_path(start);
+    start = (start + 577) % matrix.columns();
+    ::benchmark::DoNotOptimize(path.cost);
+  }
+}
+BENCHMARK(dijkstra_one_start)->Name("dijkstra_one_start/real/2000x1500")->Unit(::benchmark::kMillisecond)->Iterations(3);
+
+// 100 frames of a 20,000-vertex morph (the correspondence given: an outline
+// and an affine image of it).
+void frames_20k(::benchmark::State& state) {
+  static const auto source = resampled("country_canada_10m", 20000);
+  static const auto target = [] {
+    CGAL::Polygon_2<Kernel> t;
+    for (const auto& p : source) t.push_back(Kernel::Point_2(1.3 * p.x() + 0.2 * p.y() + 5, -0.1 * p.x() + 0.9 * p.y()));
+    return t;
+  }();
+  static const Polygon_morpher_2<Kernel> morpher = [] {
+    std::vector<Vertex_pair> pairs;
+    for (std::size_t k = 0; k < 20000; ++k) pairs.push_back({k, k});
+    return Polygon_morpher_2<Kernel>(source, target, pairs);
+  }();
+  for (auto _ : state) {
+    std::size_t points = 0;
+    for (int k = 0; k < 100; ++k) points += morpher.vertices_at(k / 99.0).size();
+    ::benchmark::DoNotOptimize(points);
+  }
+}
+BENCHMARK(frames_20k)->Name("frames/100_of_20000_vertices")->Unit(::benchmark::kMillisecond);
+
+class Recording_reporter : public ::benchmark::ConsoleReporter {
+public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) seconds[run.benchmark_name()] = run.GetAdjustedRealTime() / 1e3;  // ms -> s
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> seconds;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::benchmark::Initialize(&argc, argv);
+  if (::benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  Recording_reporter reporter;
+  ::benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto& s = reporter.seconds;
+  const auto ratio = [&](const char* label, const std::string& slow, double factor, const std::string& fast, double target) {
+    if (!s.count(slow) || !s.count(fast)) return;
+    const double r = s.at(slow) * factor / s.at(fast);
+    std::printf("%-60s %10.0f  (target >= %.0f: %s)\n", label, r, target, r >= target ? "met" : "NOT met");
+  };
+  std::printf("\nRatios measured in this run:\n");
+  ratio("Dijkstra per start x 1500 starts / divide and conquer (real)", "dijkstra_one_start/real/2000x1500/iterations:3",
+        1500, "divide_and_conquer/real/2000x1500", 30000);
+  ratio("one band per start / divide and conquer (random)", "one_band_per_start/random/2000x1500/iterations:1", 1,
+        "divide_and_conquer/random/2000x1500", 1);
+  ::benchmark::Shutdown();
+}
