@@ -35,7 +35,7 @@ struct Batch_options {
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   std::size_t frames = 11;
   std::string format = "wkt";
-  std::size_t max_vertices = 5000;
+  std::size_t max_vertices = 25000;
 };
 
 struct Batch_pair {
