@@ -229,6 +229,38 @@ BOOST_AUTO_TEST_CASE(divide_and_conquer_matches_one_band_per_start) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(multiresolution_is_legal_close_and_exact_below_its_base) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"icon_cow", "icon_deer"}, {"icon_chicken", "icon_rooster"}, {"icon_bison", "icon_cow"},
+      {"country_italy_110m", "icon_cow"}};
+  for (const auto& [a, b] : pairs) {
+    const auto source = load<Epick>(a);
+    const auto target = load<Epick>(b);
+    const Vertex_correspondence exact = compute_vertex_correspondence(source, target);
+    // Small enough for its base: exactly the default solver.
+    Correspondence_options options;
+    options.solver = Correspondence_solver::multiresolution;
+    const Vertex_correspondence whole = compute_vertex_correspondence(source, target, options);
+    BOOST_TEST(same_cost(whole.cost, exact.cost), a << " to " << b);
+    // Forced through two coarser levels.
+    options.multiresolution_base = 64;
+    const Vertex_correspondence approximate = compute_vertex_correspondence(source, target, options);
+    BOOST_TEST(legality_problem(approximate.pairs, source.size(), target.size()) == "", a << " to " << b);
+    BOOST_TEST(approximate.cost >= exact.cost - 1e-9, a << " to " << b);
+    // The stated bound (doc/benchmarks.md): sim_p within 3 % of the exact
+    // optimum even when forced through coarse levels this small.
+    const double gap = (exact.similarity - approximate.similarity) / exact.similarity;
+    BOOST_TEST_MESSAGE(a << " to " << b << ": multiresolution sim_p gap " << gap * 100 << " %");
+    BOOST_TEST(gap <= 0.03, a << " to " << b << " gap " << gap);
+    BOOST_TEST(polygon_similarity(source, target, approximate.pairs) == approximate.similarity, tt::tolerance(1e-12));
+  }
+  Correspondence_options bad;
+  bad.solver = Correspondence_solver::multiresolution;
+  bad.multiresolution_radius = 0;
+  BOOST_CHECK_THROW(compute_vertex_correspondence(load<Epick>("icon_cow"), load<Epick>("icon_deer"), bad),
+                    Invalid_argument_error);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(invariance)

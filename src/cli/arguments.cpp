@@ -70,8 +70,9 @@ void Correspondence_arguments::add_to(CLI::App& command) {
   command.add_option("--hint", hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
   command.add_option("--solver", solver,
                      "correspondence search: dc (all starts by divide and conquer, O(mn log n)), dp (one banded\n"
-                     "dynamic program per start) or dijkstra (Boost.Graph, the paper's search, reference)")
-      ->check(CLI::IsMember({"dc", "dp", "dijkstra"}))
+                     "dynamic program per start), dijkstra (Boost.Graph, the paper's search, reference) or\n"
+                     "multires (approximate, for the largest outlines: exact on a coarse copy, refined in a band)")
+      ->check(CLI::IsMember({"dc", "dp", "dijkstra", "multires"}))
       ->capture_default_str();
   command.add_option("--weights", weights, "sim_t weights W1,W2 for edge ratio and angle (default 0.5,0.5)");
 }
@@ -80,9 +81,10 @@ Correspondence_options Correspondence_arguments::options() const {
   Correspondence_options result;
   if (!hint.empty()) result.hint = parse_vertex_pair(hint, "--hint");
   if (!weights.empty()) result.weights = parse_similarity_weights(weights);
-  result.solver = solver == "dijkstra" ? Correspondence_solver::dijkstra
-                  : solver == "dp"     ? Correspondence_solver::dynamic_programming
-                                       : Correspondence_solver::divide_and_conquer;
+  result.solver = solver == "dijkstra"   ? Correspondence_solver::dijkstra
+                  : solver == "dp"       ? Correspondence_solver::dynamic_programming
+                  : solver == "multires" ? Correspondence_solver::multiresolution
+                                         : Correspondence_solver::divide_and_conquer;
   return result;
 }
 

@@ -38,6 +38,8 @@ cli_test(correspond_json EXIT 0 ARGS correspond ${E} ${F}
   STDOUT "^{\"cost\":[0-9.e-]+,\"pairs\":${e_to_f_pairs},\"similarity\":0\\.937[0-9]*,\"solver\":\"dc\",\"source_vertices\":12,\"start\":\\[0,9\\],\"target_vertices\":10}\n$")
 cli_test(correspond_dijkstra EXIT 0 ARGS correspond ${E} ${F} --solver dijkstra
   STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"dijkstra\"")
+cli_test(correspond_multires EXIT 0 ARGS correspond ${E} ${F} --solver multires
+  STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"multires\"")
 cli_test(correspond_dp EXIT 0 ARGS correspond ${E} ${F} --solver dp
   STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"dp\"")
 cli_test(correspond_hint EXIT 0 ARGS correspond ${E} ${F} --hint 0:0

@@ -13,6 +13,7 @@
 #include <fuzzymorph/correspondence/internal/dijkstra_solver.h>
 #include <fuzzymorph/correspondence/internal/divide_and_conquer_solver.h>
 #include <fuzzymorph/correspondence/internal/dynamic_programming_solver.h>
+#include <fuzzymorph/correspondence/internal/multiresolution_solver.h>
 #include <fuzzymorph/correspondence/similarity_graph.h>
 #include <fuzzymorph/correspondence/triangle_similarity.h>
 #include <fuzzymorph/exceptions.h>
@@ -34,7 +35,8 @@ namespace fuzzymorph {
 enum class Correspondence_solver {
   divide_and_conquer,   ///< all starts at once, Maes' divide and conquer, O(M N log N) (default)
   dynamic_programming,  ///< one banded dynamic program per start, O(N M (M - N + 1))
-  dijkstra              ///< boost::dijkstra_shortest_paths per start, the paper's search (reference)
+  dijkstra,             ///< boost::dijkstra_shortest_paths per start, the paper's search (reference)
+  multiresolution       ///< approximate: exact on a coarse copy, refined in a band (largest outlines)
 };
 
 /// A pair known to correspond: input indices of a source and a target vertex.
@@ -52,6 +54,11 @@ struct Correspondence_options {
   /// With a hint, only paths through this pair are considered.
   std::optional<Vertex_pair> hint;
   Correspondence_solver solver = Correspondence_solver::divide_and_conquer;
+  /// multiresolution: the exact solver runs once the larger outline has at
+  /// most this many vertices; each finer level searches this many columns
+  /// around the projected path and start.
+  std::size_t multiresolution_base = 1500;
+  std::size_t multiresolution_radius = 16;
 };
 
 /// The result, from the caller's point of view (source first, input indices).
@@ -81,7 +88,8 @@ public:
       : source_(normalize_named(source, "source")), target_(normalize_named(target, "target")),
         swapped_(source_.size() < target_.size()),
         matrix_(vertex_triangles(larger().polygon), vertex_triangles(smaller().polygon),
-                checked(weights)) {}
+                checked(weights)),
+        weights_(weights) {}
 
   const Normalized_outline<K>& source() const noexcept { return source_; }
   const Normalized_outline<K>& target() const noexcept { return target_; }
@@ -97,8 +105,13 @@ public:
   /// The best correspondence: through `hint` when given, otherwise over all
   /// start columns (P0 vertex 0 against every vertex of P1), ties going to
   /// the start whose P1 vertex has the smallest input index.
-  Vertex_correspondence solve(const std::optional<Vertex_pair>& hint,
-                              Correspondence_solver solver) const {
+  Vertex_correspondence solve(const Correspondence_options& options) const {
+    return solve(options.hint, options.solver, options.multiresolution_base, options.multiresolution_radius);
+  }
+
+  Vertex_correspondence solve(const std::optional<Vertex_pair>& hint, Correspondence_solver solver,
+                              std::size_t multiresolution_base = 1500,
+                              std::size_t multiresolution_radius = 16) const {
     const std::size_t m = matrix_.rows(), n = matrix_.columns();
     std::size_t row_shift = 0;  // P0 vertex of row 0
     std::vector<std::size_t> starts;
@@ -122,6 +135,16 @@ public:
       check_dijkstra_size(m, n);
       internal::Dijkstra_solver dijkstra(m, n, cost);
       for (std::size_t s : starts) keep_better(best, dijkstra.shortest_path(s), m);
+    } else if (solver == Correspondence_solver::multiresolution && !hint) {
+      if (multiresolution_base < 16 || multiresolution_radius < 1)
+        throw Invalid_argument_error("multiresolution: the base must be at least 16 vertices and the radius at least 1");
+      const auto plain = [](const CGAL::Polygon_2<K>& polygon) {
+        internal::Plain_points points;
+        for (const auto& p : polygon) points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+        return points;
+      };
+      best = internal::multiresolution_path(plain(larger().polygon), plain(smaller().polygon), matrix_, weights_,
+                                            multiresolution_base, multiresolution_radius);
     } else if (solver == Correspondence_solver::divide_and_conquer && !hint) {
       // Without a hint the rows are not shifted: the matrix gives whole rows.
       internal::all_starts_divide_and_conquer_rows(
@@ -218,6 +241,7 @@ private:
   Normalized_outline<K> target_;
   bool swapped_;
   Similarity_matrix matrix_;
+  Similarity_weights weights_;
 };
 
 }  // namespace fuzzymorph

@@ -27,8 +27,7 @@ template <class K>
 Vertex_correspondence compute_vertex_correspondence(const CGAL::Polygon_2<K>& source,
                                                     const CGAL::Polygon_2<K>& target,
                                                     const Correspondence_options& options = {}) {
-  return Fuzzy_correspondence_2<K>(source, target, options.weights)
-      .solve(options.hint, options.solver);
+  return Fuzzy_correspondence_2<K>(source, target, options.weights).solve(options);
 }
 
 }  // namespace fuzzymorph

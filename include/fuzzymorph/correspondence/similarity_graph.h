@@ -58,22 +58,20 @@ public:
   double cost(std::size_t i, std::size_t j) const { return 1.0 - similarity(i, j); }
   double at(std::size_t i, std::size_t j) const { return cost(i, j); }
 
-  /// The costs of row i for the columns from..to (inclusive; columns N..2N-1
-  /// repeat 0..N-1, as in the extended graph) into out[0..].
+  /// The costs of row i for the columns from..to (inclusive; column j is
+  /// vertex j mod N, as in the extended graph) into out[0..].
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
     const std::size_t n = columns_.size();
     if (is_dense()) {
       const std::size_t m = rows_.size();
-      std::size_t skewed = index_column(i, from >= n ? from - n : from);
+      std::size_t skewed = index_column(i, from % n);
       for (std::size_t j = from; j <= to; ++j) {
         *out++ = 1.0 - values_[skewed * m + i];
         if (++skewed == n) skewed = 0;
       }
     } else {
-      const std::size_t split = std::min(to + 1, n);
-      for (std::size_t j = from; j < split; ++j) *out++ = 1.0 - triangle_similarity(rows_[i], columns_[j], weights_);
-      for (std::size_t j = std::max(from, n); j <= to; ++j)
-        *out++ = 1.0 - triangle_similarity(rows_[i], columns_[j - n], weights_);
+      for (std::size_t j = from, c = from % n; j <= to; ++j, c = c + 1 == n ? 0 : c + 1)
+        *out++ = 1.0 - triangle_similarity(rows_[i], columns_[c], weights_);
     }
   }
 

@@ -68,7 +68,7 @@ public:
     const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
     source_ = problem.source();
     target_ = problem.target();
-    correspondence_ = problem.solve(options.correspondence.hint, options.correspondence.solver);
+    correspondence_ = problem.solve(options.correspondence);
     control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
     prepare();
   }

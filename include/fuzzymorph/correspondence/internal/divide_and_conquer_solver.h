@@ -42,7 +42,8 @@ using Column_path = std::vector<std::uint32_t>;
 /// fills `path` (M + 1 absolute columns).
 ///
 /// `Row_costs` provides `fill(i, from, to, out)`: the node weights of row i
-/// for the absolute columns from..to (inclusive, below 2N) into out[0..].
+/// for the absolute columns from..to (inclusive; column j is vertex j mod N)
+/// into out[0..].
 /// Rows of a band only widen or shift by one column from row to row, so one
 /// padding cell of +infinity on each side of the previous row replaces all
 /// bounds tests in the inner loop.
@@ -103,7 +104,7 @@ public:
       current_[0] = infinity;
       std::swap(previous_, current_);
     }
-    const double total = previous_[1] + costs_.at(0, start);
+    const double total = previous_[1] + costs_.at(0, start % n_);
 
     path.resize(m_ + 1);
     std::size_t j = start + n_;
@@ -130,7 +131,7 @@ struct Callable_row_costs {
   const Cost& cost;
   std::size_t n;
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
-    for (std::size_t j = from; j <= to; ++j) *out++ = cost(i, j >= n ? j - n : j);
+    for (std::size_t j = from, c = from % n; j <= to; ++j, c = c + 1 == n ? 0 : c + 1) *out++ = cost(i, c);
   }
   double at(std::size_t i, std::size_t j) const { return cost(i, j); }
 };
