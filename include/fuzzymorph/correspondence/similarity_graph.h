@@ -41,6 +41,8 @@ public:
       : rows_(std::move(rows)), columns_(std::move(columns)), weights_(w) {
     const std::size_t m = rows_.size(), n = columns_.size();
     if (m * n <= dense_limit) {
+      shift_.resize(m);
+      for (std::size_t i = 0; i < m; ++i) shift_[i] = (i * n / m) % n;
       values_.resize(m * n);
       for (std::size_t i = 0; i < m; ++i)
         for (std::size_t j = 0; j < n; ++j) values_[index(i, j)] = triangle_similarity(rows_[i], columns_[j], weights_);
@@ -64,14 +66,14 @@ public:
     const std::size_t n = columns_.size();
     if (is_dense()) {
       const std::size_t m = rows_.size();
-      std::size_t skewed = index_column(i, from % n);
+      std::size_t skewed = index_column(i, from < n ? from : from < 2 * n ? from - n : from % n);
       for (std::size_t j = from; j <= to; ++j) {
         *out++ = 1.0 - values_[skewed * m + i];
         if (++skewed == n) skewed = 0;
       }
     } else {
       for (std::size_t j = from, c = from % n; j <= to; ++j, c = c + 1 == n ? 0 : c + 1)
-        *out++ = 1.0 - triangle_similarity(rows_[i], columns_[c], weights_);
+        *out++ = 1.0 - triangle_similarity(rows_[i], columns_[c], weights_);  // per cell dominates here
     }
   }
 
@@ -81,16 +83,18 @@ private:
   // column-major. A band that walks down the rows then reads consecutive
   // memory in each of its few skewed columns instead of one cache line per
   // row of a row-major matrix.
+  // Dense storage only (shift_ is filled with it); no division per call,
+  // it runs once per band row.
   std::size_t index_column(std::size_t i, std::size_t j) const {
-    const std::size_t n = columns_.size();
-    const std::size_t shift = (i * n / rows_.size()) % n;
-    return j >= shift ? j - shift : j + n - shift;
+    const std::size_t shift = shift_[i];
+    return j >= shift ? j - shift : j + columns_.size() - shift;
   }
   std::size_t index(std::size_t i, std::size_t j) const { return index_column(i, j) * rows_.size() + i; }
 
   std::vector<Vertex_triangle> rows_;
   std::vector<Vertex_triangle> columns_;
   Similarity_weights weights_;
+  std::vector<std::size_t> shift_;
   std::vector<double> values_;
 };
 

@@ -104,7 +104,7 @@ public:
       current_[0] = infinity;
       std::swap(previous_, current_);
     }
-    const double total = previous_[1] + costs_.at(0, start % n_);
+    const double total = previous_[1] + costs_.at(0, start < n_ ? start : start % n_);
 
     path.resize(m_ + 1);
     std::size_t j = start + n_;
@@ -131,7 +131,8 @@ struct Callable_row_costs {
   const Cost& cost;
   std::size_t n;
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
-    for (std::size_t j = from, c = from % n; j <= to; ++j, c = c + 1 == n ? 0 : c + 1) *out++ = cost(i, c);
+    std::size_t c = from < n ? from : from % n;
+    for (std::size_t j = from; j <= to; ++j, c = c + 1 == n ? 0 : c + 1) *out++ = cost(i, c);
   }
   double at(std::size_t i, std::size_t j) const { return cost(i, j); }
 };
