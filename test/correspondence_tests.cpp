@@ -44,7 +44,6 @@ void check_against_brute_force(const Ring& source_ring, const Ring& target_ring,
   const Fuzzy_correspondence_2<K> problem(source, target);
   const bool swapped = source_ring.size() < target_ring.size();
   const std::size_t big = std::max(source_ring.size(), target_ring.size());
-  const std::size_t small = std::min(source_ring.size(), target_ring.size());
 
   const Brute_force_optimum oracle = brute_force_optimum(problem.similarity_matrix());
   for (const Correspondence_solver solver : {dc, dp, dijkstra}) {
@@ -72,7 +71,6 @@ void check_against_brute_force(const Ring& source_ring, const Ring& target_ring,
     }
   }
   BOOST_TEST(oracle.paths > 0u);
-  (void)small;
 }
 
 }  // namespace
@@ -390,7 +388,8 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(reference_cases)
 
 // E (12 vertices) to F (10 vertices), DejaVu Sans, fully automatic.
-// Drawn and checked (doc/figures/correspondence_E_to_F.svg): the middle arm,
+// Drawn and checked (doc/figures/correspondence_E_to_F.svg, made by the
+// command in doc/correspondence.md): the middle arm,
 // the top arm and the inner corners of E go to their counterparts in F; E's
 // bottom arm (1, 2, 3) folds onto F's foot (0, 1, 2); E's bottom-left corner
 // 0 goes with the top-left corner 11 to F's top-left corner 9. That last pair

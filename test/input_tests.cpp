@@ -178,6 +178,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(accepts_degenerate_but_valid_outlines, K, Kernels)
 }
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(non_finite_coordinates_are_rejected, K, Kernels) {
+  // An exact number type cannot hold NaN (the readers reject it before), so
+  // this runs for the floating-point kernels only.
   if constexpr (std::is_floating_point_v<typename K::FT>) {
     for (const double bad : {std::numeric_limits<double>::quiet_NaN(),
                              std::numeric_limits<double>::infinity()}) {
@@ -187,9 +189,6 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(non_finite_coordinates_are_rejected, K, Kernels) {
                  static_cast<int>(Outline_defect::non_finite_coordinate));
       BOOST_TEST(contains(check.reason, "vertex 2"), check.reason);
     }
-  } else {
-    // An exact number type cannot hold NaN; the readers reject it before.
-    BOOST_TEST(true);
   }
 }
 

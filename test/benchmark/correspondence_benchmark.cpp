@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
@@ -67,6 +68,27 @@ void all_starts_random(::benchmark::State& state) {
   }
 }
 BENCHMARK(all_starts_random)->Name("divide_and_conquer/random/2000x1500")->Unit(::benchmark::kMillisecond);
+
+// How the cost grows: random weights, n = 3m/4 (doc/benchmarks.md).
+void all_starts_growth(::benchmark::State& state) {
+  const std::size_t m = static_cast<std::size_t>(state.range(0)), n = m * 3 / 4;
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  Random_costs costs{n, std::vector<double>(m * n)};
+  for (double& v : costs.w) v = uniform(random);
+  for (auto _ : state) {
+    double best = 1e300;
+    internal::all_starts_divide_and_conquer(m, n, costs, [&](std::size_t, double c, const internal::Column_path&) {
+      best = std::min(best, c);
+    });
+    ::benchmark::DoNotOptimize(best);
+  }
+  state.counters["ns_per_mn_log2n"] = ::benchmark::Counter(
+      static_cast<double>(m) * static_cast<double>(n) * std::log2(static_cast<double>(n)) / 1e9,
+      ::benchmark::Counter::kIsIterationInvariantRate | ::benchmark::Counter::kInvert);
+}
+BENCHMARK(all_starts_growth)->Name("divide_and_conquer/random/m")->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)
+    ->Unit(::benchmark::kMillisecond);
 
 void one_band_per_start(::benchmark::State& state) {
   const auto& costs = random_costs();

@@ -140,7 +140,7 @@ public:
         throw Invalid_argument_error("multiresolution: the base must be at least 16 vertices and the radius at least 1");
       const auto plain = [](const CGAL::Polygon_2<K>& polygon) {
         internal::Plain_points points;
-        for (const auto& p : polygon) points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+        for (const auto& p : polygon) points.push_back(internal::Plain_points::Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y())));
         return points;
       };
       best = internal::multiresolution_path(plain(larger().polygon), plain(smaller().polygon), matrix_, weights_,

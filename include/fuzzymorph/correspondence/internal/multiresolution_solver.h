@@ -22,10 +22,12 @@
 #include <fuzzymorph/correspondence/similarity_graph.h>
 #include <fuzzymorph/correspondence/triangle_similarity.h>
 
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Simple_cartesian.h>
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -33,27 +35,8 @@
 namespace fuzzymorph {
 namespace internal {
 
-using Plain_points = std::vector<std::array<double, 2>>;
-
-inline std::vector<Vertex_triangle> plain_vertex_triangles(const Plain_points& p) {
-  std::vector<Vertex_triangle> t;
-  const std::size_t n = p.size();
-  t.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto& a = p[(k + n - 1) % n];
-    const auto& b = p[k];
-    const auto& c = p[(k + 1) % n];
-    const double px = a[0] - b[0], py = a[1] - b[1], nx = c[0] - b[0], ny = c[1] - b[1];
-    Vertex_triangle v;
-    v.previous_edge = std::hypot(px, py);
-    v.next_edge = std::hypot(nx, ny);
-    const double cross = nx * py - ny * px, dot = nx * px + ny * py;
-    v.angle = cross == 0 ? (dot < 0 ? 180.0 : 0.0) : std::atan2(cross, dot) * (180.0 / M_PI);
-    if (v.angle < 0) v.angle += 360.0;
-    t.push_back(v);
-  }
-  return t;
-}
+/// Outline points in double: the coarse levels only need their vertex triangles.
+using Plain_points = CGAL::Polygon_2<CGAL::Simple_cartesian<double>>;
 
 inline Plain_points every_other(const Plain_points& p) {
   Plain_points out;
@@ -123,7 +106,7 @@ inline std::vector<Cyclic_path> multiresolution_paths(const Plain_points& rows, 
     return result;
   }
   const Plain_points coarse_rows = every_other(rows), coarse_columns = every_other(columns);
-  const Similarity_matrix coarse(plain_vertex_triangles(coarse_rows), plain_vertex_triangles(coarse_columns), w);
+  const Similarity_matrix coarse(vertex_triangles(coarse_rows), vertex_triangles(coarse_columns), w);
   for (const Cyclic_path& rough :
        multiresolution_paths(coarse_rows, coarse_columns, coarse, w, base, radius, keep))
     result.push_back(refine(rough, coarse_rows.size(), coarse_columns.size(), m, n, matrix, radius));
