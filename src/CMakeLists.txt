@@ -12,7 +12,8 @@ fuzzymorph_embed_files(
     ${demo_dir}/icon_cow.wkt ${demo_dir}/icon_deer.wkt
     ${demo_dir}/icon_chicken.wkt ${demo_dir}/icon_rooster.wkt
     ${demo_dir}/icon_high_kick.wkt ${demo_dir}/icon_body_balance.wkt
-    ${demo_dir}/prim_circle64.wkt ${demo_dir}/prim_hexagon.wkt
+    ${demo_dir}/prim_circle64.svgpath ${demo_dir}/prim_hexagon.wkt
+    ${demo_dir}/glyph_sans_C.svgpath ${demo_dir}/glyph_sans_G.svgpath
     ${demo_dir}/country_italy_110m.wkt ${demo_dir}/country_italy_10m.wkt
     ${demo_dir}/SOURCES.md)
 

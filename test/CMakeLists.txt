@@ -7,6 +7,7 @@ add_executable(fuzzymorph_tests
   similarity_tests.cpp
   correspondence_tests.cpp
   interpolation_tests.cpp
+  curve_tests.cpp
   io_tests.cpp)
 target_link_libraries(fuzzymorph_tests PRIVATE fuzzymorph::fuzzymorph Boost::unit_test_framework)
 target_compile_definitions(fuzzymorph_tests PRIVATE
@@ -16,10 +17,11 @@ fuzzymorph_target_defaults(fuzzymorph_tests)
 
 # One CTest entry per top-level suite, so failures are reported by topic.
 set(suites
-  wkt geojson svg_path frame_writers outline_validation normalization
+  wkt geojson svg_path svg_path_curves frame_writers outline_validation normalization
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
   solvers solver_agreement invariance degenerate_outlines reference_cases bad_arguments
-  polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens)
+  polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens
+  curve_flattening key_points curve_morph)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)

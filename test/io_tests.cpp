@@ -312,14 +312,30 @@ BOOST_AUTO_TEST_CASE(closing_point_is_dropped_z_is_optional_and_a_bom_skipped) {
 }
 
 BOOST_AUTO_TEST_CASE(only_the_first_subpath_is_read) {
-  // The first subpath ends at Z or at the next moveto; the rest is ignored,
-  // curves and malformed text included.
+  // The first subpath ends at Z or at the next moveto; the rest is parsed
+  // (curves allowed there) but ignored.
   const std::vector<std::string> paths = {
       "M 0 0 L 4 0 L 4 3 Z M 1 1 L 2 1 L 2 2 Z", "M 0 0 L 4 0 L 4 3 z m 1 1 c 1 1 2 2 3 3",
-      "M 0 0 L 4 0 L 4 3 M 9 9 L", "M 0 0 L 4 0 L 4 3 Z L 7 7 ???"};
+      "M 0 0 L 4 0 L 4 3 M 9 9 L 8 8 A 1 1 0 0 1 5 5", "M 0 0 L 4 0 L 4 3 Z L 7 7 Q 1 1 2 2 T 3 3 s 1 1 2 2"};
   for (const std::string& path : paths) {
     const Ring ring = ring_of(read_svg_path_polygon<Epick>(path));
     BOOST_TEST(ring == (Ring{{0, 0}, {4, 0}, {4, 3}}), path);
+  }
+  // Vertex k is the k-th point visited: a zero-length line is a vertex.
+  const Ring repeated = ring_of(read_svg_path_polygon<Epick>("M 0 0 L 0 0 L 4 0 4 0 L 4 3 Z"));
+  BOOST_TEST(repeated == (Ring{{0, 0}, {0, 0}, {4, 0}, {4, 0}, {4, 3}}));
+  // Malformed data after the first subpath is still an error.
+  const std::vector<Error_case> cases = {
+      {"M 0 0 L 4 0 L 4 3 M 9 9 L", 1, 26, "expected a number after L, reached the end of the path data"},
+      {"M 0 0 L 4 0 L 4 3 Z L 7 7 ???", 1, 27, "expected a path command or a number, found '?'"},
+      {"M 0 0 L 4 0 L 4 3 Z 5 5", 1, 21, "expected a path command after Z (it takes no numbers), found '5'"},
+      {"M 0 0 L 4 0 L 4 3 Z\nm 1 1 c 1 1 2 2 3", 2, 18, "a number (the y coordinate of the end point)"},
+  };
+  for (const Error_case& c : cases) {
+    const Parse_error e = parse_error_of([&] { read_svg_path_polygon<Epick>(c.text); }, c.text);
+    BOOST_TEST(e.line() == c.line, c.text << " -> " << e.what());
+    BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
+    BOOST_TEST(contains(e.what(), c.says), c.text << " -> " << e.what());
   }
 }
 
@@ -339,10 +355,13 @@ BOOST_AUTO_TEST_CASE(malformed_path_data_is_rejected_with_its_position) {
       {"L 1 2 L 3 4", 1, 1, "starting with a moveto command (M or m), found 'L'"},
       {"10 20", 1, 1, "starting with a moveto command"},
       {"M 0 0 L 1 0 C 1 1 2 2 3 3 Z", 1, 13,
-       "expected a polygonal command (M, L, H, V, Z); curves are not supported yet, found 'C'"},
-      {"M 0 0\nL 1 0\n  a 5 5 0 0 1 0 0", 3, 3, "curves are not supported yet"},
+       "expected a polygonal command (M, L, H, V or Z); curves (C, S, Q, T, A) are read by "
+       "read_svg_path_curve, found 'C'"},
+      {"M 0 0\nL 1 0\n  a 5 5 0 0 1 0 0", 3, 3, "curves (C, S, Q, T, A) are read by read_svg_path_curve"},
       {"M 0 0 L 1 0 q 1 1 2 2", 1, 13, "curves"},
-      {"M 0 0 L 1 0 X 1 2", 1, 13, "expected a path command (M, L, H, V or Z), found 'X'"},
+      {"M 0 0 1 0 0 1 t 1 1 Z M 1 1 S 1 1 2 2", 1, 15, "read_svg_path_curve, found 't'"},
+      {"M 0 0 L 1 0 A 0 0 0 0 1 0 1", 1, 13, "read_svg_path_curve, found 'A'"},  // a line in SVG, still an arc command
+      {"M 0 0 L 1 0 X 1 2", 1, 13, "expected a path command (M, L, H, V, C, S, Q, T, A or Z), found 'X'"},
       {"M 0 0 L 1 0 # 1 2", 1, 13, "expected a path command or a number, found '#'"},
       {"M 0 0 L 1", 1, 10, "a number (the y coordinate), reached the end of the path data"},
       {"M 0 0 L 1 Z", 1, 11, "a number (the y coordinate), found 'Z'"},
@@ -370,7 +389,7 @@ BOOST_AUTO_TEST_CASE(malformed_path_data_is_rejected_with_its_position) {
 
 BOOST_AUTO_TEST_CASE(svg_file_errors_carry_positions_in_the_file) {
   const std::vector<Error_case> cases = {
-      {"io/bad_curve.svg", 5, 18, "curves are not supported yet, found 'Q'"},
+      {"io/bad_curve.svg", 5, 18, "curves (C, S, Q, T, A) are read by read_svg_path_curve, found 'Q'"},
       {"io/no_path.svg", 6, 1, "a <path> element with a 'd' attribute, found none"},
   };
   for (const Error_case& c : cases) {
@@ -430,6 +449,482 @@ BOOST_AUTO_TEST_CASE(missing_and_directory_files_are_errors) {
     BOOST_FAIL("a directory read");
   } catch (const Error& e) {
     BOOST_TEST(contains(e.what(), "is a directory"), e.what());
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+#include <fuzzymorph/io/internal/svg_path_parser.h>
+#include <fuzzymorph/io/read_svg_path_curve.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+BOOST_AUTO_TEST_SUITE(svg_path_curves)
+
+namespace {
+
+std::string str(const Plane_point& p) {
+  std::ostringstream out;
+  out << std::setprecision(17) << '(' << p[0] << ", " << p[1] << ')';
+  return out.str();
+}
+
+/// Equal within `tolerance` relative to the larger coordinate (at least 1).
+bool near(const Plane_point& a, const Plane_point& b, double tolerance = 1e-12) {
+  const double scale = std::max({1.0, std::fabs(a[0]), std::fabs(a[1]), std::fabs(b[0]), std::fabs(b[1])});
+  return std::fabs(a[0] - b[0]) <= tolerance * scale && std::fabs(a[1] - b[1]) <= tolerance * scale;
+}
+
+bool near(double a, double b, double tolerance = 1e-12) {
+  return std::fabs(a - b) <= tolerance * std::max({1.0, std::fabs(a), std::fabs(b)});
+}
+
+/// The segment has `kind` and exactly the control points `points` (start first).
+void check_segment(const Curve_segment& segment, Segment_kind kind, const std::vector<Plane_point>& points,
+                   const std::string& label) {
+  BOOST_TEST((segment.kind() == kind), label << ": kind " << static_cast<int>(segment.kind()));
+  if (segment.kind() != kind) return;
+  const int last = kind == Segment_kind::arc ? 1 : segment.degree();
+  BOOST_TEST(static_cast<std::size_t>(last + 1) == points.size(), label);
+  for (int k = 0; k <= last && static_cast<std::size_t>(k) < points.size(); ++k) {
+    const Plane_point& p = kind == Segment_kind::arc ? (k == 0 ? segment.start() : segment.end())
+                                                     : segment.control_point(k);
+    BOOST_TEST((p == points[static_cast<std::size_t>(k)]),
+               label << ": point " << k << " is " << str(p) << ", expected " << str(points[static_cast<std::size_t>(k)]));
+  }
+}
+
+/// The outline has exactly these segments.
+void check_segments(const Curved_outline_2& outline,
+                   const std::vector<std::pair<Segment_kind, std::vector<Plane_point>>>& expected,
+                   const std::string& label) {
+  BOOST_TEST(outline.size() == expected.size(), label);
+  for (std::size_t k = 0; k < outline.size() && k < expected.size(); ++k)
+    check_segment(outline.segments[k], expected[k].first, expected[k].second, label + ", segment " + std::to_string(k));
+}
+
+const Segment_kind line = Segment_kind::line, quadratic = Segment_kind::quadratic, cubic = Segment_kind::cubic,
+                   arc = Segment_kind::arc;
+
+/// The single arc the path data starts with.
+Curve_segment first_arc(const std::string& path) {
+  const Curved_outline_2 outline = read_svg_path_curve(path).outline;
+  BOOST_REQUIRE_MESSAGE(!outline.segments.empty() && outline.segments.front().kind() == arc, "no arc in " << path);
+  return outline.segments.front();
+}
+
+std::string number(double x) {
+  std::ostringstream out;
+  out << std::setprecision(17) << x;
+  return out.str();
+}
+
+const double pi = 3.14159265358979323846;
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(lines_and_beziers_absolute_and_relative) {
+  for (const std::string path : {"M0 0 C1 2 3 4 5 6", "m0 0 c1 2 3 4 5 6", "M0,0C1,2,3,4,5,6z", "M0 0c1 2 3 4 5 6Z"})
+    check_segments(read_svg_path_curve(path).outline,
+                  {{cubic, {{0, 0}, {1, 2}, {3, 4}, {5, 6}}}, {line, {{5, 6}, {0, 0}}}}, path);
+  // Every relative control point is relative to the segment's start.
+  for (const std::string path : {"M10 10 C11 12 13 14 15 16", "M10 10 c1 2 3 4 5 6", "m10 10 c1 2 3 4 5 6"})
+    check_segments(read_svg_path_curve(path).outline,
+                  {{cubic, {{10, 10}, {11, 12}, {13, 14}, {15, 16}}}, {line, {{15, 16}, {10, 10}}}}, path);
+  for (const std::string path : {"M1 1 Q2 3 4 5", "m1 1 q1 2 3 4"})
+    check_segments(read_svg_path_curve(path).outline, {{quadratic, {{1, 1}, {2, 3}, {4, 5}}}, {line, {{4, 5}, {1, 1}}}},
+                  path);
+  for (const std::string path : {"M1 1 H4 V5 L1 5 Z", "m1 1 h3 v4 l-3 0 z", "M1 1 H4 V5 H1"})
+    check_segments(read_svg_path_curve(path).outline,
+                   {{line, {{1, 1}, {4, 1}}}, {line, {{4, 1}, {4, 5}}}, {line, {{4, 5}, {1, 5}}}, {line, {{1, 5}, {1, 1}}}},
+                   path);
+  // H and V repeat too.
+  check_segments(read_svg_path_curve("M1 1 h1 2 v2 2 L1 5").outline,
+                 {{line, {{1, 1}, {2, 1}}},
+                  {line, {{2, 1}, {4, 1}}},
+                  {line, {{4, 1}, {4, 3}}},
+                  {line, {{4, 3}, {4, 5}}},
+                  {line, {{4, 5}, {1, 5}}},
+                  {line, {{1, 5}, {1, 1}}}},
+                 "M1 1 h1 2 v2 2 L1 5");
+  // Implicit repeats: a second argument group is a second segment.
+  for (const std::string path : {"M0 0 C1 1 2 2 3 3 4 4 5 5 6 6", "m0 0 c1 1 2 2 3 3 1 1 2 2 3 3", "M0 0C1 1 2 2 3 3,4 4 5 5 6 6"})
+    check_segments(read_svg_path_curve(path).outline,
+                  {{cubic, {{0, 0}, {1, 1}, {2, 2}, {3, 3}}},
+                   {cubic, {{3, 3}, {4, 4}, {5, 5}, {6, 6}}},
+                   {line, {{6, 6}, {0, 0}}}},
+                  path);
+  for (const std::string path : {"M0 0 Q1 1 2 0 3 -1 4 0", "m0 0 q1 1 2 0 1 -1 2 0"})
+    check_segments(read_svg_path_curve(path).outline,
+                  {{quadratic, {{0, 0}, {1, 1}, {2, 0}}}, {quadratic, {{2, 0}, {3, -1}, {4, 0}}}, {line, {{4, 0}, {0, 0}}}},
+                  path);
+  // Pairs after M are lines, after m relative lines.
+  check_segments(read_svg_path_curve("M 1 1 2 2 3 3").outline,
+                {{line, {{1, 1}, {2, 2}}}, {line, {{2, 2}, {3, 3}}}, {line, {{3, 3}, {1, 1}}}}, "M 1 1 2 2 3 3");
+  check_segments(read_svg_path_curve("m 1 1 2 2 3 3").outline,
+                {{line, {{1, 1}, {3, 3}}}, {line, {{3, 3}, {6, 6}}}, {line, {{6, 6}, {1, 1}}}}, "m 1 1 2 2 3 3");
+}
+
+BOOST_AUTO_TEST_CASE(the_parser_records_subpaths_offsets_and_the_point_after_z) {
+  // After Z the current point is the subpath's start: a relative command
+  // there is relative to it, and starts a new subpath at it.
+  const internal::Svg_path path = internal::parse_svg_path_data("M1 1 L5 1 5 5 Z l2 3 z m1 0 c1 1 2 2 3 3 Z");
+  BOOST_REQUIRE(path.size() == 3u);
+  BOOST_TEST((path[0].start == Plane_point{1, 1}));
+  BOOST_TEST(path[0].closed);
+  BOOST_TEST(path[0].segments.size() == 2u);
+  BOOST_TEST(path[0].segments[0].offset == 5u);   // the letter L
+  BOOST_TEST(path[0].segments[1].offset == 10u);  // its second argument group
+  BOOST_TEST(path[0].segments[1].command == 'L');
+  BOOST_TEST((path[1].start == Plane_point{1, 1}));
+  BOOST_TEST(path[1].offset == 16u);
+  BOOST_REQUIRE(path[1].segments.size() == 1u);
+  check_segment(path[1].segments[0].segment, line, {{1, 1}, {3, 4}}, "l2 3 after Z");
+  BOOST_TEST(path[1].segments[0].command == 'l');
+  BOOST_TEST(path[1].closed);
+  // m after z: relative to the start of the closed subpath.
+  BOOST_TEST((path[2].start == Plane_point{2, 1}));
+  BOOST_REQUIRE(path[2].segments.size() == 1u);
+  check_segment(path[2].segments[0].segment, cubic, {{2, 1}, {3, 2}, {4, 3}, {5, 4}}, "c after m after z");
+  BOOST_TEST(path[2].closed);
+
+  // Implicit linetos after M report L and the offset of their pair;
+  // degenerate segments are recorded.
+  const internal::Svg_path implicit = internal::parse_svg_path_data("M 0 0 1 0 L 1 0 m 5 5");
+  BOOST_REQUIRE(implicit.size() == 2u);
+  BOOST_REQUIRE(implicit[0].segments.size() == 2u);
+  BOOST_TEST(implicit[0].segments[0].offset == 6u);
+  BOOST_TEST(implicit[0].segments[0].command == 'L');
+  BOOST_TEST(implicit[0].segments[1].segment.is_degenerate());
+  BOOST_TEST(!implicit[0].closed);
+  BOOST_TEST((implicit[1].start == Plane_point{6, 5}));
+  BOOST_TEST(implicit[1].segments.empty());
+}
+
+BOOST_AUTO_TEST_CASE(s_and_t_reflect_the_previous_control_point) {
+  using Expected = std::vector<std::pair<Segment_kind, std::vector<Plane_point>>>;
+  // S after C: the reflection of C's second control point about the current point.
+  const Expected s_after_c = {{cubic, {{0, 0}, {1, 2}, {3, 4}, {5, 5}}},
+                              {cubic, {{5, 5}, {7, 6}, {9, 8}, {10, 10}}},
+                              {line, {{10, 10}, {0, 0}}}};
+  for (const std::string path : {"M0 0 C1 2 3 4 5 5 S9 8 10 10", "m0 0 c1 2 3 4 5 5 s4 3 5 5", "M0 0 C1 2 3 4 5 5 s4 3 5 5"})
+    check_segments(read_svg_path_curve(path).outline, s_after_c, path);
+  // S after S reflects the previous S's second control point (also in an implicit repeat).
+  for (const std::string path : {"M0 0 C1 2 3 4 5 5 S9 8 10 10 S12 16 20 20", "M0 0 C1 2 3 4 5 5 S9 8 10 10 12 16 20 20"})
+    check_segments(read_svg_path_curve(path).outline,
+                  {s_after_c[0], s_after_c[1], {cubic, {{10, 10}, {11, 12}, {12, 16}, {20, 20}}}, {line, {{20, 20}, {0, 0}}}},
+                  path);
+  // S after anything else (L, Q, a first S): the first control point is the current point.
+  check_segments(read_svg_path_curve("M0 0 L5 5 S9 8 10 10").outline,
+                {{line, {{0, 0}, {5, 5}}}, {cubic, {{5, 5}, {5, 5}, {9, 8}, {10, 10}}}, {line, {{10, 10}, {0, 0}}}},
+                "S after L");
+  check_segments(read_svg_path_curve("M0 0 Q2 4 5 5 S9 8 10 10").outline,
+                {{quadratic, {{0, 0}, {2, 4}, {5, 5}}}, {cubic, {{5, 5}, {5, 5}, {9, 8}, {10, 10}}},
+                 {line, {{10, 10}, {0, 0}}}},
+                "S after Q");
+  check_segments(read_svg_path_curve("M0 0 S9 8 10 10").outline,
+                {{cubic, {{0, 0}, {0, 0}, {9, 8}, {10, 10}}}, {line, {{10, 10}, {0, 0}}}}, "S first");
+  // T after Q reflects Q's control point; T after T chains the reflections.
+  const Expected t_after_q = {{quadratic, {{0, 0}, {2, 4}, {5, 5}}},
+                              {quadratic, {{5, 5}, {8, 6}, {10, 10}}},
+                              {quadratic, {{10, 10}, {12, 14}, {12, 20}}},
+                              {line, {{12, 20}, {0, 0}}}};
+  for (const std::string path : {"M0 0 Q2 4 5 5 T10 10 T12 20", "M0 0 Q2 4 5 5 T10 10 12 20", "m0 0 q2 4 5 5 t5 5 2 10"})
+    check_segments(read_svg_path_curve(path).outline, t_after_q, path);
+  // A T that ends where it starts still passes its control point on.
+  check_segments(read_svg_path_curve("M0 0 Q2 4 5 5 T5 5 T10 10").outline,
+                {{quadratic, {{0, 0}, {2, 4}, {5, 5}}},
+                 {quadratic, {{5, 5}, {8, 6}, {5, 5}}},
+                 {quadratic, {{5, 5}, {2, 4}, {10, 10}}},
+                 {line, {{10, 10}, {0, 0}}}},
+                "T loop then T");
+  // T after a non-quadratic: the control point is the current point, and the next T reflects that.
+  check_segments(read_svg_path_curve("M0 0 L5 5 T10 10 T12 20").outline,
+                {{line, {{0, 0}, {5, 5}}},
+                 {quadratic, {{5, 5}, {5, 5}, {10, 10}}},
+                 {quadratic, {{10, 10}, {15, 15}, {12, 20}}},
+                 {line, {{12, 20}, {0, 0}}}},
+                "T after L");
+  check_segments(read_svg_path_curve("M0 0 C1 2 3 4 5 5 T10 10").outline,
+                {{cubic, {{0, 0}, {1, 2}, {3, 4}, {5, 5}}}, {quadratic, {{5, 5}, {5, 5}, {10, 10}}},
+                 {line, {{10, 10}, {0, 0}}}},
+                "T after C");
+  // A closepath between breaks the reflection.
+  const internal::Svg_path closed = internal::parse_svg_path_data("M0 0 Q2 4 5 5 Z T10 10");
+  BOOST_REQUIRE(closed.size() == 2u);
+  BOOST_REQUIRE(closed[1].segments.size() == 1u);
+  check_segment(closed[1].segments[0].segment, quadratic, {{0, 0}, {0, 0}, {10, 10}}, "T after Z");
+}
+
+BOOST_AUTO_TEST_CASE(arcs_of_a_circle_with_every_flag_combination) {
+  // The quarter from (5, 0) to (0, 5) of circles of radius 5: the small arcs
+  // have |sweep| pi/2, the large ones 3 pi/2; sweep 1 is a positive angle.
+  struct Case {
+    const char* flags;
+    Plane_point center;
+    double sweep;
+    Plane_point middle;
+  };
+  const double h = 5 / std::sqrt(2.0);
+  const std::vector<Case> cases = {
+      {"0 1", {0, 0}, pi / 2, {h, h}},
+      {"0 0", {5, 5}, -pi / 2, {5 - h, 5 - h}},
+      {"1 1", {5, 5}, 3 * pi / 2, {5 + h, 5 + h}},
+      {"1 0", {0, 0}, -3 * pi / 2, {-h, -h}},
+  };
+  for (const Case& c : cases) {
+    for (const std::string& path :
+         {"M5 0 A5 5 0 " + std::string(c.flags) + " 0 5", "M5 0 a5 5 0 " + std::string(c.flags) + " -5 5"}) {
+      const Curve_segment s = first_arc(path);
+      BOOST_TEST(near(s.arc().center, c.center), path << ": centre " << str(s.arc().center));
+      BOOST_TEST(near(s.arc().sweep_angle, c.sweep), path << ": sweep " << s.arc().sweep_angle);
+      BOOST_TEST(near(s.arc().rx, 5), path);
+      BOOST_TEST(near(s.arc().ry, 5), path);
+      BOOST_TEST((s.point_at(0) == Plane_point{5, 0}), path);
+      BOOST_TEST((s.point_at(1) == Plane_point{0, 5}), path);
+      for (const double u : {0.0, 0.25, 0.5, 1.0}) {
+        const Plane_point p = s.point_at(u);
+        BOOST_TEST(near(std::hypot(p[0] - c.center[0], p[1] - c.center[1]), 5), path << " at " << u << ": " << str(p));
+      }
+      // The end of the angle range is the end point too.
+      BOOST_TEST(near(s.arc().point_at_angle(s.arc().start_angle + s.arc().sweep_angle), Plane_point{0, 5}), path);
+      BOOST_TEST(near(s.point_at(0.5), c.middle), path << ": middle " << str(s.point_at(0.5)));
+    }
+  }
+  // Half circles: the large-arc flag does not matter, the sweep flag picks the side.
+  for (const std::string large : {"0", "1"}) {
+    const Curve_segment positive = first_arc("M-5 0 A5 5 0 " + large + " 1 5 0");
+    BOOST_TEST(near(positive.arc().center, Plane_point{0, 0}));
+    BOOST_TEST(near(positive.arc().sweep_angle, pi));
+    BOOST_TEST(near(positive.point_at(0.5), Plane_point{0, -5}), str(positive.point_at(0.5)));
+    const Curve_segment negative = first_arc("M-5 0 A5 5 0 " + large + " 0 5 0");
+    BOOST_TEST(near(negative.arc().sweep_angle, -pi));
+    BOOST_TEST(near(negative.point_at(0.5), Plane_point{0, 5}), str(negative.point_at(0.5)));
+    BOOST_TEST(near(negative.point_at(0.25), Plane_point{-h, h}), str(negative.point_at(0.25)));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(arcs_of_a_rotated_ellipse) {
+  // Two points of the ellipse with centre (1, 2), semi-axes 4 and 2, rotated 30 degrees.
+  const double rotation = pi / 6, c = std::cos(rotation), s = std::sin(rotation);
+  auto on_ellipse = [&](double a) {
+    const double x = 4 * std::cos(a), y = 2 * std::sin(a);
+    return Plane_point{1 + c * x - s * y, 2 + s * x + c * y};
+  };
+  const Plane_point p = on_ellipse(0.3), q = on_ellipse(2.0);
+  auto residual = [&](const Plane_point& point) {
+    const double dx = point[0] - 1, dy = point[1] - 2;
+    const double x = c * dx + s * dy, y = -s * dx + c * dy;
+    return (x / 4) * (x / 4) + (y / 2) * (y / 2) - 1;
+  };
+  const std::string absolute =
+      "M" + number(p[0]) + " " + number(p[1]) + " A4 2 30 0 1 " + number(q[0]) + " " + number(q[1]);
+  const std::string relative = "M" + number(p[0]) + " " + number(p[1]) + " a-4 -2 390 0 1 " + number(q[0] - p[0]) +
+                               " " + number(q[1] - p[1]);
+  for (const std::string& path : {absolute, relative}) {
+    const Curve_segment arc_segment = first_arc(path);
+    const Elliptical_arc& e = arc_segment.arc();
+    BOOST_TEST(near(e.center, Plane_point{1, 2}), path << ": " << str(e.center));
+    BOOST_TEST(near(e.rx, 4), path);
+    BOOST_TEST(near(e.ry, 2), path);
+    BOOST_TEST(near(std::remainder(e.rotation - rotation, 2 * pi), 0.0), path << ": " << e.rotation);
+    BOOST_TEST(near(e.start_angle, 0.3), path << ": " << e.start_angle);
+    BOOST_TEST(near(e.sweep_angle, 1.7), path << ": " << e.sweep_angle);
+    for (const double u : {0.0, 0.25, 0.5, 0.75, 1.0})
+      BOOST_TEST(std::fabs(residual(arc_segment.point_at(u))) <= 1e-12, path << " at " << u);
+    BOOST_TEST(near(arc_segment.point_at(0.5), on_ellipse(1.15)), path);
+  }
+  // The other three arcs between the same points are on the other ellipse
+  // or the other way round.
+  const Curve_segment large_negative =
+      first_arc("M" + number(p[0]) + " " + number(p[1]) + " A4 2 30 1 0 " + number(q[0]) + " " + number(q[1]));
+  BOOST_TEST(near(large_negative.arc().center, Plane_point{1, 2}));
+  BOOST_TEST(near(large_negative.arc().sweep_angle, 1.7 - 2 * pi));
+  BOOST_TEST(near(large_negative.point_at(0.5), on_ellipse(0.3 + (1.7 - 2 * pi) / 2)));
+}
+
+BOOST_AUTO_TEST_CASE(arc_special_cases) {
+  // Radii too small are scaled up (keeping their ratio): a half ellipse
+  // through both end points, centred at their midpoint.
+  for (const std::string path : {"M0 0 A2 1 0 0 1 8 4", "M0 0 A2 1 0 1 1 8 4", "M0 0 a0.2 0.1 0 0 1 8 4"}) {
+    const Curve_segment s = first_arc(path);
+    const Elliptical_arc& e = s.arc();
+    BOOST_TEST(near(e.center, Plane_point{4, 2}), path << ": " << str(e.center));
+    BOOST_TEST(near(e.rx / e.ry, 2), path);
+    BOOST_TEST(near(e.rx, 4 * std::sqrt(2.0)), path << ": " << e.rx);
+    BOOST_TEST(near(e.sweep_angle, pi), path);
+    BOOST_TEST((s.point_at(1) == Plane_point{8, 4}), path);
+    for (const double u : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const Plane_point q = s.point_at(u);
+      const double x = (q[0] - 4) / e.rx, y = (q[1] - 2) / e.ry;
+      BOOST_TEST(near(x * x + y * y, 1), path << " at " << u);
+    }
+    BOOST_TEST(near(e.point_at_angle(e.start_angle + e.sweep_angle), Plane_point{8, 4}), path);
+  }
+  const Curve_segment small_circle = first_arc("M0 0 A1 1 0 0 1 10 0");
+  BOOST_TEST(near(small_circle.arc().rx, 5));
+  BOOST_TEST(near(small_circle.point_at(0.5), Plane_point{5, -5}), str(small_circle.point_at(0.5)));
+
+  // A zero radius makes a straight line.
+  for (const std::string path : {"M0 0 A0 5 0 0 1 10 0 L10 10", "M0 0 A5 0 0 1 0 10 0 L10 10", "M0 0 a0 0 45 1 1 10 0 L10 10"})
+    check_segments(read_svg_path_curve(path).outline,
+                  {{line, {{0, 0}, {10, 0}}}, {line, {{10, 0}, {10, 10}}}, {line, {{10, 10}, {0, 0}}}}, path);
+  // Equal end points: the arc is omitted.
+  check_segments(read_svg_path_curve("M0 0 L10 0 A5 5 0 1 1 10 0 L10 10").outline,
+                {{line, {{0, 0}, {10, 0}}}, {line, {{10, 0}, {10, 10}}}, {line, {{10, 10}, {0, 0}}}}, "equal end points");
+  const internal::Svg_path recorded = internal::parse_svg_path_data("M0 0 L10 0 a5 5 0 1 1 0 0");
+  BOOST_REQUIRE(recorded.front().segments.size() == 2u);
+  BOOST_TEST((recorded.front().segments[1].segment.kind() == arc));
+  BOOST_TEST(recorded.front().segments[1].segment.is_degenerate());
+
+  // Negative radii are taken absolute.
+  for (const std::string path : {"M5 0 A-5 5 0 0 1 0 5", "M5 0 A5 -5 0 0 1 0 5", "M5 0 A-5 -5 0 0 1 0 5"}) {
+    const Curve_segment s = first_arc(path);
+    BOOST_TEST(near(s.arc().center, Plane_point{0, 0}), path);
+    BOOST_TEST(s.arc().rx == 5.0);
+    BOOST_TEST(s.arc().ry == 5.0);
+    BOOST_TEST(near(s.arc().sweep_angle, pi / 2), path);
+  }
+
+  // Flags are one character each and need no separator.
+  const Curve_segment spaced = first_arc("M0 0 a 1 1 0 0 1 10 10");
+  BOOST_TEST(near(spaced.arc().center, Plane_point{5, 5}));
+  BOOST_TEST(near(spaced.arc().rx, 5 * std::sqrt(2.0)));
+  BOOST_TEST(spaced.arc().sweep_angle > 0);
+  for (const std::string path : {"M0 0 a1 1 0 0110 10", "M0 0a1,1,0,0,1,10,10", "M0 0 a1 1 0 0 1 10 10", "M0 0a1 1 0 01 10 10"}) {
+    const Curve_segment s = first_arc(path);
+    BOOST_TEST((s.end() == Plane_point{10, 10}), path);
+    BOOST_TEST((s.arc().center == spaced.arc().center), path);
+    BOOST_TEST(s.arc().rx == spaced.arc().rx, path);
+    BOOST_TEST(s.arc().sweep_angle == spaced.arc().sweep_angle, path);
+  }
+  const Curve_segment compact_large = first_arc("M0 0 A5 5 0 11-10 0");
+  BOOST_TEST((compact_large.end() == Plane_point{-10, 0}));
+  BOOST_TEST(near(compact_large.arc().center, Plane_point{-5, 0}));
+  BOOST_TEST(near(compact_large.arc().sweep_angle, pi));
+  // Implicit repeats of arcs: two arcs.
+  const Curved_outline_2 two = read_svg_path_curve("M0 0 A5 5 0 0 1 10 0 5 5 0 0 1 0 0").outline;
+  BOOST_REQUIRE(two.size() == 2u);
+  check_segment(two.segments[0], arc, {{0, 0}, {10, 0}}, "first arc");
+  check_segment(two.segments[1], arc, {{10, 0}, {0, 0}}, "second arc");
+  BOOST_TEST(near(two.segments[0].point_at(0.5), Plane_point{5, -5}));
+  BOOST_TEST(near(two.segments[1].point_at(0.5), Plane_point{5, 5}));
+}
+
+BOOST_AUTO_TEST_CASE(the_first_subpath_is_closed_and_cleaned) {
+  using Expected = std::vector<std::pair<Segment_kind, std::vector<Plane_point>>>;
+  const Expected triangle = {{line, {{0, 0}, {4, 0}}}, {line, {{4, 0}, {4, 3}}}, {line, {{4, 3}, {0, 0}}}};
+  for (const std::string path : {"M0 0 L4 0 L4 3", "M0 0 L4 0 L4 3 Z", "M0 0 L4 0 L4 3 L0 0", "M0 0 L4 0 L4 3 L0 0 z",
+                                 "\xEF\xBB\xBFM0 0 L4 0 L4 3"}) {
+    const Svg_curve curve = read_svg_path_curve(path);
+    check_segments(curve.outline, triangle, path);
+    BOOST_TEST(curve.ignored_subpaths == 0u, path);
+  }
+  // A curve back to the start needs no closing line.
+  check_segments(read_svg_path_curve("M0 0 L4 0 Q4 3 0 0").outline,
+                {{line, {{0, 0}, {4, 0}}}, {quadratic, {{4, 0}, {4, 3}, {0, 0}}}}, "curve back to the start");
+  // Degenerate segments of every kind are dropped.
+  check_segments(read_svg_path_curve("M0 0 L0 0 L4 0 L4 0 C4 0 4 0 4 0 Q4 0 4 0 T4 0 S4 0 4 0 l0 0 h0 v0 A1 1 0 0 1 4 0 "
+                                    "L4 3 Z")
+                    .outline,
+                triangle, "degenerate segments");
+  // Only the first subpath; the others with a non-degenerate segment are counted.
+  const Svg_curve several = read_svg_path_curve("M0 0 L4 0 L4 3 Z M10 10 L11 10 M20 20 M30 30 L30 30 Z L7 7 z Z "
+                                                "m1 1 c1 1 2 2 3 3");
+  check_segments(several.outline, triangle, "several subpaths");
+  BOOST_TEST(several.ignored_subpaths == 3u);
+  BOOST_TEST(read_svg_path_curve("M0 0 L4 0 L4 3 M5 5").ignored_subpaths == 0u);
+  BOOST_TEST(read_svg_path_curve("M0 0 L4 0 L4 3 M5 5 h0 Z z").ignored_subpaths == 0u);
+  // Nothing left of the first subpath: not an outline.
+  for (const std::string path : {"M1 1", "M1 1 L1 1 Z", "M0 0 Z M0 0 L5 5", "M1 1 M2 2 L3 3", "M1 1 A0 0 0 0 1 1 1"}) {
+    try {
+      read_svg_path_curve(path);
+      BOOST_ERROR("no Invalid_outline_error for " << path);
+    } catch (const Invalid_outline_error& e) {
+      BOOST_TEST((e.defect() == Outline_defect::too_few_vertices), path);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(documents_and_files) {
+  const std::string document = "<?xml version='1.0'?>\n<svg><!-- <path d='M 9 9'/> -->\n"
+                               "<path d='M0 0 Q 5 5 10 0 Z'/><path d='M 1 1 L 2 2'/></svg>";
+  check_segments(read_svg_curve(document).outline,
+                {{quadratic, {{0, 0}, {5, 5}, {10, 0}}}, {line, {{10, 0}, {0, 0}}}}, "document");
+  check_segments(read_svg_path_curve_file(data_path("io/bad_curve.svg")).outline,
+                {{line, {{1, 1}, {9, 1}}},
+                 {line, {{9, 1}, {9, 9}}},
+                 {quadratic, {{9, 9}, {5, 5}, {1, 9}}},
+                 {line, {{1, 9}, {1, 1}}}},
+                "bad_curve.svg");
+  // The polygonal files give the polygon's edges.
+  const auto e = read_wkt_polygon_file<Epick>(data_path("glyph_sans_E.wkt"));
+  for (const std::string file : {"io/glyph_sans_E.svgpath", "io/glyph_sans_E.svg"}) {
+    const Svg_curve curve = read_svg_path_curve_file(data_path(file));
+    BOOST_TEST(curve.outline.is_polygonal(), file);
+    BOOST_REQUIRE(curve.outline.size() == e.size());
+    for (std::size_t k = 0; k < e.size(); ++k)
+      BOOST_TEST((curve.outline.segments[k].start() == Plane_point{e[k].x(), e[k].y()}), file << " " << k);
+  }
+  const Parse_error in_document = parse_error_of(
+      [&] { read_svg_curve("<svg>\n  <path d='M 0 0 A 1 1 0 2 1 5 5'/></svg>"); }, "arc flag in a document");
+  BOOST_TEST(in_document.line() == 2u);
+  BOOST_TEST(in_document.column() == 26u);
+  BOOST_TEST(contains(in_document.what(), "the large-arc flag (0 or 1), found '2'"), in_document.what());
+  try {
+    read_svg_path_curve_file(data_path("io/no_such_shape.svgpath"));
+    BOOST_FAIL("a missing file read");
+  } catch (const Error& error) {
+    BOOST_TEST(contains(error.what(), "cannot open"), error.what());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(malformed_path_data_is_rejected_with_its_position) {
+  const std::vector<Error_case> cases = {
+      {"", 1, 1, "expected path data starting with M or m, found empty input"},
+      {"\xEF\xBB\xBF  ", 1, 3, "found empty input"},
+      {"Q 1 1 2 2", 1, 1, "starting with a moveto command (M or m), found 'Q'"},
+      // Arc flags.
+      {"M0 0 A 1 1 0 2 1 5 5", 1, 14, "expected the large-arc flag (0 or 1), found '2'"},
+      {"M0 0 a1 1 0 0210 10", 1, 14, "expected the sweep flag (0 or 1), found '2'"},
+      {"M0 0 A 1 1 0 1.0 1 5 5", 1, 15, "expected the sweep flag (0 or 1), found '.'"},
+      {"M0 0 A 1 1 0 -1 1 5 5", 1, 14, "expected the large-arc flag (0 or 1), found '-'"},
+      // Missing arguments.
+      {"M0 0 A 1 1 0 1", 1, 15, "expected the sweep flag (0 or 1), reached the end of the path data"},
+      {"M0 0 A 1 1", 1, 11, "expected a number (the x-axis rotation), reached the end"},
+      {"M0 0 A 1 1 0 0 1 5", 1, 19, "a number (the y coordinate of the end point), reached the end"},
+      {"M0 0 A 1 1 0 0 1 5 5 6", 1, 23, "a number (the y radius), reached the end"},
+      {"M0 0 A Z", 1, 8, "expected a number after A, found 'Z'"},
+      {"M0 0 C 1 2 3 4 5 Z", 1, 18, "expected a number (the y coordinate of the end point), found 'Z'"},
+      {"M0 0 C 1 2 3 4 5 6 7", 1, 21, "a number (the y coordinate of the first control point), reached the end"},
+      {"M0 0 s 1 2 3", 1, 13, "a number (the y coordinate of the end point)"},
+      {"M0 0 Q 1 2,", 1, 12, "a number (the x coordinate of the end point), reached the end"},
+      {"M0 0 T 1", 1, 9, "a number (the y coordinate of the end point)"},
+      {"M0 0 S 1 2 3 4,", 1, 16, "expected a number after ','"},
+      // Numbers beyond the double range, written or reached.
+      {"M0 0 Q 1 1e400 2 2", 1, 10, "a number within the range of a double (1e400 is not)"},
+      {"M0 0 A 1e309 1 0 0 1 5 5", 1, 8, "within the range of a double (1e309 is not)"},
+      {"m 1e308 0 c 1e308 0 0 0 1 1", 1, 13, "the relative step starting here leaves it"},
+      {"M0 0 C0 0 -1e308 0 1e308 0 S 1 1 2 2", 1, 30, "a reflected control point within the range of a double"},
+      {"M0 0 L1 0 1e308 1e308 L 1 1\nT 1e308 0 T 1 1", 2, 13, "a reflected control point"},
+      // Unknown letters and characters.
+      {"M0 0 B 1 1", 1, 6, "expected a path command (M, L, H, V, C, S, Q, T, A or Z), found 'B'"},
+      {"M0 0 L 1 1 e 2", 1, 12, "found 'e'"},
+      {"M0 0 L 1 1 \xE2\x82\xAC 2", 1, 12, "expected a path command or a number, found '\xE2\x82\xAC'"},
+      // Garbage after the first subpath.
+      {"M0 0 L1 0 L0 1 Z M 5 x", 1, 22, "expected a number (the y coordinate), found 'x'"},
+      {"M0 0 L1 0 L0 1 Z 3", 1, 18, "a path command after Z (it takes no numbers), found '3'"},
+      {"M0 0 L1 0 L0 1 z\nm 1 1 c 1 1 2 2 3", 2, 18, "the y coordinate of the end point), reached the end"},
+      {"M 0 0\nL 1 0\nA 1 1 0 0 3 5 5", 3, 11, "the sweep flag (0 or 1), found '3'"},
+  };
+  for (const Error_case& c : cases) {
+    const Parse_error e = parse_error_of([&] { read_svg_path_curve(c.text); }, c.text);
+    BOOST_TEST(e.line() == c.line, c.text << " -> " << e.what());
+    BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
+    BOOST_TEST(contains(e.what(), c.says), c.text << " -> " << e.what());
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include <fuzzymorph/io/read_geojson_polygon.h>
 #include <fuzzymorph/io/read_outline.h>
+#include <fuzzymorph/io/read_svg_path_curve.h>
 #include <fuzzymorph/io/read_svg_path_polygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
 #include <fuzzymorph/io/write_frames.h>

@@ -4,11 +4,14 @@
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/io/read_outline.h>
+#include <fuzzymorph/io/read_svg_path_curve.h>
 
 #include <iostream>
 #include <iterator>
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <optional>
 
 namespace fuzzymorph::cli {
@@ -22,7 +25,49 @@ std::optional<std::size_t> parse_index(const std::string& text) {
   return value;
 }
 
+/// One side of a --keys pair: a joint index "K" or a point "X,Y".
+Key_point parse_key_point(const std::string& text, const std::string& whole) {
+  const auto fail = [&]() -> Key_point {
+    throw Command_error("--keys: expected pairs A:B separated by ';' or spaces, each side a joint index (the "
+                        "start of segment K, 0-based) or a point X,Y; got '" + whole + "'",
+                        exit_usage_error);
+  };
+  const auto number = [&](const std::string& part, double& value) {
+    const char* end = part.data() + part.size();
+    const auto [ptr, ec] = std::from_chars(part.data(), end, value);
+    return !part.empty() && ec == std::errc() && ptr == end && std::isfinite(value);
+  };
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) {
+    std::size_t index = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, index);
+    if (text.empty() || ec != std::errc() || ptr != end) return fail();
+    return Key_point::at_joint(index);
+  }
+  double x = 0, y = 0;
+  if (!number(text.substr(0, comma), x) || !number(text.substr(comma + 1), y)) return fail();
+  return Key_point::near({x, y});
+}
+
 }  // namespace
+
+std::vector<Key_point_pair> parse_key_pairs(const std::string& text) {
+  // Pairs are separated by ';' or white space.
+  std::vector<Key_point_pair> pairs;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find_first_of("; \t\n", begin), text.size());
+    const std::string item = text.substr(begin, end - begin);
+    begin = end + 1;
+    if (item.empty()) continue;
+    const auto colon = item.find(':');
+    if (colon == std::string::npos || item.find(':', colon + 1) != std::string::npos)
+      parse_key_point("", item);  // throws, showing the expected form
+    pairs.push_back({parse_key_point(item.substr(0, colon), item), parse_key_point(item.substr(colon + 1), item)});
+  }
+  return pairs;
+}
 
 Vertex_pair parse_vertex_pair(const std::string& text, const std::string& option) {
   const auto colon = text.find(':');
@@ -95,25 +140,62 @@ std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_argum
           read_outline(target_path, input_format, target_feature ? target_feature : feature)};
 }
 
-CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format,
-                                     std::optional<std::size_t> feature) {
+std::pair<Outline_input, Outline_input> Correspondence_arguments::read_outline_inputs() const {
+  if (source_path == "-" && target_path == "-")
+    throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
+  return {read_outline_input(source_path, input_format, source_feature ? source_feature : feature),
+          read_outline_input(target_path, input_format, target_feature ? target_feature : feature)};
+}
+
+Curved_outline_2 Outline_input::as_curve() const {
+  return curve ? *curve : curved_outline_from_polygon(polygon);
+}
+
+Outline_input read_outline_input(const std::string& path, const std::string& format,
+                                 std::optional<std::size_t> feature) {
   const std::string name = path == "-" ? "standard input" : path;
   try {
+    std::string text;
+    Outline_format chosen{};
     if (path == "-") {
       if (format.empty())
         throw Command_error("reading standard input needs --input-format (wkt, geojson, svg, svgpath)",
                             exit_usage_error);
-      const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-      return fuzzymorph::read_outline<Kernel>(text, outline_format_named(format), feature);
+      text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+      chosen = outline_format_named(format);
+    } else {
+      text = internal::read_text_file(path);  // a missing file is reported before its extension
+      chosen = format.empty() ? outline_format_of(path) : outline_format_named(format);
     }
-    const std::optional<Outline_format> chosen =
-        format.empty() ? std::nullopt : std::optional<Outline_format>(outline_format_named(format));
-    return read_outline_file<Kernel>(path, chosen, feature);
+    Outline_input input;
+    if (chosen == Outline_format::svg || chosen == Outline_format::svg_path) {
+      const Svg_curve read = chosen == Outline_format::svg ? read_svg_curve(text) : read_svg_path_curve(text);
+      if (read.ignored_subpaths > 0)
+        std::cerr << "fuzzymorph: note: " << name << ": the outline is the first subpath; " << read.ignored_subpaths
+                  << " more ignored\n";
+      if (!read.outline.is_polygonal()) {
+        input.curve = read.outline;
+        return input;
+      }
+    }
+    // Polygons are read by the polygon readers, so vertex numbers are as written.
+    input.polygon = fuzzymorph::read_outline<Kernel>(text, chosen, feature);
+    return input;
   } catch (const Invalid_argument_error& e) {
     throw Command_error(name + ": " + e.what(), exit_usage_error);
   } catch (const Error& e) {
     throw Command_error(name + ": " + e.what(), exit_input_error);
   }
+}
+
+CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format,
+                                     std::optional<std::size_t> feature) {
+  Outline_input input = read_outline_input(path, format, feature);
+  if (input.is_curved())
+    throw Command_error((path == "-" ? std::string("standard input") : path) +
+                            ": the outline has curves; this command takes polygons ('fuzzymorph morph' takes curves)",
+                        exit_input_error);
+  return input.polygon;
 }
 
 void run_reporting_files(const std::function<void()>& compute, const std::string& source_path,

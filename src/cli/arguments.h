@@ -7,6 +7,8 @@
 #include "commands.h"
 
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+#include <fuzzymorph/curve/Curve_morpher_2.h>
+#include <fuzzymorph/curve/Curved_outline_2.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
@@ -16,10 +18,13 @@
 #include <optional>
 #include <utility>
 #include <string>
+#include <vector>
 
 namespace fuzzymorph::cli {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+struct Outline_input;
 
 /// The arguments every subcommand that corresponds two outlines takes:
 /// SRC DST [--hint I:J] [--solver dc|dp|dijkstra] [--weights W1,W2] [--input-format F] [--feature K].
@@ -38,18 +43,41 @@ struct Correspondence_arguments {
   void add_to(CLI::App& command);
   /// Parses them into library options (a Command_error on bad values).
   Correspondence_options options() const;
-  /// Reads SRC and DST (either may be "-", standard input).
+  /// Reads SRC and DST (either may be "-", standard input) as polygons.
   std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> read_outlines() const;
+  /// The same, keeping curves (SVG inputs with curve commands).
+  std::pair<Outline_input, Outline_input> read_outline_inputs() const;
 };
+
+/// An outline as read: a polygon, or a curved outline when an SVG input has
+/// curve commands.
+struct Outline_input {
+  CGAL::Polygon_2<Kernel> polygon;
+  std::optional<Curved_outline_2> curve;
+
+  bool is_curved() const { return curve.has_value(); }
+  /// The outline as segments (a polygon's are lines).
+  Curved_outline_2 as_curve() const;
+};
+
+/// Reads a polygon or a curved outline; notes on standard error when an SVG
+/// path has more subpaths than the first (which is the outline).
+Outline_input read_outline_input(const std::string& path, const std::string& format = "",
+                                 std::optional<std::size_t> feature = std::nullopt);
 
 /// "I:J" -> the pair (I, J); `option` names the flag in messages.
 Vertex_pair parse_vertex_pair(const std::string& text, const std::string& option);
+
+/// "A:B;A:B;..." (each side a joint index K or a point X,Y) -> key pairs
+/// for curved morphs; an empty text gives none.
+std::vector<Key_point_pair> parse_key_pairs(const std::string& text);
 
 /// "W1,W2" -> sim_t weights (checked).
 Similarity_weights parse_similarity_weights(const std::string& text);
 
 /// Reads an outline (format by extension unless named; "-" is standard
-/// input and needs a named format); errors name the file.
+/// input and needs a named format); errors name the file. A curved outline
+/// is an error here (the commands that take curves use read_outline_input).
 CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format = "",
                                      std::optional<std::size_t> feature = std::nullopt);
 

@@ -110,7 +110,7 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
     if (!pair.hint.empty()) settings.correspondence.hint = parse_vertex_pair(pair.hint, "hint");
     std::optional<Polygon_morpher_2<Kernel>> morpher;
     run_reporting_files([&] { morpher.emplace(source, target, settings); }, pair.source, pair.target);
-    const std::string text = render_frames(*morpher, options.format, frame_times(options.frames));
+    const std::string text = render_frames(view_of(*morpher), options.format, frame_times(options.frames));
     write_output(text, (std::filesystem::path(options.out_dir) / (pair.id + extension_of(options.format))).string());
     result.similarity = morpher->correspondence().similarity;
     result.status = Batch_result::ok;

@@ -6,7 +6,10 @@
 #include "exit_codes.h"
 #include "frames_output.h"
 
+#include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/io/read_svg_path_curve.h>
+#include <fuzzymorph/io/read_svg_path_polygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/version.h>
@@ -37,6 +40,9 @@ struct Demo_pair {
   const char* target;
   std::optional<Vertex_pair> hint;
   const char* note;
+  /// Curved outlines: the key pairs as `morph --keys` takes them, or none
+  /// for automatic key points.
+  const char* keys = nullptr;
 };
 
 // The paper's experiments (Zhang 1996, figures 6 to 10) on real outlines,
@@ -52,8 +58,13 @@ const std::vector<Demo_pair>& demo_pairs() {
        "One given pair: the tips of the beaks (the paper's figure 9)."},
       {"high-kick-to-body-balance", "High kick to body balance", "icon_high_kick.wkt", "icon_body_balance.wkt",
        Vertex_pair{142, 178}, "Two human poses, one given pair: the tops of the heads (the paper's figure 8)."},
-      {"circle-to-hexagon", "Circle to hexagon", "prim_circle64.wkt", "prim_hexagon.wkt", std::nullopt,
-       "A 64-gon into a hexagon, automatic (the paper's figure 10 uses curves; this is the polygon version)."},
+      {"circle-to-hexagon", "Circle to hexagon", "prim_circle64.svgpath", "prim_hexagon.wkt", std::nullopt,
+       "A circle (four cubic Bezier arcs) into a hexagon through three key pairs given by hand, as in the "
+       "paper's figure 10.",
+       "100,0:0; -50,86.6:2; -50,-86.6:4"},
+      {"c-to-g", "C to G, with curves", "glyph_sans_C.svgpath", "glyph_sans_G.svgpath", std::nullopt,
+       "DejaVu Sans letters with their quadratic curves; key points (corners, points of greatest curvature) "
+       "and their correspondence chosen automatically."},
       {"italy-110m-to-10m", "Italy, 1:110m to 1:10m", "country_italy_110m.wkt", "country_italy_10m.wkt", std::nullopt,
        "A generalization morph: 65 to 1934 vertices, automatic."},
   };
@@ -64,6 +75,23 @@ std::string_view embedded(std::string_view name) {
   for (const auto& [file, content] : embedded_files())
     if (file == name) return content;
   throw Command_error("demo: no bundled file '" + std::string(name) + "'", exit_internal_error);
+}
+
+/// A bundled outline: WKT, or SVG path data (curved unless all lines).
+Outline_input read_embedded(std::string_view name) {
+  const std::string_view text = embedded(name);
+  Outline_input input;
+  if (name.size() > 8 && name.substr(name.size() - 8) == ".svgpath") {
+    const Svg_curve read = read_svg_path_curve(text);
+    if (!read.outline.is_polygonal()) {
+      input.curve = read.outline;
+      return input;
+    }
+    input.polygon = read_svg_path_polygon<Kernel>(text);
+    return input;
+  }
+  input.polygon = read_wkt_polygon<Kernel>(text);
+  return input;
 }
 
 std::string html_escape(const std::string& text) {
@@ -88,18 +116,29 @@ void run_demo(const std::string& out_dir) {
   std::string summary;
   for (const Demo_pair& pair : demo_pairs()) {
     const auto started = std::chrono::steady_clock::now();
-    const auto source = read_wkt_polygon<Kernel>(embedded(pair.source));
-    const auto target = read_wkt_polygon<Kernel>(embedded(pair.target));
+    const Outline_input source = read_embedded(pair.source), target = read_embedded(pair.target);
     Morph_options options;
     options.correspondence.hint = pair.hint;
-    const Polygon_morpher_2<Kernel> morpher(source, target, options);
+    std::optional<Polygon_morpher_2<Kernel>> polygon_morpher;
+    std::optional<Curve_morpher_2<Kernel>> curve_morpher;
+    const bool curved = source.is_curved() || target.is_curved();
+    if (curved) {
+      Curve_morph_options curve_options;
+      curve_options.morph = options;
+      if (pair.keys) curve_morpher.emplace(source.as_curve(), target.as_curve(), parse_key_pairs(pair.keys), curve_options);
+      else curve_morpher.emplace(source.as_curve(), target.as_curve(), curve_options);
+    } else {
+      polygon_morpher.emplace(source.polygon, target.polygon, options);
+    }
+    const Morph_view view = curved ? view_of(*curve_morpher) : view_of(*polygon_morpher);
+    const Polygon_morpher_2<Kernel>& morpher = curved ? curve_morpher->key_morph() : *polygon_morpher;
     const std::vector<double> strip_times = frame_times(9);
-    const std::string filmstrip = render_frames(morpher, "svg", strip_times, true);
-    const std::string animation = render_frames(morpher, "svg-anim", frame_times(41));
-    const std::string wkt = render_frames(morpher, "wkt", frame_times(11));
+    const std::string filmstrip = render_frames(view, "svg", strip_times, !curved);
+    const std::string animation = render_frames(view, "svg-anim", frame_times(41));
+    const std::string wkt = render_frames(view, "wkt", frame_times(11));
     std::size_t simple = 0;
     for (double t : frame_times(11))
-      if (check_outline(morpher.polygon_at(t)).is_valid()) ++simple;
+      if (check_outline(view.polygon_at(t)).is_valid()) ++simple;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
     const fs::path dir = fs::path(out_dir) / pair.id;
@@ -110,14 +149,23 @@ void run_demo(const std::string& out_dir) {
     write_output(wkt, (dir / "frames.wkt").string());
 
     char facts[512];
+    char sizes[160];
+    if (curved)
+      std::snprintf(sizes, sizeof sizes, "%zu to %zu key points (%s), %zu to %zu points flattened",
+                    curve_morpher->source_keys().size(), curve_morpher->target_keys().size(),
+                    pair.keys ? "given" : "automatic", curve_morpher->source_points().size(),
+                    curve_morpher->target_points().size());
+    else
+      std::snprintf(sizes, sizeof sizes, "%zu to %zu vertices", morpher.correspondence().source_vertices,
+                    morpher.correspondence().target_vertices);
     std::snprintf(facts, sizeof facts,
-                  "%zu to %zu vertices; sim_p %.4f; control triple smooth_t %.3f; rotation %.1f degrees; "
+                  "%s; sim_p %.4f; control triple smooth_t %.3f; rotation %.1f degrees; "
                   "%zu of 11 frames simple; %.2f s",
-                  morpher.correspondence().source_vertices, morpher.correspondence().target_vertices,
-                  morpher.correspondence().similarity, morpher.control_triple().product, morpher.decomposition().theta,
-                  simple, seconds);
+                  sizes, morpher.correspondence().similarity, morpher.control_triple().product,
+                  morpher.decomposition().theta, simple, seconds);
     std::string hint_text;
     if (pair.hint) hint_text = " (--hint " + std::to_string(pair.hint->source) + ":" + std::to_string(pair.hint->target) + ")";
+    if (pair.keys) hint_text = std::string(" (--keys '") + pair.keys + "')";
     sections += "<section id=\"" + std::string(pair.id) + "\">\n<h2>" + html_escape(pair.title) + "</h2>\n<p>" +
                 html_escape(pair.note) + html_escape(hint_text) + "<br><small>" + facts + "</small></p>\n" +
                 "<div class=\"filmstrip\">\n" + filmstrip + "</div>\n<div class=\"animation\">\n" + animation +

@@ -16,8 +16,8 @@ std::vector<double> frame_times(std::size_t count) {
   return ts;
 }
 
-std::string render_frames(const Polygon_morpher_2<Kernel>& morpher, const std::string& format,
-                          const std::vector<double>& ts, bool lines) {
+std::string render_frames(const Morph_view& morpher, const std::string& format, const std::vector<double>& ts,
+                          bool lines) {
   if (format == "svg-anim") {
     if (ts.size() < 2) throw Command_error("svg-anim: an animation needs --frames N >= 2", exit_usage_error);
     std::vector<Frame_points> frames;

@@ -5,8 +5,10 @@
 
 #include "arguments.h"
 
-#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <CGAL/Polygon_2.h>
 
+#include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,9 +17,23 @@ namespace fuzzymorph::cli {
 /// The formats of --format, in the order shown in --help.
 inline const std::vector<std::string> frame_formats = {"wkt", "geojson", "svg", "svg-anim"};
 
+/// What rendering needs of a morph (a polygon or a curve morpher).
+struct Morph_view {
+  /// One position per corresponding pair, in order.
+  std::function<std::vector<std::array<double, 2>>(double)> vertices_at;
+  /// The in-between polygon (exact end frames).
+  std::function<CGAL::Polygon_2<Kernel>(double)> polygon_at;
+};
+
+template <class Morpher>
+Morph_view view_of(const Morpher& morpher) {
+  return {[&morpher](double t) { return morpher.vertices_at(t); },
+          [&morpher](double t) { return morpher.polygon_at(t); }};
+}
+
 /// The morph at `ts` in `format`; `lines` adds the correspondence to svg.
-std::string render_frames(const Polygon_morpher_2<Kernel>& morpher, const std::string& format,
-                          const std::vector<double>& ts, bool lines = false);
+std::string render_frames(const Morph_view& morph, const std::string& format, const std::vector<double>& ts,
+                          bool lines = false);
 
 /// t = k / (count - 1), k = 0..count-1.
 std::vector<double> frame_times(std::size_t count);

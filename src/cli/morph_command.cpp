@@ -5,11 +5,15 @@
 #include "exit_codes.h"
 #include "frames_output.h"
 
+#include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -30,6 +34,9 @@ struct Morph_command_options : Correspondence_arguments {
   std::string output;
   bool lines = false;
   bool explain = false;
+  std::string keys;
+  std::optional<double> tolerance;
+  std::string pairing = "ordered";
 };
 
 const char* rule_name(Control_triple_rule rule) {
@@ -68,6 +75,29 @@ nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph
   };
 }
 
+nlohmann::json curve_explanation(const Curve_morpher_2<Kernel>& morpher, const Morph_command_options& options) {
+  nlohmann::json result = explanation(morpher.key_morph(), options);
+  result.erase("collapse");
+  const auto keys = [](const std::vector<std::size_t>& indices, const std::vector<Plane_point>& points) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t k : indices) out.push_back({points[k][0], points[k][1]});
+    return out;
+  };
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const Vertex_pair& p : morpher.key_morph().correspondence().pairs) pairs.push_back({p.source, p.target});
+  result["curved"] = true;
+  result["key_points"] = {{"source", keys(morpher.source_keys(), morpher.source_points())},
+                          {"target", keys(morpher.target_keys(), morpher.target_points())}};
+  result["key_pairs"] = pairs;
+  result["flattened_points"] = {{"source", morpher.source_points().size()},
+                                {"target", morpher.target_points().size()}};
+  result["tolerance"] = {{"source", morpher.source_tolerance()}, {"target", morpher.target_tolerance()}};
+  result["point_pairs"] = morpher.point_pairs().size();
+  result["pairing"] = options.pairing;
+  result["pivot"] = {morpher.pivot()[0], morpher.pivot()[1]};
+  return result;
+}
+
 void run_morph(const Morph_command_options& options) {
   if (!options.explain && options.frames.has_value() == options.t.has_value())
     throw Command_error("morph: give exactly one of --frames N and --t T (or --explain)", exit_usage_error);
@@ -83,19 +113,47 @@ void run_morph(const Morph_command_options& options) {
   settings.collapse = options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
   settings.smoothness.area_units = options.area_units == "input" ? Area_units::input : Area_units::normalized;
 
-  const auto outlines = options.read_outlines();
-  const auto& source = outlines.first;
-  const auto& target = outlines.second;
-  std::optional<Polygon_morpher_2<Kernel>> morpher;
-  run_reporting_files([&] { morpher.emplace(source, target, settings); }, options.source_path,
-                      options.target_path);
-
-  if (options.explain) {
-    write_output(explanation(*morpher, options).dump(2) + "\n", options.output);
+  const auto inputs = options.read_outline_inputs();
+  const std::vector<double> ts = options.t ? std::vector<double>{*options.t}
+                                 : options.frames ? frame_times(*options.frames)
+                                                  : std::vector<double>{};
+  const bool curved = inputs.first.is_curved() || inputs.second.is_curved() || !options.keys.empty();
+  if (!curved) {
+    std::optional<Polygon_morpher_2<Kernel>> morpher;
+    run_reporting_files([&] { morpher.emplace(inputs.first.polygon, inputs.second.polygon, settings); },
+                        options.source_path, options.target_path);
+    if (options.explain) {
+      write_output(explanation(*morpher, options).dump(2) + "\n", options.output);
+      return;
+    }
+    write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
     return;
   }
-  const std::vector<double> ts = options.t ? std::vector<double>{*options.t} : frame_times(*options.frames);
-  write_output(render_frames(*morpher, options.format, ts, options.lines), options.output);
+  if (settings.correspondence.hint)
+    throw Command_error("--hint names vertices of polygons; for curved outlines give key pairs with --keys",
+                        exit_usage_error);
+  Curve_morph_options curve_settings;
+  curve_settings.morph = settings;
+  if (options.tolerance) {
+    if (!(*options.tolerance > 0) || !std::isfinite(*options.tolerance))
+      throw Command_error("--tolerance: expected a positive distance", exit_usage_error);
+    curve_settings.flattening.tolerance = *options.tolerance;
+  }
+  curve_settings.pairing = options.pairing == "nearest" ? Point_pairing::nearest : Point_pairing::ordered;
+  const std::vector<Key_point_pair> keys = parse_key_pairs(options.keys);
+  std::optional<Curve_morpher_2<Kernel>> morpher;
+  run_reporting_files(
+      [&] {
+        const Curved_outline_2 source = inputs.first.as_curve(), target = inputs.second.as_curve();
+        if (keys.empty()) morpher.emplace(source, target, curve_settings);
+        else morpher.emplace(source, target, keys, curve_settings);
+      },
+      options.source_path, options.target_path);
+  if (options.explain) {
+    write_output(curve_explanation(*morpher, options).dump(2) + "\n", options.output);
+    return;
+  }
+  write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
 }
 
 }  // namespace
@@ -106,7 +164,9 @@ Command_action add_morph_command(CLI::App& app) {
       "morph",
       "Morph SRC into DST by the fuzzy method and print the frames, one WKT POLYGON per line,\n"
       "for t = k / (N - 1), k = 0..N-1 (or the one frame at --t). Frame 0 is SRC and the last DST,\n"
-      "exactly; in between there is one vertex per corresponding pair.");
+      "exactly; in between there is one vertex per corresponding pair. SVG inputs with curves are\n"
+      "morphed through key points (see --keys); their frames are the outlines flattened within\n"
+      "--tolerance.");
   options->add_to(*command);
   auto* frames = command->add_option("--frames", options->frames, "number of frames N >= 2");
   auto* t = command->add_option("--t", options->t, "a single frame at T in [0, 1]");
@@ -134,6 +194,18 @@ Command_action add_morph_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "write to this file instead of standard output");
   command->add_flag("--lines", options->lines, "svg: also draw the correspondence as lines");
+  command->add_option("--keys", options->keys,
+                      "curves: corresponding key points 'A:B;A:B;...', each side a joint index K (the start of\n"
+                      "segment K) or a point X,Y (the nearest boundary point); at least 3 pairs, in the same\n"
+                      "order along both outlines (default: corners and points of greatest curvature, matched\n"
+                      "by the fuzzy correspondence)");
+  command->add_option("--tolerance", options->tolerance,
+                      "curves: flattening tolerance, a distance in input units (default 0.001 x outline size)");
+  command->add_option("--pairing", options->pairing,
+                      "curves: ordered (nearest local coordinates, in boundary order, every point paired) or\n"
+                      "nearest (each source point with its nearest target point, as in the paper)")
+      ->check(CLI::IsMember({"ordered", "nearest"}))
+      ->capture_default_str();
   command->add_flag("--explain", options->explain,
                     "print the control triple, the transformation and its decomposition as JSON instead");
   command->footer(exit_codes_help);

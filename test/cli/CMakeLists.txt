@@ -125,7 +125,8 @@ cli_test(feature_out_of_range EXIT 2 ARGS correspond ${E} ${io}/glyph_sans_EF_co
   STDERR "feature index 5 is out of range")
 cli_test(geojson_collection_needs_a_feature EXIT 2 ARGS correspond ${E} ${io}/glyph_sans_EF_collection.geojson
   STDERR "pass a feature index")
-cli_test(bad_svg_curve EXIT 3 ARGS correspond ${E} ${io}/bad_curve.svg STDERR "bad_curve\\.svg: line [0-9]+, column [0-9]+: expected a polygonal command")
+cli_test(correspond_takes_polygons_only EXIT 3 ARGS correspond ${E} ${io}/bad_curve.svg
+  STDERR "bad_curve\\.svg: the outline has curves; this command takes polygons")
 cli_test(bad_geojson_syntax EXIT 3 ARGS correspond ${E} ${data}/bad/truncated.geojson
   STDERR "truncated\\.geojson: line 1, column [0-9]+: expected valid JSON")
 
@@ -145,7 +146,7 @@ cli_test(morph_unwritable_output EXIT 4 ARGS morph ${E} ${F} --frames 2 -o /proc
 
 # demo and batch.
 cli_test(demo EXIT 0 ARGS demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo
-  STDOUT "wrote [^\n]*/demo/index\\.html \\(6 morphs\\)\n  e-to-f: 12 to 10 vertices"
+  STDOUT "wrote [^\n]*/demo/index\\.html \\(7 morphs\\)\n  e-to-f: 12 to 10 vertices"
   FILE ${CMAKE_CURRENT_BINARY_DIR}/demo/e-to-f/frames.wkt FILE_CONTENT "^${e_wkt}\n")
 cli_test(demo_unwritable EXIT 4 ARGS demo --out /proc/no/such/dir STDERR "cannot create '/proc/no/such/dir'")
 cli_test(batch_ok EXIT 0 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_ok --jobs 2 --max-vertices 100
@@ -162,3 +163,35 @@ cli_test(batch_missing_file EXIT 3 ARGS batch ${data}/batch/none.tsv --out ${CMA
   STDERR "none\\.tsv: cannot open for reading")
 cli_test(batch_help EXIT 0 ARGS batch --help STDOUT "--jobs.*--max-vertices")
 cli_test(demo_help EXIT 0 ARGS demo --help STDOUT "--out")
+
+# Curved outlines (SVG paths with curves), morphed through key points.
+set(circle "${data}/prim_circle64.svgpath")
+set(hexagon "${data}/prim_hexagon.wkt")
+set(three_keys "100,0:0 -50,86.6:2 -50,-86.6:4")
+cli_test(morph_circle_to_hexagon_with_keys EXIT 0 ARGS morph ${circle} ${hexagon} --keys ${three_keys} --frames 3
+  STDOUT "^POLYGON \\(\\(100 0, [^\n]+\\)\\)\nPOLYGON \\(\\([^\n]+\\)\\)\nPOLYGON \\(\\(100 0, 50 86\\.60254, -50 86\\.60254, -100 0, -50 -86\\.60254, 50 -86\\.60254, 100 0\\)\\)\n$")
+cli_test(morph_curves_explain EXIT 0 ARGS morph ${circle} ${hexagon} --keys ${three_keys} --explain
+  STDOUT "\"curved\": true.*\"key_points\".*\"point_pairs\"")
+cli_test(morph_curves_automatic_svg EXIT 0 ARGS morph ${data}/glyph_sans_C.svgpath ${data}/glyph_sans_G.svgpath
+  --frames 3 --format svg STDOUT "^<svg .*<g class=\"frame\">.*</svg>\n$")
+cli_test(morph_curves_nearest_pairing EXIT 0 ARGS morph ${circle} ${hexagon} --keys ${three_keys} --t 1
+  --pairing nearest STDOUT "^POLYGON \\(\\(100 0,")
+# At tolerance 10 each quarter of the circle is cut in 4 (the control points of a 22.5-degree piece lie
+# within 10 of its chord, those of a 45-degree piece do not): 16 points.
+string(REPEAT "[-0-9.e]+ [-0-9.e]+, " 15 fifteen_points)
+cli_test(morph_curves_tolerance_sets_density EXIT 0 ARGS morph ${circle} ${hexagon} --tolerance 10 --t 0
+  STDOUT "^POLYGON \\(\\(100 0, ${fifteen_points}100 0\\)\\)\n$")
+cli_test(morph_curves_bad_tolerance EXIT 2 ARGS morph ${circle} ${hexagon} --tolerance -1 --t 0
+  STDERR "--tolerance: expected a positive distance")
+cli_test(morph_curves_bad_keys EXIT 2 ARGS morph ${circle} ${hexagon} --keys "0:0,1:2" --t 0.5
+  STDERR "--keys: expected pairs A:B separated by ';' or spaces")
+cli_test(morph_curves_too_few_keys EXIT 2 ARGS morph ${circle} ${hexagon} --keys "0:0 1:2" --t 0.5
+  STDERR "at least 3 key point pairs")
+cli_test(morph_curves_keys_out_of_order EXIT 2 ARGS morph ${circle} ${hexagon} --keys "0:0 1:4 2:2" --t 0.5
+  STDERR "not in the same order along both outlines")
+cli_test(morph_curves_no_hint EXIT 2 ARGS morph ${circle} ${hexagon} --hint 0:0 --t 0.5
+  STDERR "--hint names vertices of polygons")
+cli_test(morph_curves_more_subpaths_noted EXIT 0 ARGS morph ${io}/two_subpaths.svgpath ${hexagon} --t 0.5
+  STDERR "two_subpaths\\.svgpath: the outline is the first subpath; 1 more ignored")
+cli_test(morph_curves_malformed_path EXIT 3 ARGS morph ${data}/bad/truncated_cubic.svgpath ${hexagon} --t 0.5
+  STDERR "truncated_cubic\\.svgpath: line 3, column 1: expected")

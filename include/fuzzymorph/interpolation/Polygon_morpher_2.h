@@ -28,6 +28,7 @@
 #include <fuzzymorph/interpolation/affine_transformation.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
+#include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 
@@ -143,11 +144,9 @@ public:
       return Point{moved_pivot[0] + m[0][0] * dx + m[0][1] * dy, moved_pivot[1] + m[1][0] * dx + m[1][1] * dy};
     };
     const Point a = carry(frame_[0]), b = carry(frame_[1]), c = carry(frame_[2]);
-    for (const Local& l : local_) {
-      const double u = (1 - t) * l.u1 + t * l.u2;
-      const double v = (1 - t) * l.v1 + t * l.v2;
-      out.push_back({b[0] + u * (a[0] - b[0]) + v * (c[0] - b[0]), b[1] + u * (a[1] - b[1]) + v * (c[1] - b[1])});
-    }
+    const internal::Local_frame frame{a, b, c};
+    for (const Local& l : local_)
+      out.push_back(internal::point_in_frame((1 - t) * l.u1 + t * l.u2, (1 - t) * l.v1 + t * l.v2, frame));
     return out;
   }
 
@@ -201,15 +200,6 @@ private:
     if (!(t >= 0.0 && t <= 1.0)) throw Invalid_argument_error("t must lie in [0, 1], got " + std::to_string(t));
   }
 
-  /// Affine coordinates of x in the frame (b; a - b, c - b).
-  static std::array<double, 2> local_coordinates(const Point& x, const std::array<Point, 3>& f) {
-    const double ax = f[0][0] - f[1][0], ay = f[0][1] - f[1][1];
-    const double cx = f[2][0] - f[1][0], cy = f[2][1] - f[1][1];
-    const double dx = x[0] - f[1][0], dy = x[1] - f[1][1];
-    const double det = ax * cy - ay * cx;
-    return {(dx * cy - dy * cx) / det, (ax * dy - ay * dx) / det};
-  }
-
   void prepare() {
     const auto& pairs = correspondence_.pairs;
     std::array<typename K::Point_2, 3> s, d;
@@ -241,8 +231,8 @@ private:
     }
     local_.clear();
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const auto l1 = local_coordinates(x1[k], source_frame);
-      const auto l2 = local_coordinates(x2[k], target_frame);
+      const auto l1 = internal::local_coordinates(x1[k], source_frame);
+      const auto l2 = internal::local_coordinates(x2[k], target_frame);
       local_.push_back({l1[0], l1[1], l2[0], l2[1], x1[k], x2[k]});
     }
   }
@@ -284,19 +274,10 @@ private:
   }
 
   static Point area_centroid(const CGAL::Polygon_2<K>& polygon) {
-    // Shoelace centroid, about the first vertex for precision far from the origin.
-    const Point o = plain(polygon[0]);
-    double area2 = 0, cx = 0, cy = 0;
-    const std::size_t n = polygon.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Point p = plain(polygon[k]), q = plain(polygon[(k + 1) % n]);
-      const double px = p[0] - o[0], py = p[1] - o[1], qx = q[0] - o[0], qy = q[1] - o[1];
-      const double cross = px * qy - qx * py;
-      area2 += cross;
-      cx += (px + qx) * cross;
-      cy += (py + qy) * cross;
-    }
-    return {o[0] + cx / (3 * area2), o[1] + cy / (3 * area2)};
+    std::vector<Point> points;
+    points.reserve(polygon.size());
+    for (const auto& p : polygon) points.push_back(plain(p));
+    return internal::area_centroid(points);
   }
 
   Morph_options options_;

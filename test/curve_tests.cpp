@@ -1,0 +1,409 @@
+// Curved outlines: flattening within a tolerance, key points, and the fuzzy
+// morph of curves through key points (Zhang 1996, figure 10: circle to
+// hexagon).
+#include "test_support.h"
+
+#include <fuzzymorph/curve/Curve_morpher_2.h>
+#include <fuzzymorph/curve/Curved_outline_2.h>
+#include <fuzzymorph/curve/choose_key_points.h>
+#include <fuzzymorph/curve/flatten_curve.h>
+#include <fuzzymorph/polygon/check_outline.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+using namespace fuzzymorph;
+using namespace fuzzymorph::test;
+
+namespace {
+
+/// The circle of radius 100 about the origin as four cubics (the usual
+/// 0.5522847 handle length), as in ../shared/shapes/prim_circle64.svgpath.
+Curved_outline_2 bezier_circle(double r = 100) {
+  const double h = 0.55228475 * r;
+  Curved_outline_2 c;
+  c.segments.push_back(Curve_segment::cubic({r, 0}, {r, h}, {h, r}, {0, r}));
+  c.segments.push_back(Curve_segment::cubic({0, r}, {-h, r}, {-r, h}, {-r, 0}));
+  c.segments.push_back(Curve_segment::cubic({-r, 0}, {-r, -h}, {-h, -r}, {0, -r}));
+  c.segments.push_back(Curve_segment::cubic({0, -r}, {h, -r}, {r, -h}, {r, 0}));
+  return c;
+}
+
+Curved_outline_2 hexagon(double r = 100) {
+  Curved_outline_2 c;
+  std::vector<Plane_point> v;
+  for (int k = 0; k < 6; ++k) v.push_back({r * std::cos(k * M_PI / 3), r * std::sin(k * M_PI / 3)});
+  for (int k = 0; k < 6; ++k) c.segments.push_back(Curve_segment::line(v[k], v[(k + 1) % 6]));
+  return c;
+}
+
+/// One of every kind: a line, a quadratic, a rotated elliptical arc, a cubic
+/// with an inflection, closed by a line.
+Curved_outline_2 mixed_outline() {
+  Curved_outline_2 c;
+  c.segments.push_back(Curve_segment::line({0, 0}, {10, 0}));
+  c.segments.push_back(Curve_segment::quadratic({10, 0}, {16, 4}, {12, 8}));
+  // Half of the ellipse about (8, 10) with rx 4.4721 along 26.565 degrees,
+  // ry 1.5, from (12, 8) to (4, 12).
+  Elliptical_arc a;
+  a.center = {8, 10};
+  a.rotation = std::atan2(-2.0, 4.0) + M_PI;  // the axis from (12, 8) to (4, 12)
+  a.rx = std::hypot(4.0, 2.0);
+  a.ry = 1.5;
+  a.start_angle = M_PI;
+  a.sweep_angle = -M_PI;
+  c.segments.push_back(Curve_segment::elliptical_arc({12, 8}, a, {4, 12}));
+  c.segments.push_back(Curve_segment::cubic({4, 12}, {0, 14}, {4, 4}, {0, 6}));
+  c.segments.push_back(Curve_segment::line({0, 6}, {0, 0}));
+  return c;
+}
+
+double distance_to_polyline(const Plane_point& p, const std::vector<Plane_point>& polyline) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < polyline.size(); ++k)
+    best = std::min(best, internal::distance_to_segment(p, polyline[k], polyline[(k + 1) % polyline.size()]));
+  return best;
+}
+
+std::vector<Plane_point> dense_samples(const Curved_outline_2& c, std::size_t per_segment) {
+  std::vector<Plane_point> out;
+  for (const Curve_segment& s : c.segments)
+    for (std::size_t k = 0; k < per_segment; ++k) out.push_back(s.point_at(static_cast<double>(k) / per_segment));
+  return out;
+}
+
+template <class K>
+bool is_simple(const CGAL::Polygon_2<K>& polygon) {
+  return check_outline(polygon).is_valid();
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(curve_flattening)
+
+BOOST_AUTO_TEST_CASE(segments_start_and_end_exactly_and_the_arc_lies_on_its_ellipse) {
+  const Curved_outline_2 c = mixed_outline();
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    BOOST_TEST(c.segments[k].point_at(1.0) == c.segments[(k + 1) % c.size()].point_at(0.0));
+  }
+  const Curve_segment& arc = c.segments[2];
+  // The arc's point at angle a satisfies the ellipse equation in its own axes.
+  for (double u : {0.1, 0.37, 0.5, 0.93}) {
+    const Plane_point p = arc.point_at(u);
+    const double cr = std::cos(arc.arc().rotation), sr = std::sin(arc.arc().rotation);
+    const double dx = p[0] - 8, dy = p[1] - 10;
+    const double x = cr * dx + sr * dy, y = -sr * dx + cr * dy;
+    BOOST_TEST(x * x / (arc.arc().rx * arc.arc().rx) + y * y / 2.25 == 1.0, boost::test_tools::tolerance(1e-12));
+  }
+  // Analytic end points agree with the stored ones.
+  BOOST_TEST(std::abs(arc.arc().point_at_angle(M_PI)[0] - 12) < 1e-12);
+  BOOST_TEST(std::abs(arc.arc().point_at_angle(0)[1] - 12) < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(the_polyline_is_within_the_tolerance_of_the_true_curve) {
+  const Curved_outline_2 c = mixed_outline();
+  const std::vector<Plane_point> truth = dense_samples(c, 20000);
+  std::size_t previous_count = 0;
+  for (double tolerance : {0.5, 0.05, 0.005, 0.0005}) {
+    Flattening_options options;
+    options.tolerance = tolerance;
+    const Flattened_curve f = flatten_curve(c, options);
+    BOOST_TEST(f.tolerance == tolerance);
+    // Curve to polyline.
+    double worst = 0;
+    for (const Plane_point& p : truth) worst = std::max(worst, distance_to_polyline(p, f.points));
+    BOOST_TEST(worst <= tolerance, "tolerance " << tolerance << ": curve is " << worst << " from the polyline");
+    // Polyline to curve: chord points (midpoints and quarters) near the dense samples.
+    double spacing = 0;
+    for (std::size_t k = 1; k < truth.size(); ++k)
+      spacing = std::max(spacing, std::hypot(truth[k][0] - truth[k - 1][0], truth[k][1] - truth[k - 1][1]));
+    double back = 0;
+    for (std::size_t k = 0; k < f.points.size(); ++k) {
+      const Plane_point& a = f.points[k];
+      const Plane_point& b = f.points[(k + 1) % f.points.size()];
+      for (double s : {0.25, 0.5, 0.75}) {
+        const Plane_point q{a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])};
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Plane_point& p : truth) nearest = std::min(nearest, std::hypot(p[0] - q[0], p[1] - q[1]));
+        back = std::max(back, nearest);
+      }
+    }
+    BOOST_TEST(back <= tolerance + spacing, "tolerance " << tolerance << ": polyline is " << back << " from the curve");
+    // Adaptive: a tenth of the tolerance needs more points, but not wildly more
+    // (smooth pieces need about sqrt(10) times as many).
+    BOOST_TEST(f.points.size() > previous_count);
+    if (previous_count > 0) BOOST_TEST(f.points.size() < 6 * previous_count);
+    previous_count = f.points.size();
+  }
+}
+
+BOOST_AUTO_TEST_CASE(every_point_is_on_the_curve_at_its_location) {
+  const Curved_outline_2 c = mixed_outline();
+  const Flattened_curve f = flatten_curve(c);
+  BOOST_TEST(f.points.size() == f.locations.size());
+  for (std::size_t k = 0; k < f.points.size(); ++k) {
+    const Curve_location& l = f.locations[k];
+    BOOST_TEST((f.points[k] == c.segments[l.segment].point_at(l.u)));
+    if (k > 0) BOOST_TEST((l.segment > f.locations[k - 1].segment ||
+                           (l.segment == f.locations[k - 1].segment && l.u > f.locations[k - 1].u)));
+  }
+  // The default tolerance is relative to the outline's size.
+  BOOST_TEST(f.tolerance == 1e-3 * outline_size(c));
+}
+
+BOOST_AUTO_TEST_CASE(a_polygon_flattens_to_its_own_vertices) {
+  const Curved_outline_2 h = hexagon();
+  const Flattened_curve f = flatten_curve(h);
+  BOOST_TEST(f.points.size() == 6u);
+  for (std::size_t k = 0; k < 6; ++k) BOOST_TEST((f.points[k] == h.segments[k].start()));
+}
+
+BOOST_AUTO_TEST_CASE(bad_tolerances_and_runaway_flattening_are_errors) {
+  const Curved_outline_2 c = bezier_circle();
+  for (double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    Flattening_options options;
+    options.tolerance = bad;
+    BOOST_CHECK_THROW(flatten_curve(c, options), Invalid_argument_error);
+  }
+  Flattening_options tiny;
+  tiny.tolerance = 1e-300;
+  tiny.max_points = 100000;
+  BOOST_CHECK_THROW(flatten_curve(c, tiny), Invalid_argument_error);
+  Curved_outline_2 nan = c;
+  nan.segments[1] = Curve_segment::cubic({0, 100}, {std::nan(""), 100}, {-100, 55}, {-100, 0});
+  BOOST_CHECK_THROW(flatten_curve(nan), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(key_points)
+
+BOOST_AUTO_TEST_CASE(a_polygon_keeps_its_corners_and_drops_straight_vertices) {
+  Curved_outline_2 square;
+  const std::vector<Plane_point> v{{0, 0}, {5, 0}, {10, 0}, {10, 10}, {0, 10}};
+  for (std::size_t k = 0; k < v.size(); ++k) square.segments.push_back(Curve_segment::line(v[k], v[(k + 1) % v.size()]));
+  const Flattened_curve f = flatten_curve(square);
+  BOOST_TEST(choose_key_points(square, f) == (std::vector<std::size_t>{0, 2, 3, 4}), boost::test_tools::per_element());
+}
+
+BOOST_AUTO_TEST_CASE(a_circle_gets_four_evenly_spread_keys) {
+  const Curved_outline_2 c = bezier_circle();
+  const Flattened_curve f = flatten_curve(c);
+  const std::vector<std::size_t> keys = choose_key_points(c, f);
+  BOOST_TEST_REQUIRE(keys.size() == 4u);
+  std::vector<double> angles;
+  for (std::size_t k : keys) angles.push_back(std::atan2(f.points[k][1], f.points[k][0]) * 180 / M_PI);
+  for (std::size_t k = 0; k < 4; ++k) {
+    double step = angles[(k + 1) % 4] - angles[k];
+    if (step < 0) step += 360;
+    BOOST_TEST(std::abs(step - 90) < 3.0, "keys at " << angles[k] << " and " << angles[(k + 1) % 4]);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_ellipse_gets_keys_at_the_ends_of_its_major_axis) {
+  Curved_outline_2 e;
+  Elliptical_arc a;
+  a.rx = 30;
+  a.ry = 10;
+  a.start_angle = 0.3;  // start off the axes
+  a.sweep_angle = M_PI;
+  Elliptical_arc b = a;
+  b.start_angle = 0.3 + M_PI;
+  e.segments.push_back(Curve_segment::elliptical_arc(a.point_at_angle(0.3), a, a.point_at_angle(0.3 + M_PI)));
+  e.segments.push_back(Curve_segment::elliptical_arc(a.point_at_angle(0.3 + M_PI), b, a.point_at_angle(0.3)));
+  const Flattened_curve f = flatten_curve(e);
+  const std::vector<std::size_t> keys = choose_key_points(e, f);
+  BOOST_TEST(keys.size() >= 4u);
+  bool left = false, right = false;
+  for (std::size_t k : keys) {
+    left = left || (std::abs(f.points[k][0] + 30) < 0.5 && std::abs(f.points[k][1]) < 3);
+    right = right || (std::abs(f.points[k][0] - 30) < 0.5 && std::abs(f.points[k][1]) < 3);
+  }
+  BOOST_TEST(left);
+  BOOST_TEST(right);
+}
+
+BOOST_AUTO_TEST_CASE(no_stretch_between_keys_turns_more_than_the_limit) {
+  const Curved_outline_2 c = mixed_outline();
+  const Flattened_curve f = flatten_curve(c);
+  for (double limit : {90.0, 45.0}) {
+    Key_point_options options;
+    options.max_turning = limit;
+    const std::vector<std::size_t> keys = choose_key_points(c, f, options);
+    internal::Key_point_splitter splitter(f.points, {keys.begin(), keys.end()});
+    for (const auto& s : splitter.stretches())
+      BOOST_TEST((s.turning <= limit * M_PI / 180 || s.count == 0));
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(curve_morph)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(circle_to_hexagon_through_three_key_pairs, K, Kernels) {
+  // The paper's figure 10: three key pairs given by hand.
+  const Curved_outline_2 circle = bezier_circle(), hex = hexagon();
+  std::vector<Key_point_pair> keys;
+  for (int k = 0; k < 3; ++k) {
+    const double a = (30 + 120 * k) * M_PI / 180;
+    keys.push_back({Key_point::near({200 * std::cos(a), 200 * std::sin(a)}),
+                    Key_point::at_joint(static_cast<std::size_t>(2 * k))});
+  }
+  for (Point_pairing pairing : {Point_pairing::ordered, Point_pairing::nearest}) {
+    Curve_morph_options options;
+    options.pairing = pairing;
+    const Curve_morpher_2<K> morph(circle, hex, keys, options);
+    BOOST_TEST_REQUIRE(morph.source_keys().size() == 3u);
+    // Key points are on the circle, where asked.
+    for (int k = 0; k < 3; ++k) {
+      const Plane_point& p = morph.source_points()[morph.source_keys()[k]];
+      BOOST_TEST(std::abs(std::atan2(p[1], p[0]) * 180 / M_PI - (30 + 120 * k - (k == 2 ? 360 : 0))) < 0.05);
+    }
+    // Key points land exactly on their partners at t = 1.
+    const std::vector<Plane_point> end = morph.vertices_at(1.0);
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t s = morph.source_keys()[k], t = morph.target_keys()[k];
+      bool found = false;
+      for (std::size_t i = 0; i < morph.point_pairs().size(); ++i)
+        if (morph.point_pairs()[i].first == s && morph.point_pairs()[i].second == t) {
+          found = true;
+          BOOST_TEST((end[i] == hex.segments[static_cast<std::size_t>(2 * k)].start()));
+        }
+      BOOST_TEST(found, "key pair " << k << " is not among the point pairs");
+    }
+    // Every frame is a simple polygon; t = 1 lies on the hexagon; t = 0 is the flattened circle.
+    const auto frames = morph.frames(11);
+    for (std::size_t f = 0; f < frames.size(); ++f) BOOST_TEST(is_simple(frames[f]), "frame " << f);
+    std::vector<Plane_point> hex_points;
+    for (const auto& s : hex.segments) hex_points.push_back(s.start());
+    for (const auto& p : frames.back())
+      BOOST_TEST(distance_to_polyline({CGAL::to_double(p.x()), CGAL::to_double(p.y())}, hex_points) <= 1e-9);
+    for (const auto& p : frames.front())
+      BOOST_TEST(std::abs(std::hypot(CGAL::to_double(p.x()), CGAL::to_double(p.y())) - 100) < 0.03);
+    if (pairing == Point_pairing::ordered) {
+      // Every hexagon corner is in the last frame, every circle point in the first.
+      BOOST_TEST(frames.back().size() == 6u);
+      BOOST_TEST(frames.front().size() == morph.source_points().size());
+    }
+    // In between: a smooth shape between the two, its radius between theirs.
+    for (const auto& p : frames[5]) {
+      const double r = std::hypot(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+      BOOST_TEST((r > 80 && r < 101), "radius " << r);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_scaled_copy_morphs_by_the_interpolated_scaling, K, Kernels) {
+  // Scale 2 and an integer shift are exact in double, so the copy flattens
+  // the same way and every point pairs with its image: the in-betweens are
+  // T_t of the source, to rounding.
+  const Curved_outline_2 c = mixed_outline();
+  Curved_outline_2 image;
+  const auto map = [](const Plane_point& p) { return Plane_point{2 * p[0] + 64, 2 * p[1] - 32}; };
+  for (const Curve_segment& s : c.segments) {
+    if (s.kind() == Segment_kind::line) image.segments.push_back(Curve_segment::line(map(s.start()), map(s.end())));
+    if (s.kind() == Segment_kind::quadratic)
+      image.segments.push_back(Curve_segment::quadratic(map(s.start()), map(s.control_point(1)), map(s.end())));
+    if (s.kind() == Segment_kind::cubic)
+      image.segments.push_back(Curve_segment::cubic(map(s.start()), map(s.control_point(1)),
+                                                    map(s.control_point(2)), map(s.end())));
+    if (s.kind() == Segment_kind::arc) {
+      Elliptical_arc a = s.arc();
+      a.center = map(a.center);
+      a.rx *= 2;
+      a.ry *= 2;
+      image.segments.push_back(Curve_segment::elliptical_arc(map(s.start()), a, map(s.end())));
+    }
+  }
+  const Curve_morpher_2<K> morph(c, image);
+  BOOST_TEST_REQUIRE(morph.source_points().size() == morph.target_points().size());
+  BOOST_TEST(morph.source_keys() == morph.target_keys(), boost::test_tools::per_element());
+  for (const auto& p : morph.point_pairs()) BOOST_TEST(p.first == p.second);
+  for (double t : {0.25, 0.5, 0.8}) {
+    const std::vector<Plane_point> points = morph.vertices_at(t);
+    const double s = 1 + t;  // T_t about the source centroid: scale (1 - t) + 2 t, centroid on a line
+    const Plane_point c0 = morph.pivot();
+    const Plane_point c1 = map(c0);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Plane_point& x = morph.source_points()[morph.point_pairs()[k].first];
+      const Plane_point expected{(1 - t) * c0[0] + t * c1[0] + s * (x[0] - c0[0]),
+                                 (1 - t) * c0[1] + t * c1[1] + s * (x[1] - c0[1])};
+      BOOST_TEST(std::hypot(points[k][0] - expected[0], points[k][1] - expected[1]) < 1e-9);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(an_affine_copy_morphs_by_the_interpolated_affine_map, K, Kernels) {
+  // A general affine image flattens differently, so points pair with
+  // neighbours of their images: the in-betweens are T_t of the source within
+  // the flattening tolerances. Keys at the joints, images of each other.
+  const Curved_outline_2 c = bezier_circle();
+  const auto map = [](const Plane_point& p) {
+    return Plane_point{3.0 * p[0] + 0.5 * p[1] + 500, 0.2 * p[0] + 0.4 * p[1] - 200};
+  };
+  Curved_outline_2 image;
+  for (const Curve_segment& s : c.segments)
+    image.segments.push_back(Curve_segment::cubic(map(s.start()), map(s.control_point(1)),
+                                                  map(s.control_point(2)), map(s.end())));
+  std::vector<Key_point_pair> keys;
+  for (std::size_t k = 0; k < 4; ++k) keys.push_back({Key_point::at_joint(k), Key_point::at_joint(k)});
+  for (double relative : {1e-3, 1e-5}) {
+    Curve_morph_options options;
+    options.flattening.relative_tolerance = relative;
+    const Curve_morpher_2<K> morph(c, image, keys, options);
+    // The copy is flattened on its own (other points): pairing is not one to one.
+    BOOST_TEST(morph.target_points().size() != morph.source_points().size());
+    double worst = 0;
+    const std::vector<Plane_point> points = morph.vertices_at(0.5);
+    const Affine_map_2 t_half = interpolate_transformation(Affine_map_2::from(morph.key_morph().transformation()), 0.5,
+                                                           morph.pivot());
+    std::vector<Plane_point> carried;
+    for (const Plane_point& x : morph.source_points()) carried.push_back(t_half(x[0], x[1]));
+    for (const Plane_point& p : points) worst = std::max(worst, distance_to_polyline(p, carried));
+    // Within a few flattening tolerances of T_t applied to the source.
+    const double bound = 4 * std::max(morph.source_tolerance(), morph.target_tolerance());
+    BOOST_TEST(worst <= bound, "relative tolerance " << relative << ": " << worst << " > " << bound);
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(automatic_keys_morph_a_circle_into_a_hexagon, K, Kernels) {
+  const Curve_morpher_2<K> morph(bezier_circle(), hexagon());
+  BOOST_TEST(morph.source_keys().size() == 4u);
+  BOOST_TEST(morph.target_keys().size() == 6u);
+  const auto frames = morph.frames(11);
+  for (std::size_t f = 0; f < frames.size(); ++f) BOOST_TEST(is_simple(frames[f]), "frame " << f);
+  BOOST_TEST(frames.back().size() == 6u);
+}
+
+BOOST_AUTO_TEST_CASE(bad_key_pairs_are_rejected_with_a_reason) {
+  using K = Epick;
+  const Curved_outline_2 circle = bezier_circle(), hex = hexagon();
+  const auto keys = [](std::vector<std::array<std::size_t, 2>> joints) {
+    std::vector<Key_point_pair> out;
+    for (const auto& j : joints) out.push_back({Key_point::at_joint(j[0]), Key_point::at_joint(j[1])});
+    return out;
+  };
+  const auto reason = [&](const std::vector<Key_point_pair>& k) -> std::string {
+    try {
+      Curve_morpher_2<K> morph(circle, hex, k);
+    } catch (const Invalid_argument_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  BOOST_TEST(reason(keys({{0, 0}, {1, 2}})).find("at least 3") != std::string::npos);
+  BOOST_TEST(reason(keys({{0, 0}, {1, 4}, {2, 2}})).find("same order") != std::string::npos);
+  BOOST_TEST(reason(keys({{0, 0}, {1, 2}, {1, 4}})).find("same source point") != std::string::npos);
+  BOOST_TEST(reason(keys({{0, 0}, {1, 2}, {9, 4}})).find("no joint 9") != std::string::npos);
+  // The cyclic order may start anywhere.
+  BOOST_TEST(reason(keys({{0, 4}, {1, 0}, {2, 2}})) == "");
+  std::vector<Key_point_pair> nan = keys({{0, 0}, {1, 2}, {2, 4}});
+  nan[1].source = Key_point::near({std::nan(""), 0});
+  BOOST_TEST(reason(nan).find("finite") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
