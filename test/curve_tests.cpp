@@ -7,6 +7,7 @@
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/curve/choose_key_points.h>
 #include <fuzzymorph/curve/flatten_curve.h>
+#include <fuzzymorph/io/read_svg_path_curve.h>
 #include <fuzzymorph/polygon/check_outline.h>
 
 #include <boost/test/unit_test.hpp>
@@ -377,6 +378,45 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(automatic_keys_morph_a_circle_into_a_hexagon, K, K
   const auto frames = morph.frames(11);
   for (std::size_t f = 0; f < frames.size(); ++f) BOOST_TEST(is_simple(frames[f]), "frame " << f);
   BOOST_TEST(frames.back().size() == 6u);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(glyphs_with_curves_morph_through_automatic_keys, K, Kernels) {
+  // DejaVu Sans C into G with their quadratic curves (a reference case: the
+  // demo's c-to-g).
+  const Svg_curve c = read_svg_path_curve_file(data_path("glyph_sans_C.svgpath"));
+  const Svg_curve g = read_svg_path_curve_file(data_path("glyph_sans_G.svgpath"));
+  BOOST_TEST_REQUIRE(!c.outline.is_polygonal());
+  const Curve_morpher_2<K> morph(c.outline, g.outline);
+  BOOST_TEST(morph.source_keys().size() >= 4u);
+  BOOST_TEST(morph.target_keys().size() >= 4u);
+  const auto frames = morph.frames(11);
+  for (std::size_t f = 0; f < frames.size(); ++f) BOOST_TEST(is_simple(frames[f]), "frame " << f);
+  // The end frames are the whole flattened outlines.
+  BOOST_TEST(frames.front().size() == morph.source_points().size());
+  BOOST_TEST(frames.back().size() == morph.target_points().size());
+  // Every corner of G is a key point.
+  for (std::size_t k = 0; k < g.outline.size(); ++k) {
+    if (internal::joint_angle(g.outline, k) < 60 * M_PI / 180) continue;
+    const Plane_point corner = g.outline.segments[k].start();
+    bool is_key = false;
+    for (std::size_t key : morph.target_keys()) is_key = is_key || morph.target_points()[key] == corner;
+    BOOST_TEST(is_key, "corner " << corner[0] << "," << corner[1]);
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_polygon_is_a_curve_of_lines, K, Kernels) {
+  const auto e = load<K>("glyph_sans_E"), f = load<K>("glyph_sans_F");
+  const Curve_morpher_2<K> morph(curved_outline_from_polygon(e), curved_outline_from_polygon(f));
+  // No points besides the vertices, all of them corners (the E and F have
+  // only right angles): the key polygons are the polygons.
+  BOOST_TEST(morph.source_points().size() == e.size());
+  BOOST_TEST(morph.source_keys().size() == e.size());
+  BOOST_TEST(morph.target_keys().size() == f.size());
+  const auto first = morph.polygon_at(0.0), last = morph.polygon_at(1.0);
+  BOOST_TEST(first.size() == e.size());
+  BOOST_TEST(last.size() == f.size());
+  for (const auto& p : last) BOOST_TEST((std::find(f.vertices_begin(), f.vertices_end(), p) != f.vertices_end()));
+  for (const auto& frame : morph.frames(11)) BOOST_TEST(is_simple(frame));
 }
 
 BOOST_AUTO_TEST_CASE(bad_key_pairs_are_rejected_with_a_reason) {

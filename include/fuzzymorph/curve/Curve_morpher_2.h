@@ -10,9 +10,10 @@
 //    fuzzy vertex correspondence (given pairs are the correspondence), the
 //    control triple, the affine transformation T and its interpolation T_t.
 // 4. Every flattened point gets local coordinates in the frame of its
-//    outline's control triple. Between two consecutive corresponding key
-//    pairs, each source point is paired with the target point of the partner
-//    stretch whose local coordinates are nearest: kept in order
+//    outline's control triple. Between two consecutive anchors (key pairs
+//    that are one to one: every given pair; automatic keys sharing a partner
+//    are not anchors), each source point is paired with the target point of
+//    the partner stretch whose local coordinates are nearest: kept in order
 //    (`Point_pairing::ordered`, default: every point of both outlines is
 //    paired, so the end frames are the whole outlines), or literally
 //    (`Point_pairing::nearest`: the target points nobody picks are left out).
@@ -381,13 +382,30 @@ private:
     for (const Point& p : source_.points) source_local_.push_back(internal::local_coordinates(p, source_frame_));
     for (const Point& p : target_.points) target_local_.push_back(internal::local_coordinates(p, target_frame));
 
-    // Stretch by stretch between consecutive key pairs.
+    // Stretch by stretch between consecutive anchors: the key pairs that are
+    // one to one. Where several keys of one outline share a partner the
+    // correspondence of key points is not sharp, and the points in between are
+    // left to the nearest rule rather than drawn onto one key.
     const auto& key_pairs = km.correspondence().pairs;
+    const std::size_t count = key_pairs.size();
+    std::vector<std::size_t> anchors;
+    for (std::size_t k = 0; k < count; ++k) {
+      const Vertex_pair& before = key_pairs[(k + count - 1) % count];
+      const Vertex_pair& here = key_pairs[k];
+      const Vertex_pair& after = key_pairs[(k + 1) % count];
+      if (before.source != here.source && before.target != here.target && after.source != here.source &&
+          after.target != here.target)
+        anchors.push_back(k);
+    }
+    if (anchors.size() < 3) {
+      anchors.clear();
+      for (std::size_t k = 0; k < count; ++k) anchors.push_back(k);
+    }
     const std::size_t ns = source_.points.size(), nt = target_.points.size();
     pairs_.clear();
-    for (std::size_t k = 0; k < key_pairs.size(); ++k) {
-      const Vertex_pair& here = key_pairs[k];
-      const Vertex_pair& next = key_pairs[(k + 1) % key_pairs.size()];
+    for (std::size_t k = 0; k < anchors.size(); ++k) {
+      const Vertex_pair& here = key_pairs[anchors[k]];
+      const Vertex_pair& next = key_pairs[anchors[(k + 1) % anchors.size()]];
       const std::size_t s0 = source_.keys[here.source], s1 = source_.keys[next.source];
       const std::size_t t0 = target_.keys[here.target], t1 = target_.keys[next.target];
       const std::size_t ls = (s1 + ns - s0) % ns, lt = (t1 + nt - t0) % nt;
