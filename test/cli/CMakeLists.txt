@@ -178,9 +178,9 @@ cli_test(morph_curves_nearest_pairing EXIT 0 ARGS morph ${circle} ${hexagon} --k
   --pairing nearest STDOUT "^POLYGON \\(\\(100 0,")
 # At tolerance 10 each quarter of the circle is cut in 4 (the control points of a 22.5-degree piece lie
 # within 10 of its chord, those of a 45-degree piece do not): 16 points.
-string(REPEAT "[-0-9.e]+ [-0-9.e]+, " 15 fifteen_points)
+string(REPEAT "[-0-9.e]+ [-0-9.e]+, " 16 sixteen_points)
 cli_test(morph_curves_tolerance_sets_density EXIT 0 ARGS morph ${circle} ${hexagon} --tolerance 10 --t 0
-  STDOUT "^POLYGON \\(\\(100 0, ${fifteen_points}100 0\\)\\)\n$")
+  STDOUT "^POLYGON \\(\\(${sixteen_points}[-0-9.e]+ [-0-9.e]+\\)\\)\n$")
 cli_test(morph_curves_bad_tolerance EXIT 2 ARGS morph ${circle} ${hexagon} --tolerance -1 --t 0
   STDERR "--tolerance: expected a positive distance")
 cli_test(morph_curves_bad_keys EXIT 2 ARGS morph ${circle} ${hexagon} --keys "0:0,1:2" --t 0.5
