@@ -38,6 +38,7 @@
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/polygon/normalize_outline.h>
 
 #include <CGAL/Polygon_2.h>
 
@@ -165,14 +166,7 @@ public:
   }
 
   /// `count` >= 2 frames at t = k / (count - 1).
-  std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const {
-    if (count < 2) throw Invalid_argument_error("a morph needs at least 2 frames, got " + std::to_string(count));
-    std::vector<CGAL::Polygon_2<K>> result;
-    result.reserve(count);
-    for (std::size_t k = 0; k < count; ++k)
-      result.push_back(polygon_at(k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1)));
-    return result;
-  }
+  std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const { return internal::sample_frames(*this, count); }
 
 private:
   struct Side {
@@ -235,7 +229,9 @@ private:
     if (!check.is_valid())
       throw Invalid_outline_error(check.defect, std::string("the ") + which + " outline, flattened within " +
                                                     std::to_string(side.tolerance) + ": " + check.reason);
-    if (polygon.orientation() == CGAL::CLOCKWISE) {
+    // Not polygon.orientation(): flattened points may repeat (a polygon's
+    // repeated vertex, a curve through one point twice), see outline_orientation.
+    if (internal::outline_orientation(polygon) == CGAL::CLOCKWISE) {
       // Keep point 0 first; point k becomes point n - k.
       const std::size_t n = side.points.size();
       std::reverse(side.points.begin() + 1, side.points.end());
@@ -331,7 +327,7 @@ private:
     if (!check.is_valid())
       throw Invalid_argument_error(std::string("the ") + which + " key points do not form a simple polygon: " +
                                    check.reason);
-    if (polygon.orientation() != CGAL::COUNTERCLOCKWISE)
+    if (internal::outline_orientation(polygon) != CGAL::COUNTERCLOCKWISE)
       throw Invalid_argument_error(std::string("the ") + which +
                                    " key points, in order, turn clockwise around the outline's inside; "
                                    "choose points that follow the outline more closely");
@@ -350,7 +346,8 @@ private:
     for (int attempt = 0;; ++attempt) {
       side.keys = keys;
       const CGAL::Polygon_2<K> polygon = key_polygon(side);
-      if (check_outline(polygon).is_valid() && polygon.orientation() == CGAL::COUNTERCLOCKWISE) return keys;
+      if (check_outline(polygon).is_valid() && internal::outline_orientation(polygon) == CGAL::COUNTERCLOCKWISE)
+        return keys;
       if (attempt == 64 || keys.size() == side.points.size())
         throw Invalid_argument_error(std::string("no simple key polygon found on the ") + which +
                                      " outline; give the key points (--keys)");

@@ -43,6 +43,20 @@
 #include <vector>
 
 namespace fuzzymorph {
+namespace internal {
+
+/// `count` >= 2 polygons of `morpher` at t = k / (count - 1), the last at 1 exactly.
+template <class Morpher>
+auto sample_frames(const Morpher& morpher, std::size_t count) {
+  if (count < 2) throw Invalid_argument_error("a morph needs at least 2 frames, got " + std::to_string(count));
+  std::vector<decltype(morpher.polygon_at(0.0))> result;
+  result.reserve(count);
+  for (std::size_t k = 0; k < count; ++k)
+    result.push_back(morpher.polygon_at(k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1)));
+  return result;
+}
+
+}  // namespace internal
 
 enum class Collapse_rule {
   converge,  ///< vertices mapped to one vertex meet on it (the paper)
@@ -171,14 +185,7 @@ public:
   }
 
   /// `count` >= 2 frames at t = k / (count - 1).
-  std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const {
-    if (count < 2) throw Invalid_argument_error("a morph needs at least 2 frames, got " + std::to_string(count));
-    std::vector<CGAL::Polygon_2<K>> result;
-    result.reserve(count);
-    for (std::size_t k = 0; k < count; ++k)
-      result.push_back(polygon_at(k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1)));
-    return result;
-  }
+  std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const { return internal::sample_frames(*this, count); }
 
 private:
   struct Local {

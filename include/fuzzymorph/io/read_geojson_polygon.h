@@ -270,17 +270,8 @@ private:
     throw Parse_error("expected " + expected, line, column);
   }
 
-  /// 1-based line and column of byte `where`; a leading byte order mark is
-  /// not a column.
   std::pair<std::size_t, std::size_t> position_of(std::size_t where) const {
-    std::size_t line = 1, column = 1;
-    std::size_t k = text_.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
-    for (; k < where && k < text_.size(); ++k) {
-      const unsigned char c = static_cast<unsigned char>(text_[k]);
-      if (c == '\n') line++, column = 1;
-      else if ((c & 0xC0) != 0x80) ++column;
-    }
-    return {line, column};
+    return utf8_line_and_column(text_, where);
   }
 
   std::string_view text_;

@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fuzzymorph {
@@ -19,6 +21,19 @@ namespace internal {
 
 /// A ring as read: the points exactly as written, closing point included if written.
 using Plain_ring = std::vector<std::array<double, 2>>;
+
+/// 1-based line and column of byte `where` of `text`, columns counting UTF-8
+/// characters; a leading byte order mark is not a column.
+inline std::pair<std::size_t, std::size_t> utf8_line_and_column(std::string_view text, std::size_t where) {
+  std::size_t line = 1, column = 1;
+  std::size_t k = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  for (; k < where && k < text.size(); ++k) {
+    const unsigned char c = static_cast<unsigned char>(text[k]);
+    if (c == '\n') line++, column = 1;
+    else if ((c & 0xC0) != 0x80) ++column;
+  }
+  return {line, column};
+}
 
 /// The whole file at `path`; throws `Error` when it cannot be read.
 inline std::string read_text_file(const std::string& path) {

@@ -12,6 +12,7 @@
 
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/internal/ring_input.h>
 
 #include <algorithm>
 #include <cctype>
@@ -46,14 +47,7 @@ public:
   }
 
   [[noreturn]] void fail_at(std::size_t where, const std::string& expected) const {
-    std::size_t line = 1, column = 1;
-    // A leading byte order mark is not a column.
-    std::size_t k = text_.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
-    for (; k < where && k < text_.size(); ++k) {
-      const unsigned char c = static_cast<unsigned char>(text_[k]);
-      if (c == '\n') line++, column = 1;
-      else if ((c & 0xC0) != 0x80) ++column;
-    }
+    const auto [line, column] = utf8_line_and_column(text_, where);
     throw Parse_error("expected " + expected, line, column);
   }
 
