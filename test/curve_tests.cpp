@@ -419,6 +419,35 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_polygon_is_a_curve_of_lines, K, Kernels) {
   for (const auto& frame : morph.frames(11)) BOOST_TEST(is_simple(frame));
 }
 
+// Found by fuzzing (test/fuzz/regressions/pipeline/curve_morph_repeated_vertex_orientation):
+// a clockwise outline whose lowest leftmost vertex is repeated. The
+// orientation came from Polygon_2::orientation(), which fails CGAL's
+// precondition there (assertions on) or answers COLLINEAR (assertions off), so
+// the outline was not turned counter-clockwise.
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_repeated_vertex_does_not_hide_a_clockwise_outline, K, Kernels) {
+  const auto signed_area = [](const std::vector<Plane_point>& p) {
+    double twice = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Plane_point &a = p[k], &b = p[(k + 1) % p.size()];
+      twice += a[0] * b[1] - a[1] * b[0];
+    }
+    return twice / 2;
+  };
+  const Ring fuzzed{{0, 0}, {200, -2816}, {-2571, -2571}, {-2571, -2571}};
+  const Ring square{{0, 0}, {0, 0}, {0, 10}, {10, 10}, {10, 0}};  // clockwise, vertex 0 twice
+  const Ring triangle{{0, -14336}, {0, -2571}, {-2571, -2571}};
+  for (const Ring& ring : {fuzzed, square}) {
+    const auto source = to_polygon<K>(ring), target = to_polygon<K>(triangle);
+    BOOST_REQUIRE(check_outline(source).is_valid());
+    const Curve_morpher_2<K> morph(curved_outline_from_polygon(source), curved_outline_from_polygon(target));
+    BOOST_TEST(signed_area(morph.source_points()) > 0);
+    BOOST_TEST(signed_area(morph.target_points()) > 0);
+    BOOST_TEST(morph.polygon_at(0.0).size() == ring.size() - 1);
+    for (const auto& p : morph.polygon_at(0.5))
+      BOOST_TEST((std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(bad_key_pairs_are_rejected_with_a_reason) {
   using K = Epick;
   const Curved_outline_2 circle = bezier_circle(), hex = hexagon();

@@ -37,6 +37,24 @@ struct Normalized_outline {
   std::size_t size() const noexcept { return input_index.size(); }
 };
 
+namespace internal {
+
+/// The orientation of a ring that `check_outline` accepts, decided exactly on
+/// its distinct vertices. Why not `Polygon_2::orientation`: it requires a
+/// polygon that is simple in CGAL's sense, which a repeated consecutive vertex
+/// (allowed in an outline) is not. With assertions on that is a CGAL
+/// precondition failure; without, CGAL looks at the neighbours of the lowest
+/// leftmost vertex, and when one of them repeats it the answer is COLLINEAR,
+/// so a clockwise ring passed for counter-clockwise (found by fuzzing).
+template <class K>
+CGAL::Orientation outline_orientation(const CGAL::Polygon_2<K>& polygon) {
+  std::vector<typename Predicate_kernel<K>::Point_2> q;
+  for (std::size_t k : distinct_vertex_indices(polygon)) q.push_back(to_predicate_kernel<K>(polygon[k]));
+  return CGAL::orientation_2(q.begin(), q.end(), Predicate_kernel<K>());
+}
+
+}  // namespace internal
+
 /// Validates `polygon` with `check_outline` (throws `Invalid_outline_error`
 /// with its reason), drops consecutive duplicates and the closing point, and
 /// orients the ring counter-clockwise, keeping vertex 0 first.
