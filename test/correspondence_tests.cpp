@@ -272,7 +272,9 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(to_scaling_rotation_and_translation_of_either_inpu
   };
   const std::vector<Motion> motions = {{1.0, 0.0, 1234.5, -987.0}, {0.001, 0.0, 0.0, 0.0},
                                        {250.0, 0.0, 0.0, 0.0},     {1.0, 33.0, 0.0, 0.0},
-                                       {1.0, -170.0, 0.0, 0.0},    {6.5, 71.0, -3e4, 2e4}};
+                                       {1.0, -170.0, 0.0, 0.0},    {6.5, 71.0, -3e4, 2e4},
+                                       // Far from the origin, and tiny: see doc/robustness.md.
+                                       {1.0, 0.0, 1e12, -1e12},    {1e-9, 0.0, 0.0, 0.0}};
   for (const auto& [a, b] : shape_pairs) {
     const Ring ra = load_ring(a), rb = load_ring(b);
     const Vertex_correspondence reference =
@@ -283,7 +285,10 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(to_scaling_rotation_and_translation_of_either_inpu
       for (int which = 0; which < 2; ++which) {
         const Vertex_correspondence moved = compute_vertex_correspondence(
             to_polygon<K>(which == 0 ? ta : ra), to_polygon<K>(which == 0 ? rb : tb));
-        BOOST_TEST(moved.cost == reference.cost, a << " to " << b << tt::tolerance(1e-9));
+        // Coordinates near 1e12 are multiples of 1.2e-4: the moved input itself
+        // differs from the exact motion by that rounding (doc/robustness.md).
+        const double tolerance = std::abs(t.dx) >= 1e12 ? 1e-5 : 1e-9;
+        BOOST_TEST(moved.cost == reference.cost, a << " to " << b << tt::tolerance(tolerance));
         BOOST_TEST((moved.pairs == reference.pairs), a << " to " << b << " motion " << t.scale
                                                         << " " << t.degrees << " input " << which);
       }

@@ -13,7 +13,9 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <string>
 #include <tuple>
@@ -307,6 +309,57 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(falls_back_to_the_largest_frame_when_no_pair_is_co
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(in_betweens)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(far_from_the_origin_or_tiny_the_morph_moves_with_its_inputs, K, Kernels) {
+  // The morph of moved inputs is the moved morph: translated by 1e12 (where
+  // doubles are 1.2e-4 apart, 1.3e-7 of E's size: the in-betweens there are
+  // within two such steps) and scaled by 1e-9. E and F have integer
+  // coordinates, which the translation keeps exactly; the cow's are rounded
+  // to 1.2e-4 by it, and its morph (a control triple of near neighbours)
+  // amplifies that about 400 times. The exact rational kernel gives the same
+  // in-betweens from the same rounded input, so the difference is the
+  // input's, not the arithmetic's (doc/robustness.md).
+  struct Case {
+    const char *source, *target;
+    std::optional<Vertex_pair> hint;
+    double far_tolerance;  // relative to the outline's size
+  };
+  for (const Case& c : {Case{"glyph_sans_E", "glyph_sans_F", std::nullopt, 3e-7},
+                        Case{"icon_cow", "icon_deer", Vertex_pair{153, 99}, 2e-4}}) {
+    const Ring a = load_ring(c.source), b = load_ring(c.target);
+    Morph_options options;
+    options.correspondence.hint = c.hint;
+    const Polygon_morpher_2<K> reference(to_polygon<K>(a), to_polygon<K>(b), options);
+    double size = 0;
+    for (const auto& p : a) size = std::max({size, std::abs(p[0] - a[0][0]), std::abs(p[1] - a[0][1])});
+    struct Motion {
+      double scale, dx, dy, tolerance;
+    };
+    for (const Motion& m : {Motion{1.0, 1e12, -1e12, c.far_tolerance}, Motion{1e-9, 0.0, 0.0, 1e-9}}) {
+      const Ring ma = similarity_transform(a, m.scale, 0, m.dx, m.dy);
+      const Ring mb = similarity_transform(b, m.scale, 0, m.dx, m.dy);
+      const Polygon_morpher_2<K> moved(to_polygon<K>(ma), to_polygon<K>(mb), options);
+      const Polygon_morpher_2<Cartesian_rational> exact(to_polygon<Cartesian_rational>(ma),
+                                                        to_polygon<Cartesian_rational>(mb), options);
+      BOOST_TEST((moved.correspondence().pairs == reference.correspondence().pairs), c.source);
+      for (double t : {0.0, 0.3, 0.7, 1.0}) {
+        const auto expected = reference.vertices_at(t), got = moved.vertices_at(t), exact_got = exact.vertices_at(t);
+        BOOST_TEST_REQUIRE(expected.size() == got.size());
+        double worst = 0, from_exact = 0;
+        for (std::size_t k = 0; k < got.size(); ++k) {
+          worst = std::max(worst, std::hypot(got[k][0] - (m.scale * expected[k][0] + m.dx),
+                                             got[k][1] - (m.scale * expected[k][1] + m.dy)));
+          from_exact = std::max(from_exact, std::hypot(got[k][0] - exact_got[k][0], got[k][1] - exact_got[k][1]));
+        }
+        BOOST_TEST(worst <= m.tolerance * m.scale * size,
+                   c.source << " t " << t << " scale " << m.scale << ": " << worst / (m.scale * size));
+        // The far coordinates themselves are 1.2e-4 apart: 1e-6 of the size is a few of those steps.
+        BOOST_TEST(from_exact <= (m.dx != 0 ? 1e-6 : 1e-9) * m.scale * size,
+                   c.source << " t " << t << " against the exact kernel: " << from_exact / (m.scale * size));
+      }
+    }
+  }
+}
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(rigid_motion_stays_rigid_and_turns_linearly, K, Kernels) {
   const Ring e = load_ring("glyph_sans_E");

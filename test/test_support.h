@@ -8,6 +8,7 @@
 #include <fuzzymorph/io/read_wkt_polygon.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Simple_cartesian.h>
@@ -27,8 +28,11 @@ using Cartesian_double = CGAL::Simple_cartesian<double>;
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
 
+/// Exact rational arithmetic (GMP) with no filtering: every construction exact.
+using Cartesian_rational = CGAL::Simple_cartesian<CGAL::Exact_rational>;
+
 /// The kernels each algorithm test is instantiated for.
-using Kernels = std::tuple<Cartesian_double, Epick, Epeck>;
+using Kernels = std::tuple<Cartesian_double, Epick, Epeck, Cartesian_rational>;
 
 using Ring = std::vector<std::array<double, 2>>;
 

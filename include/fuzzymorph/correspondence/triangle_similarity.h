@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace fuzzymorph {
@@ -72,8 +73,11 @@ template <class Point>
 Vertex_triangle vertex_triangle(const Point& previous, const Point& vertex, const Point& next) {
   const auto to_previous = previous - vertex;
   const auto to_next = next - vertex;
-  const auto cross = to_next.x() * to_previous.y() - to_next.y() * to_previous.x();
-  const auto dot = to_next.x() * to_previous.x() + to_next.y() * to_previous.y();
+  // Named number types, not auto: with GMP's expression templates
+  // (Exact_rational) auto would keep references to temporaries.
+  using FT = std::decay_t<decltype(to_next.x())>;
+  const FT cross = to_next.x() * to_previous.y() - to_next.y() * to_previous.x();
+  const FT dot = to_next.x() * to_previous.x() + to_next.y() * to_previous.y();
   Vertex_triangle t;
   t.previous_edge = std::sqrt(CGAL::to_double(to_previous.squared_length()));
   t.next_edge = std::sqrt(CGAL::to_double(to_next.squared_length()));
