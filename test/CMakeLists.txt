@@ -21,7 +21,7 @@ set(suites
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
   solvers solver_agreement invariance degenerate_outlines reference_cases bad_arguments
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens
-  curve_flattening key_points curve_morph)
+  curve_flattening key_points curve_morph kernel_agreement)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)

@@ -451,3 +451,39 @@ BOOST_AUTO_TEST_CASE(are_rejected_with_the_reason) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(kernel_agreement)
+
+// Every pair of outlines in test/data that the shared pairs.tsv names (and
+// the two 1:110m countries): the filtered, the lazy exact and the exact
+// rational kernel give the same correspondence, because every decision they
+// take (orientation, simplicity) is an exact predicate and every measure
+// (angles, lengths) is rounded to double once. The plain double kernel is
+// checked too.
+BOOST_AUTO_TEST_CASE(epick_epeck_and_exact_rationals_give_the_same_correspondence) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"glyph_sans_E", "glyph_sans_F"},   {"glyph_sans_L", "glyph_sans_T"},   {"glyph_sans_V", "glyph_sans_W"},
+      {"glyph_sans_M", "glyph_sans_N"},   {"glyph_sans_E", "glyph_serif_E"},  {"icon_cow", "icon_deer"},
+      {"icon_chicken", "icon_rooster"},   {"icon_bison", "icon_cow"},         {"prim_square", "prim_triangle"},
+      {"prim_star5", "prim_pentagon"},    {"state_colorado", "state_wyoming"}, {"prim_hexagon", "prim_pentagon"},
+      {"country_italy_110m", "country_iceland_110m"}};
+  for (const auto& [a, b] : pairs) {
+    const Ring ra = load_ring(a), rb = load_ring(b);
+    const Vertex_correspondence epick = compute_vertex_correspondence(to_polygon<Epick>(ra), to_polygon<Epick>(rb));
+    const Vertex_correspondence epeck = compute_vertex_correspondence(to_polygon<Epeck>(ra), to_polygon<Epeck>(rb));
+    const Vertex_correspondence rational =
+        compute_vertex_correspondence(to_polygon<Cartesian_rational>(ra), to_polygon<Cartesian_rational>(rb));
+    const Vertex_correspondence plain =
+        compute_vertex_correspondence(to_polygon<Cartesian_double>(ra), to_polygon<Cartesian_double>(rb));
+    BOOST_TEST(epick.pairs.size() > 0u);
+    BOOST_TEST((epeck.pairs == epick.pairs), a << " to " << b << ": Epeck");
+    BOOST_TEST((rational.pairs == epick.pairs), a << " to " << b << ": exact rational");
+    BOOST_TEST((plain.pairs == epick.pairs), a << " to " << b << ": Simple_cartesian<double>");
+    // The exact kernels round a difference of coordinates once, Epick rounds
+    // each coordinate's difference in double: the last bits of sim_t differ.
+    BOOST_TEST(epeck.cost == epick.cost, tt::tolerance(1e-12));
+    BOOST_TEST(rational.cost == epick.cost, tt::tolerance(1e-12));
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
