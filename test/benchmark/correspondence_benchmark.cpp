@@ -164,5 +164,11 @@ int main(int argc, char** argv) {
         1500, "divide_and_conquer/real/2000x1500", 30000);
   ratio("one band per start / divide and conquer (random)", "one_band_per_start/random/2000x1500/iterations:1", 1,
         "divide_and_conquer/random/2000x1500", 1);
+  for (const char* kernel : {"Simple_cartesian<double>", "Epeck", "Simple_cartesian<Exact_rational>"}) {
+    const std::string name = std::string("kernel/morph_400x300/") + kernel;
+    if (s.count(name) && s.count("kernel/morph_400x300/Epick"))
+      std::printf("%-60s %10.2f\n", ("time of " + std::string(kernel) + " / Epick").c_str(),
+                  s.at(name) / s.at("kernel/morph_400x300/Epick"));
+  }
   ::benchmark::Shutdown();
 }
