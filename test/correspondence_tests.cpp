@@ -426,6 +426,36 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(bad_arguments)
 
+BOOST_AUTO_TEST_CASE(a_million_vertices_fail_fast_naming_the_solver_to_use) {
+  // The exact search would take days here; the limit turns it into an
+  // immediate error that says what to do.
+  Ring big;
+  for (std::size_t k = 0; k < 1000000; ++k) {
+    const double a = 2 * M_PI * static_cast<double>(k) / 1e6;
+    const double r = 1000 * (1 + 0.2 * std::sin(7 * a));
+    big.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  const Ring small = regular_polygon(2000, 900.0);
+  const Fuzzy_correspondence_2<Epick> problem(to_polygon<Epick>(big), to_polygon<Epick>(small));
+  for (auto solver : {Correspondence_solver::divide_and_conquer, Correspondence_solver::dynamic_programming}) {
+    try {
+      problem.solve(std::nullopt, solver);
+      BOOST_FAIL("no error for 1e6 x 2000 vertices");
+    } catch (const Invalid_argument_error& e) {
+      BOOST_TEST(std::string(e.what()).find("--solver multires") != std::string::npos, e.what());
+    }
+  }
+  BOOST_CHECK_THROW(problem.solve(Vertex_pair{0, 0}, Correspondence_solver::dynamic_programming),
+                    Invalid_argument_error);
+  // The limit is an option; the multi-resolution solver is not bound by it.
+  Correspondence_options options;
+  options.max_exact_pairs = 100;
+  const auto a = to_polygon<Epick>(load_ring("glyph_sans_E")), b = to_polygon<Epick>(load_ring("glyph_sans_F"));
+  BOOST_CHECK_THROW(compute_vertex_correspondence(a, b, options), Invalid_argument_error);
+  options.solver = Correspondence_solver::multiresolution;
+  BOOST_TEST(compute_vertex_correspondence(a, b, options).pairs.size() == 12u);
+}
+
 BOOST_AUTO_TEST_CASE(are_rejected_with_the_reason) {
   const auto e = load<Epick>("glyph_sans_E");
   const auto f = load<Epick>("glyph_sans_F");

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,6 +60,12 @@ struct Correspondence_options {
   /// around the projected path and start.
   std::size_t multiresolution_base = 1500;
   std::size_t multiresolution_radius = 16;
+  /// The exact solvers refuse work of more than this many cells: m n over
+  /// all starts (Russia and Canada at 1:10m are 4.6e8: half a minute for the
+  /// divide and conquer, growing as m n log n), m (m - n + 1) through a known
+  /// pair. A fast, clear failure is better than an hour of work; the
+  /// multi-resolution solver without a known pair has no such limit.
+  double max_exact_pairs = 1e9;
 };
 
 /// The result, from the caller's point of view (source first, input indices).
@@ -106,13 +113,26 @@ public:
   /// start columns (P0 vertex 0 against every vertex of P1), ties going to
   /// the start whose P1 vertex has the smallest input index.
   Vertex_correspondence solve(const Correspondence_options& options) const {
-    return solve(options.hint, options.solver, options.multiresolution_base, options.multiresolution_radius);
+    return solve(options.hint, options.solver, options.multiresolution_base, options.multiresolution_radius,
+                 options.max_exact_pairs);
   }
 
   Vertex_correspondence solve(const std::optional<Vertex_pair>& hint, Correspondence_solver solver,
                               std::size_t multiresolution_base = 1500,
-                              std::size_t multiresolution_radius = 16) const {
+                              std::size_t multiresolution_radius = 16, double max_exact_pairs = 1e9) const {
     const std::size_t m = matrix_.rows(), n = matrix_.columns();
+    // Cells an exact search touches: the band of one start with a hint, all
+    // pairs without (the multi-resolution solver does not search them).
+    const double work = hint ? static_cast<double>(m) * static_cast<double>(m - n + 1)
+                             : static_cast<double>(m) * static_cast<double>(n);
+    if ((hint || solver != Correspondence_solver::multiresolution) && work > max_exact_pairs) {
+      std::ostringstream message;
+      message.precision(3);
+      message << "outlines of " << m << " and " << n << " vertices are too large for the exact correspondence"
+              << (hint ? " through a known pair (" : " over all starts (") << work << " cells, the limit is "
+              << max_exact_pairs << "); use the multi-resolution solver (--solver multires) without a known pair";
+      throw Invalid_argument_error(message.str());
+    }
     std::size_t row_shift = 0;  // P0 vertex of row 0
     std::vector<std::size_t> starts;
     if (hint) {
