@@ -92,6 +92,9 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(vertex_triangle_measures_interior_angles, K, Kerne
   BOOST_TEST(angle(Point(0, 0), Point(1, 0), Point(1, 1)) == 90.0, tt::tolerance(1e-13));
   BOOST_TEST(angle(Point(0, 0), Point(1, 0), Point(2, 0)) == 180.0);
   BOOST_TEST(angle(Point(0, 0), Point(0.1, 0.3), Point(0.2, 0.6)) == 180.0);
+  // Nearly straight is not straight, even where the angle rounds to 180.
+  BOOST_TEST(angle(Point(0, 0), Point(1, 0), Point(2, 1e-300)) < 180.0);
+  BOOST_TEST(angle(Point(0, 0), Point(1, 0), Point(2, -1e-300)) > 180.0);
   BOOST_TEST(angle(Point(0, 0), Point(1, 0), Point(1, -1)) == 270.0, tt::tolerance(1e-13));
   // Spikes close to 0 and to 360 degrees stay inside (0, 360).
   const double thin = angle(Point(10, 1e-4), Point(0, 0), Point(10, 0));

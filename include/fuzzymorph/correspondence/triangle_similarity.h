@@ -19,7 +19,9 @@
 #define FUZZYMORPH_CORRESPONDENCE_TRIANGLE_SIMILARITY_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/polygon/internal/predicate_kernel.h>
 
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_2.h>
 
 #include <cmath>
@@ -71,23 +73,36 @@ inline double triangle_similarity(const Vertex_triangle& a, const Vertex_triangl
 /// straight on.
 template <class Point>
 Vertex_triangle vertex_triangle(const Point& previous, const Point& vertex, const Point& next) {
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
   const auto to_previous = previous - vertex;
   const auto to_next = next - vertex;
-  // Named number types, not auto: with GMP's expression templates
-  // (Exact_rational) auto would keep references to temporaries.
-  using FT = std::decay_t<decltype(to_next.x())>;
-  const FT cross = to_next.x() * to_previous.y() - to_next.y() * to_previous.x();
-  const FT dot = to_next.x() * to_previous.x() + to_next.y() * to_previous.y();
   Vertex_triangle t;
   t.previous_edge = std::sqrt(CGAL::to_double(to_previous.squared_length()));
   t.next_edge = std::sqrt(CGAL::to_double(to_next.squared_length()));
-  if (CGAL::is_zero(cross)) {
-    t.angle = CGAL::is_negative(dot) ? 180.0 : 0.0;
-  } else {
-    constexpr double degrees_per_radian = 57.295779513082320876798;
-    t.angle = std::atan2(CGAL::to_double(cross), CGAL::to_double(dot)) * degrees_per_radian;
-    if (t.angle < 0) t.angle += 360.0;
+  // Straight on and spikes are decided by exact predicates (on Epick for a
+  // floating-point kernel): a rounded cross product would call nearly
+  // collinear vertices collinear, or miss exactly collinear ones.
+  const auto p = internal::to_predicate_kernel<K>(previous);
+  const auto v = internal::to_predicate_kernel<K>(vertex);
+  const auto n = internal::to_predicate_kernel<K>(next);
+  if (CGAL::orientation(p, v, n) == CGAL::COLLINEAR) {
+    t.angle = CGAL::angle(p, v, n) == CGAL::OBTUSE ? 180.0 : 0.0;
+    return t;
   }
+  // Named number types, not auto: with GMP's expression templates
+  // (Exact_rational) auto would keep references to temporaries.
+  using FT = typename K::FT;
+  const FT cross = to_next.x() * to_previous.y() - to_next.y() * to_previous.x();
+  const FT dot = to_next.x() * to_previous.x() + to_next.y() * to_previous.y();
+  constexpr double degrees_per_radian = 57.295779513082320876798;
+  t.angle = std::atan2(CGAL::to_double(cross), CGAL::to_double(dot)) * degrees_per_radian;
+  if (t.angle < 0) t.angle += 360.0;
+  // Rounding cannot turn a strict left or right turn into 0 or 180 here, but
+  // a nearly straight one can round to exactly 180: keep it off the value
+  // reserved for exact collinearity.
+  if (t.angle == 180.0) t.angle = CGAL::orientation(p, v, n) == CGAL::LEFT_TURN ? std::nextafter(180.0, 0.0)
+                                                                               : std::nextafter(180.0, 360.0);
+  if (t.angle == 0.0 || t.angle == 360.0) t.angle = t.angle == 0.0 ? std::nextafter(0.0, 1.0) : std::nextafter(360.0, 0.0);
   return t;
 }
 
