@@ -41,3 +41,10 @@ endif()
 if(FUZZYMORPH_BUILD_BENCHMARKS)
   add_subdirectory(test/benchmark)
 endif()
+
+# Apart from the unit tests: the fuzz build is clang-only and instrumented
+# throughout, so it has a build directory (the fuzz preset) of its own.
+if(FUZZYMORPH_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(test/fuzz)
+endif()

@@ -5,6 +5,7 @@ option(FUZZYMORPH_BUILD_CLI "Build the fuzzymorph command-line tool" ON)
 # Tests are for developers of fuzzymorph, never for projects that consume it.
 option(FUZZYMORPH_BUILD_TESTS "Build the test suite" OFF)
 option(FUZZYMORPH_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" OFF)
+option(FUZZYMORPH_BUILD_FUZZERS "Build the libFuzzer targets (clang only; see test/fuzz)" OFF)
 option(FUZZYMORPH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(FUZZYMORPH_SANITIZERS "" CACHE STRING "Sanitizers for the project's own targets, e.g. address,undefined")
 

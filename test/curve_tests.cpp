@@ -448,6 +448,23 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_repeated_vertex_does_not_hide_a_clockwise_outlin
   }
 }
 
+// Found by fuzzing (test/fuzz/regressions/svg_path/huge_coordinate_nan_similarity):
+// a path whose key polygon reaches 7.4e154 made NaN similarities, and the
+// solver failed with std::length_error. The outline is out of the range the
+// morph computes in (outline_validation/outlines_beyond_the_range_of_the_arithmetic_are_rejected).
+BOOST_AUTO_TEST_CASE(a_curve_beyond_the_range_of_the_arithmetic_is_rejected) {
+  const std::string fuzzed =
+      "m 209 1 L 9 41h 1 71  h744333333337333 L 9 41333333333300000000014926626734644483452  "
+      "h74433333333333333333333333333333333333333333777777777777777777777777777777777777777777777777"
+      "777777777777777777777777773333333333333333333333333333331333342 44 h-944z";
+  const Svg_curve curve = read_svg_path_curve(fuzzed);
+  BOOST_CHECK_EXCEPTION(Curve_morpher_2<Epick>(curve.outline, bezier_circle()), Invalid_outline_error,
+                        [](const Invalid_outline_error& e) {
+                          return e.defect() == Outline_defect::out_of_range &&
+                                 std::string(e.what()).find("beyond 1e100") != std::string::npos;
+                        });
+}
+
 BOOST_AUTO_TEST_CASE(bad_key_pairs_are_rejected_with_a_reason) {
   using K = Epick;
   const Curved_outline_2 circle = bezier_circle(), hex = hexagon();

@@ -2,14 +2,17 @@
 #include "test_support.h"
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 using namespace fuzzymorph;
 using namespace fuzzymorph::test;
@@ -189,6 +192,58 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(non_finite_coordinates_are_rejected, K, Kernels) {
                  static_cast<int>(Outline_defect::non_finite_coordinate));
       BOOST_TEST(contains(check.reason, "vertex 2"), check.reason);
     }
+  }
+}
+
+// Found by fuzzing (test/fuzz/regressions/svg_path/huge_coordinate_nan_similarity,
+// test/fuzz/regressions/pipeline/tiny_outline_nan_similarity): outlines with a
+// coordinate near 1e154, or 1e-289 across, were valid; their squared lengths
+// overflowed or underflowed, the similarities were NaN, and the solver failed
+// with std::length_error (the CLI: "internal error"); at 1e150 the in-betweens
+// came out NaN. They are now refused with the reason, inside the range the
+// morph is finite.
+BOOST_AUTO_TEST_CASE_TEMPLATE(outlines_beyond_the_range_of_the_arithmetic_are_rejected, K, Kernels) {
+  const Ring largest = {{-1e100, -1e100}, {1e100, -1e100}, {1e100, 1e100}, {-1e100, 1e100}};
+  const Ring smallest = {{0, 0}, {1e-100, 0}, {1e-100, 1e-100}, {0, 1e-100}};
+  const Ring triangle = {{0, 0}, {2, 0}, {1, 2}};
+  BOOST_TEST(check_outline(to_polygon<K>(largest)).is_valid());
+  BOOST_TEST(check_outline(to_polygon<K>(smallest)).is_valid());
+  // Tiny edges of a normal outline, and a small outline far from the origin, are fine.
+  BOOST_TEST(check_outline(to_polygon<K>({{0, 0}, {1, 0}, {1, 1}, {1e-200, 1}, {0, 1}})).is_valid());
+  BOOST_TEST(check_outline(to_polygon<K>({{1e12, 1e12}, {1e12 + 1, 1e12}, {1e12, 1e12 + 1}})).is_valid());
+
+  const auto scaled = [](const Ring& ring, double factor) {
+    Ring out;
+    for (const auto& p : ring) out.push_back({p[0] * factor, p[1] * factor});
+    return out;
+  };
+  const Ring fuzzed_huge = {{209, 1}, {7.4433333333333331e+154, 4.13333333333e+40}, {9, 4.13333333333e+40},
+                            {744333333337414, 41}, {9, 41}};
+  const Ring fuzzed_tiny = scaled({{-99, 2}, {256, 28416}, {100, 100}}, std::ldexp(1.0, -960));
+  struct Case {
+    Ring ring;
+    std::string says;
+  };
+  for (const Case& c : std::vector<Case>{{fuzzed_huge, "vertex 1 (7.44333333333e+154, 4.13333333333e+40)"},
+                                         {scaled(triangle, 1e150), "beyond 1e100"},
+                                         {{{0, 0}, {1, 0}, {0, -1.5e100}}, "vertex 2"},
+                                         {fuzzed_tiny, "less than 1e-100"},
+                                         {scaled(triangle, 1e-101), "spans only (2e-101, 2e-101)"}}) {
+    const auto polygon = to_polygon<K>(c.ring);
+    const Outline_check check = check_outline(polygon);
+    BOOST_TEST(static_cast<int>(check.defect) == static_cast<int>(Outline_defect::out_of_range), check.reason);
+    BOOST_TEST(contains(check.reason, c.says), check.reason);
+    BOOST_CHECK_EXCEPTION(Polygon_morpher_2<K>(polygon, to_polygon<K>(triangle)), Invalid_outline_error,
+                          [](const Invalid_outline_error& e) { return e.defect() == Outline_defect::out_of_range; });
+  }
+
+  // At both ends of the range the morph is finite.
+  for (const Ring& ring : {largest, smallest}) {
+    const double size = ring[2][0];
+    const Polygon_morpher_2<K> morph(to_polygon<K>(ring), to_polygon<K>(scaled(triangle, size / 2)));
+    for (const double t : {0.25, 0.5, 0.75})
+      for (const auto& p : morph.polygon_at(t))
+        BOOST_TEST((std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))), size << " " << t);
   }
 }
 

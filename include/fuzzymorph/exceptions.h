@@ -42,7 +42,8 @@ enum class Outline_defect {
   too_few_vertices,       ///< fewer than 3 distinct vertices
   zero_area,              ///< all vertices on one line
   not_simple,             ///< two edges intersect (or overlap, or touch)
-  has_holes               ///< the input had interior rings
+  has_holes,              ///< the input had interior rings
+  out_of_range            ///< a coordinate beyond 1e100 in magnitude, or the whole outline within 1e-100
 };
 
 /// The input is well formed but is not an outline fuzzymorph accepts.

@@ -1,7 +1,8 @@
 // check_outline: is a ring an outline fuzzymorph can morph, and if not, why.
 //
-// An outline is a closed ring with finite coordinates, at least 3 distinct
-// vertices, non-zero area and no two edges meeting except consecutive edges at
+// An outline is a closed ring with finite coordinates of at most 1e100 in
+// magnitude, at least 3 distinct vertices spanning at least 1e-100 (width or
+// height), non-zero area and no two edges meeting except consecutive edges at
 // their shared vertex. Consecutive duplicate vertices and a closing point equal
 // to the first are allowed (they are merged by `normalize_outline`). Collinear
 // vertices (180-degree angles) are allowed; an edge that doubles back over the
@@ -51,6 +52,16 @@ struct Outline_check {
 
   bool is_valid() const noexcept { return defect == Outline_defect::none; }
 };
+
+/// The range of sizes fuzzymorph computes with in double. Squared lengths,
+/// cross products and areas multiply two coordinates (differences), the
+/// affine solve of the control triple three: within [1e-100, 1e100] every such
+/// product stays a normal double, beyond it they overflow to infinity or
+/// underflow to zero and the similarities become NaN (the solvers then crashed
+/// and the in-betweens came out NaN; found by fuzzing). Outlines outside the
+/// range are rejected (`Outline_defect::out_of_range`): scale them first.
+constexpr double max_outline_coordinate = 1e100;
+constexpr double min_outline_extent = 1e-100;
 
 namespace internal {
 
@@ -124,8 +135,9 @@ std::pair<double, double> meeting_point(const Segment& a, const Segment& b) {
 }  // namespace internal
 
 /// Checks `polygon` (vertices in input order, either orientation) and returns
-/// the first defect found, in this order: non-finite coordinate, fewer than 3
-/// distinct vertices, zero area, not simple.
+/// the first defect found, in this order: non-finite coordinate, coordinate
+/// beyond `max_outline_coordinate`, fewer than 3 distinct vertices, extent
+/// below `min_outline_extent`, zero area, not simple.
 template <class K>
 Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
   using P = internal::Predicate_kernel<K>;
@@ -138,11 +150,29 @@ Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
       return result;
     }
   }
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const double x = CGAL::to_double(polygon[k].x()), y = CGAL::to_double(polygon[k].y());
+    if (std::abs(x) > max_outline_coordinate || std::abs(y) > max_outline_coordinate) {
+      result.defect = Outline_defect::out_of_range;
+      result.reason = "vertex " + std::to_string(k) + " " + internal::format_point(x, y) +
+                      " has a coordinate beyond 1e100 in magnitude, too large to morph in double; scale the outline";
+      return result;
+    }
+    if (k == 0) xmin = xmax = x, ymin = ymax = y;
+    xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+  }
   const std::vector<std::size_t> kept = internal::distinct_vertex_indices(polygon);
   if (kept.size() < 3) {
     result.defect = Outline_defect::too_few_vertices;
     result.reason = "the ring has " + std::to_string(kept.size()) +
                     " distinct vertices; an outline needs at least 3";
+    return result;
+  }
+  if (std::max(xmax - xmin, ymax - ymin) < min_outline_extent) {
+    result.defect = Outline_defect::out_of_range;
+    result.reason = "the ring spans only " + internal::format_point(xmax - xmin, ymax - ymin) +
+                    " (width, height), less than 1e-100, too small to morph in double; scale the outline";
     return result;
   }
   std::vector<typename P::Point_2> q;

@@ -1,0 +1,51 @@
+# libFuzzer targets (FUZZYMORPH_BUILD_FUZZERS, the `fuzz` preset): the readers
+# and the morph, under AddressSanitizer and UndefinedBehaviorSanitizer.
+# run_fuzzers.sh runs them with their seeds and limits; the CTest entries
+# fuzz.<target> run that script for FUZZYMORPH_FUZZ_SECONDS each.
+
+# libFuzzer ships with clang's compiler-rt; GCC has no equivalent.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR
+    "FUZZYMORPH_BUILD_FUZZERS needs clang (libFuzzer is part of clang's compiler-rt), but the C++ compiler "
+    "is ${CMAKE_CXX_COMPILER_ID} (${CMAKE_CXX_COMPILER}). Use the fuzz preset (cmake --preset fuzz) or "
+    "configure a fresh build directory with -DCMAKE_CXX_COMPILER=clang++.")
+endif()
+
+set(fuzz_flags -fsanitize=fuzzer,address,undefined)
+# A fuzzer is clang, but its runtime is a separate package on Debian
+# (libclang-rt-14-dev): say so at configure time rather than at link time.
+include(CheckCXXSourceCompiles)
+set(CMAKE_REQUIRED_FLAGS "${fuzz_flags}")
+set(CMAKE_REQUIRED_LINK_OPTIONS ${fuzz_flags})
+check_cxx_source_compiles([[
+#include <cstddef>
+#include <cstdint>
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }
+]] FUZZYMORPH_HAVE_LIBFUZZER)
+unset(CMAKE_REQUIRED_FLAGS)
+unset(CMAKE_REQUIRED_LINK_OPTIONS)
+if(NOT FUZZYMORPH_HAVE_LIBFUZZER)
+  message(FATAL_ERROR
+    "clang cannot link with -fsanitize=fuzzer,address,undefined: install clang's runtime libraries "
+    "(Debian: libclang-rt-14-dev; .ci/install-dependencies --dev does)")
+endif()
+
+set(FUZZYMORPH_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.<target> CTest entry fuzzes")
+
+set(fuzz_targets wkt geojson svg_path pipeline)
+foreach(name IN LISTS fuzz_targets)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE fuzzymorph::fuzzymorph)
+  fuzzymorph_target_defaults(fuzz_${name})
+  # -fno-sanitize-recover: undefined behaviour aborts, so libFuzzer keeps the
+  # input as a crash instead of printing a report and carrying on.
+  target_compile_options(fuzz_${name} PRIVATE ${fuzz_flags} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(fuzz_${name} PRIVATE ${fuzz_flags})
+
+  add_test(NAME fuzz.${name}
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh" "${PROJECT_BINARY_DIR}" "${FUZZYMORPH_FUZZ_SECONDS}" ${name})
+  # The script replays the regressions, loads the seeds and may take a
+  # minute beyond the fuzzing time on a busy machine.
+  math(EXPR timeout "${FUZZYMORPH_FUZZ_SECONDS} + 180")
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT ${timeout})
+endforeach()
