@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace fuzzymorph;
@@ -463,6 +464,49 @@ BOOST_AUTO_TEST_CASE(a_curve_beyond_the_range_of_the_arithmetic_is_rejected) {
                           return e.defect() == Outline_defect::out_of_range &&
                                  std::string(e.what()).find("beyond 1e100") != std::string::npos;
                         });
+}
+
+// Found by fuzzing (test/fuzz/regressions/svg_path/thin_control_frame_out_of_range_pairing):
+// a glyph with one point moved to y = 1e86, morphed into a circle. Its key
+// frame rounded to parallel sides: NaN local coordinates, and ordered_pairing
+// walked back off its table (the first row and column kept the diagonal step
+// when every comparison with NaN was false). Now the frame is refused
+// (control_triple/a_frame_whose_sides_round_to_parallel_is_no_frame) and the
+// in-betweens are finite.
+BOOST_AUTO_TEST_CASE(a_thin_key_frame_is_not_used_and_the_in_betweens_stay_finite) {
+  const std::string fuzzed =
+      "M1319 1378Q1215 1449 1096.5 1484.5Q978 1520 844 "
+      "100000000000000000000000000000000000000000000000000000000000000000000000000000000000520"
+      "L844 152005Q5 1520 310 1312.5Q115 1105 115 7L328 745Q328 1041 464 1197.5Q600 1354 856 1354L856 1354"
+      "Q986 1354 1101.5 1307Q1217 1260 1319 1165L1319 1378L1319 1378Z";
+  const Curved_outline_2 circle =
+      read_svg_path_curve("M 100 0 A 100 100 0 0 1 -100 0 A 100 100 0 0 1 100 0 Z").outline;
+  Curve_morph_options options;
+  options.flattening.max_points = 20000;
+  const Curve_morpher_2<Epick> morph(read_svg_path_curve(fuzzed).outline, circle, options);
+  for (const double t : {0.0, 0.25, 0.5, 0.75, 1.0})
+    for (const auto& p : morph.polygon_at(t)) BOOST_TEST((std::isfinite(p.x()) && std::isfinite(p.y())), t);
+}
+
+// Whatever the costs (infinite or NaN local coordinates), the ordered pairing
+// is a monotone path over both sequences, inside them.
+BOOST_AUTO_TEST_CASE(ordered_pairing_stays_inside_its_table_whatever_the_costs) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+  const std::vector<internal::Local_point> a = {{0, 0}, {inf, 0}, {nan, 1}, {1, 1}};
+  const std::vector<internal::Local_point> b = {{0, 0}, {nan, nan}, {-inf, 2}, {1, inf}, {1, 1}};
+  for (const std::size_t max_cells : {std::size_t(1) << 25, std::size_t(1)}) {  // dynamic program, greedy
+    const internal::Index_pairs pairs = internal::ordered_pairing(a, b, max_cells);
+    BOOST_REQUIRE(!pairs.empty());
+    BOOST_TEST((pairs.front() == std::pair<std::size_t, std::size_t>{0, 0}));
+    for (std::size_t k = 1; k < pairs.size(); ++k) {
+      const auto [i0, j0] = pairs[k - 1];
+      const auto [i1, j1] = pairs[k];
+      BOOST_TEST((i1 - i0 <= 1 && j1 - j0 <= 1 && i1 + j1 > i0 + j0 && i1 < a.size() && j1 < b.size()));
+    }
+    // The last pair (3, 4) is left out: it starts the next stretch.
+    const auto [i, j] = pairs.back();
+    BOOST_TEST((i + 1 >= a.size() - 1 && j + 1 >= b.size() - 1 && (i < a.size() - 1 || j < b.size() - 1)));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(bad_key_pairs_are_rejected_with_a_reason) {

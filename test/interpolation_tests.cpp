@@ -306,6 +306,33 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(falls_back_to_the_largest_frame_when_no_pair_is_co
   BOOST_TEST(frames.size() == 5u);
 }
 
+// Found by fuzzing (test/fuzz/regressions/svg_path/thin_control_frame_out_of_range_pairing):
+// a frame whose sides, from (844, 1e86) to (1319, 1378) and (1319, 1165), round
+// to the same double vector. Exact orientation called it valid; its local
+// coordinates divided by a zero determinant and every in-between was NaN.
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_frame_whose_sides_round_to_parallel_is_no_frame, K, Kernels) {
+  const Ring thin = {{1319, 1378}, {844, 1e86}, {1319, 1165}};
+  const Ring triangle = {{0, 0}, {100, 0}, {50, 100}};
+  BOOST_REQUIRE(check_outline(to_polygon<K>(thin)).is_valid());
+  BOOST_CHECK_EXCEPTION(Polygon_morpher_2<K>(to_polygon<K>(thin), to_polygon<K>(triangle)), Invalid_argument_error,
+                        [](const Invalid_argument_error& e) {
+                          return std::string(e.what()).find("double rounding") != std::string::npos;
+                        });
+  const std::vector<Vertex_pair> pairs = {{0, 0}, {1, 1}, {2, 2}};
+  BOOST_CHECK_THROW(Polygon_morpher_2<K>(to_polygon<K>(thin), to_polygon<K>(triangle), pairs,
+                                         std::array<std::size_t, 3>{0, 1, 2}),
+                    Invalid_argument_error);
+  // With a fourth vertex there are frames to use, and the in-betweens are finite.
+  const Ring four = {{1319, 1378}, {844, 1e86}, {1319, 1165}, {1400, 1200}};
+  const Ring square = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(four), to_polygon<K>(square));
+  // Every frame through the far vertex is as thin; only 0, 2, 3 is usable.
+  for (const Vertex_pair& pair : morpher.control_triple().pairs) BOOST_TEST(pair.source != 1u);
+  for (const double t : {0.25, 0.5, 0.75})
+    for (const auto& p : morpher.polygon_at(t))
+      BOOST_TEST((std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))), t);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(in_betweens)

@@ -60,6 +60,9 @@ max_len_of() {
 # A value of libFuzzer's -print_final_stats report in log $1, e.g. peak_rss_mb.
 final_stat() { sed -n "s/^stat::$2: *//p" "$1" | tail -n 1; }
 
+# Undefined behaviour aborts (-fno-sanitize-recover); the report should say where.
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
+
 work="$build/fuzzing"
 mkdir -p "$work/logs"
 status=0

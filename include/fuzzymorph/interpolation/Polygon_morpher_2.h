@@ -116,8 +116,8 @@ public:
       const auto& c = *control;
       if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !frames.is_valid(c[0], c[1], c[2]))
         throw Invalid_argument_error(
-            "the given control triple is degenerate: its source or target points are collinear, or "
-            "their orientations differ");
+            "the given control triple is degenerate: its source or target points are collinear (or so nearly "
+            "that double rounding makes them so), or their orientations differ");
       control_ = internal::make_control_triple(frames, pairs, *control, Control_triple_rule::given);
     } else {
       control_ = choose_control_triple(source_, target_, pairs, options.smoothness);

@@ -5,7 +5,9 @@
 // maximizing it is chosen among the valid ones: the three source vertices not
 // collinear, nor the three target vertices, and both triples with the same
 // orientation (otherwise the map reflects and the in-betweens pass through a
-// degenerate polygon). The pairs need not be adjacent.
+// degenerate polygon), and neither frame so thin that its sides, rounded to
+// double, are parallel (the local coordinates would divide by zero). The
+// pairs need not be adjacent.
 //
 // The search does not try all O(K^3) triples of the K pairs. Because smooth_t
 // is a product of non-negative per-pair factors, the pairs are sorted by
@@ -35,7 +37,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -78,7 +82,28 @@ struct Pair_frames {
     return CGAL::orientation(target[a], target[b], target[c]) == s ? s : CGAL::COLLINEAR;
   }
   bool is_valid(std::size_t a, std::size_t b, std::size_t c) const {
-    return common_orientation(a, b, c) != CGAL::COLLINEAR;
+    return common_orientation(a, b, c) != CGAL::COLLINEAR && usable_in_double(source[a], source[b], source[c]) &&
+           usable_in_double(target[a], target[b], target[c]);
+  }
+
+  /// True when the frame of p, q, r can carry local coordinates in double:
+  /// whichever point is the base B, the determinant of the sides A - B and
+  /// C - B, as the in-betweens compute it, exceeds its own rounding error.
+  /// Exact orientation alone is not enough: sides of 1e86 that differ by 1e3
+  /// round to the same vector, the determinant to 0, and the local
+  /// coordinates and in-betweens came out NaN (found by fuzzing).
+  static bool usable_in_double(const typename P::Point_2& p, const typename P::Point_2& q,
+                               const typename P::Point_2& r) {
+    const std::array<std::array<double, 2>, 3> v = {{{CGAL::to_double(p.x()), CGAL::to_double(p.y())},
+                                                     {CGAL::to_double(q.x()), CGAL::to_double(q.y())},
+                                                     {CGAL::to_double(r.x()), CGAL::to_double(r.y())}}};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto &b = v[k], &a = v[(k + 1) % 3], &c = v[(k + 2) % 3];
+      const double ax = a[0] - b[0], ay = a[1] - b[1], cx = c[0] - b[0], cy = c[1] - b[1];
+      const double sides = std::hypot(ax, ay) * std::hypot(cx, cy);
+      if (!(std::abs(ax * cy - ay * cx) > 8 * std::numeric_limits<double>::epsilon() * sides)) return false;
+    }
+    return true;
   }
 };
 
@@ -199,7 +224,8 @@ Control_triple choose_control_triple(const Normalized_outline<K>& source,
                                      std::abs(CGAL::to_double(target.polygon.area())), triple))
     return internal::make_control_triple(frames, pairs, triple, Control_triple_rule::largest_frame);
   throw Invalid_argument_error(
-      "no three corresponding pairs form a frame (non-collinear on both sides, same orientation)");
+      "no three corresponding pairs form a frame (non-collinear on both sides, same orientation, and not so "
+      "thin that double rounding makes them collinear)");
 }
 
 /// The same for outlines as given (validated and normalized here).

@@ -61,7 +61,11 @@ inline Index_pairs ordered_pairing(const std::vector<Local_point>& a, const std:
                                                        : std::numeric_limits<double>::infinity();
       const double down = i + 1 < na ? squared_distance(a[i + 1], b[j]) : std::numeric_limits<double>::infinity();
       const double right = j + 1 < nb ? squared_distance(a[i], b[j + 1]) : std::numeric_limits<double>::infinity();
-      if (diagonal <= down && diagonal <= right) ++i, ++j;
+      // At the last row or column only one move is legal, also when NaN
+      // costs make every comparison false.
+      if (i + 1 == na) ++j;
+      else if (j + 1 == nb) ++i;
+      else if (diagonal <= down && diagonal <= right) ++i, ++j;
       else if (down <= right) ++i;
       else ++j;
     }
@@ -77,11 +81,14 @@ inline Index_pairs ordered_pairing(const std::vector<Local_point>& a, const std:
         current[j] = cost;
         continue;
       }
-      double best = std::numeric_limits<double>::infinity();
-      std::uint8_t step = 0;
-      if (i > 0 && j > 0) best = previous[j - 1];
-      if (i > 0 && previous[j] < best) best = previous[j], step = 1;
-      if (j > 0 && current[j - 1] < best) best = current[j - 1], step = 2;
+      // On the first row and column the one legal step is taken whatever the
+      // costs: a comparison with infinite or NaN costs (local coordinates far
+      // beyond the frame overflow the squares) left the diagonal there, and
+      // the walk back stepped off the table (found by fuzzing).
+      double best = i == 0 ? current[j - 1] : j == 0 ? previous[j] : previous[j - 1];
+      std::uint8_t step = i == 0 ? 2 : j == 0 ? 1 : 0;
+      if (i > 0 && j > 0 && previous[j] < best) best = previous[j], step = 1;
+      if (i > 0 && j > 0 && current[j - 1] < best) best = current[j - 1], step = 2;
       current[j] = best + cost;
       from[i * nb + j] = step;
     }
