@@ -25,6 +25,8 @@ add_executable(fuzzymorph_cli
   cli/frames_output.cpp
   cli/demo_command.cpp
   cli/batch_command.cpp
+  cli/bench_quality_command.cpp
+  cli/pairs_file.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/demo_data.cpp")
 set_target_properties(fuzzymorph_cli PROPERTIES
   OUTPUT_NAME fuzzymorph

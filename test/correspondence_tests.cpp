@@ -1,8 +1,10 @@
 // The correspondence search: both solvers against a brute-force oracle,
-// hints, swapped roles, invariance, degenerate outlines, E to F.
+// hints, swapped roles, invariance, degenerate outlines, E to F; and the
+// physical (least work) correspondence against its own brute force.
 #include "test_support.h"
 
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/correspondence/physical_correspondence.h>
 #include <fuzzymorph/correspondence/polygon_similarity.h>
 
 #include <boost/test/unit_test.hpp>
@@ -10,9 +12,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace fuzzymorph;
@@ -513,6 +517,298 @@ BOOST_AUTO_TEST_CASE(epick_epeck_and_exact_rationals_give_the_same_correspondenc
     // each coordinate's difference in double: the last bits of sim_t differ.
     BOOST_TEST(epeck.cost == epick.cost, tt::tolerance(1e-12));
     BOOST_TEST(rational.cost == epick.cost, tt::tolerance(1e-12));
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The physical correspondence (Sederberg and Greenwood 1992): the least work
+// against an independent brute force over every legal cyclic path, similar
+// copies, legality on the test data, bad input.
+BOOST_AUTO_TEST_SUITE(physical_correspondence)
+
+namespace {
+
+// The suite's name hides the function: call it qualified.
+template <class K>
+Vertex_correspondence least_work(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                                 const Physical_work_weights& weights = {},
+                                 const std::optional<Vertex_pair>& hint = std::nullopt) {
+  return fuzzymorph::physical_correspondence(source, target, weights, hint);
+}
+
+/// Works agree within 1e-9 relative (or are both zero up to rounding).
+bool same_work(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)) + 1e-15; }
+
+/// The model of physical_correspondence.h written out plainly, on rings that
+/// are counter-clockwise without duplicates (their input order is the
+/// normalized order): per vertex, the length of the edge arriving at it over
+/// the perimeter, and its turning angle in (-pi, pi].
+struct Wire {
+  std::vector<double> edge, turn;
+};
+
+Wire wire(const Ring& ring) {
+  const std::size_t n = ring.size();
+  Wire w;
+  double perimeter = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& a = ring[(k + n - 1) % n];
+    const auto& b = ring[k];
+    const auto& c = ring[(k + 1) % n];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
+    w.edge.push_back(std::sqrt(ux * ux + uy * uy));
+    w.turn.push_back(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+    perimeter += w.edge.back();
+  }
+  for (double& e : w.edge) e /= perimeter;
+  return w;
+}
+
+/// (larger vertex, smaller vertex) for each pair of a cyclic path.
+using Wire_path = std::vector<std::pair<std::size_t, std::size_t>>;
+
+/// The work of a legal cyclic path: for each step, into pair (i, j) from a
+/// pair with smaller vertex j_before, the larger edge arriving at i against
+/// the smaller edge arriving at j (or nothing when j == j_before), and the
+/// turn at i against the turn at j (or 0 when j == j_before).
+double work_of(const Wire& big, const Wire& small, const Wire_path& path, const Physical_work_weights& w) {
+  double total = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const std::size_t j_before = path[k].second;
+    const auto [i, j] = path[(k + 1) % path.size()];
+    const bool moved = j != j_before;
+    const double l0 = big.edge[i], l1 = moved ? small.edge[j] : 0.0;
+    const double t0 = big.turn[i], t1 = moved ? small.turn[j] : 0.0;
+    if (l0 > 0 || l1 > 0)
+      total += w.stretching * (l1 - l0) * (l1 - l0) /
+               ((1 - w.stretch_blend) * std::min(l0, l1) + w.stretch_blend * std::max(l0, l1));
+    const double dtheta = std::abs(t1 - t0);
+    const double dtheta_star = t0 * t1 < 0 ? dtheta : 0.0;
+    total += w.bending * std::pow(dtheta + w.sign_change * dtheta_star, 2);
+  }
+  return total;
+}
+
+struct Least_work {
+  double work = std::numeric_limits<double>::infinity();
+  std::size_t paths = 0;
+};
+
+/// Every legal cyclic path whose pair 0 is (first_row, s), s = only_start or
+/// every smaller vertex: bit k of the mask set when step k -> k + 1 (the last
+/// one closing the cycle) is north-east, exactly N bits set.
+Least_work brute_force_least_work(const Wire& big, const Wire& small, const Physical_work_weights& w,
+                                  std::size_t first_row = 0, long only_start = -1) {
+  const std::size_t m = big.edge.size(), n = small.edge.size();
+  Least_work best;
+  for (std::size_t s = 0; s < n; ++s) {
+    if (only_start >= 0 && s != static_cast<std::size_t>(only_start)) continue;
+    for (unsigned mask = 0; mask < (1u << m); ++mask) {
+      if (static_cast<std::size_t>(__builtin_popcount(mask)) != n) continue;
+      Wire_path path;
+      std::size_t c = 0;
+      for (std::size_t k = 0; k < m; ++k) {
+        path.push_back({(first_row + k) % m, (s + c) % n});
+        if (mask & (1u << k)) ++c;
+      }
+      ++best.paths;
+      best.work = std::min(best.work, work_of(big, small, path, w));
+    }
+  }
+  return best;
+}
+
+/// Checks every start and every hint against the brute force; returns the
+/// number of brute-force searches made.
+template <class K>
+std::size_t check_least_work(const Ring& source_ring, const Ring& target_ring, const Physical_work_weights& w,
+                             const std::string& label) {
+  const auto source = to_polygon<K>(source_ring);
+  const auto target = to_polygon<K>(target_ring);
+  const bool swapped = source_ring.size() < target_ring.size();
+  const Wire big = wire(swapped ? target_ring : source_ring);
+  const Wire small = wire(swapped ? source_ring : target_ring);
+  const auto as_wire_path = [&](const Vertex_correspondence& c) {
+    Wire_path path;
+    for (const Vertex_pair& p : c.pairs) path.push_back(swapped ? std::pair{p.target, p.source} : std::pair{p.source, p.target});
+    return path;
+  };
+
+  const Least_work best = brute_force_least_work(big, small, w);
+  BOOST_TEST(best.paths > 0u);
+  const Vertex_correspondence c = least_work(source, target, w);
+  BOOST_TEST(same_work(c.cost, best.work), label << ": " << c.cost << " vs brute force " << best.work);
+  BOOST_TEST(legality_problem(c.pairs, source_ring.size(), target_ring.size()) == "", label);
+  BOOST_TEST(same_work(work_of(big, small, as_wire_path(c), w), best.work), label << ": the path's own work");
+  BOOST_TEST((c.pairs.front() == c.start));
+  BOOST_TEST((swapped ? c.start.target : c.start.source) == 0u);
+  BOOST_TEST(c.similarity == polygon_similarity(source, target, c.pairs), tt::tolerance(1e-12));
+  std::size_t searches = 1;
+  for (std::size_t i = 0; i < source_ring.size(); ++i) {
+    for (std::size_t j = 0; j < target_ring.size(); ++j) {
+      const Least_work hinted = brute_force_least_work(big, small, w, swapped ? j : i, static_cast<long>(swapped ? i : j));
+      ++searches;
+      const Vertex_correspondence h = least_work(source, target, w, Vertex_pair{i, j});
+      BOOST_TEST(same_work(h.cost, hinted.work), label << " hint " << i << ":" << j);
+      BOOST_TEST((h.start == Vertex_pair{i, j}), label << " hint " << i << ":" << j);
+      BOOST_TEST(legality_problem(h.pairs, source_ring.size(), target_ring.size()) == "", label);
+      BOOST_TEST(same_work(work_of(big, small, as_wire_path(h), w), hinted.work), label << " hint " << i << ":" << j);
+      BOOST_TEST(h.cost >= best.work * (1 - 1e-9) - 1e-15, label << " hint " << i << ":" << j);
+    }
+  }
+  return searches;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(equals_the_brute_force_on_small_polygons, K, Kernels) {
+  std::mt19937 random(1992);
+  const std::vector<Physical_work_weights> weight_sets = {{}, {2.0, 0.5, 0.25, 3.0}, {1.0, 4.0, 1.0, 0.0}};
+  std::size_t searches = 0;
+  for (std::size_t m = 3; m <= 7; ++m) {
+    for (std::size_t n = 3; n <= m; ++n) {
+      const Ring a = random_star_polygon(m, random);
+      const Ring b = random_star_polygon(n, random);
+      // Regular polygons tie everywhere: the work must still be the least.
+      const Ring ra = regular_polygon(m, 2.0);
+      const Ring rb = similarity_transform(regular_polygon(n), 0.5, 10.0, 3.0, -1.0);
+      const std::string label = std::to_string(m) + " vs " + std::to_string(n);
+      for (const Physical_work_weights& w : weight_sets) {
+        searches += check_least_work<K>(a, b, w, label);  // m >= n
+        searches += check_least_work<K>(ra, rb, w, "regular " + label);
+        if (m != n) {
+          searches += check_least_work<K>(b, a, w, label + " swapped");  // m < n
+          searches += check_least_work<K>(rb, ra, w, "regular " + label + " swapped");
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("physical correspondence: " << searches << " brute-force searches");
+  BOOST_TEST(searches > 1000u);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_similar_copy_costs_no_work_and_maps_each_vertex_to_its_image, K, Kernels) {
+  std::mt19937 random(7);
+  const std::vector<Ring> rings = {random_star_polygon(5, random), random_star_polygon(9, random),
+                                   random_star_polygon(16, random), load_ring("glyph_sans_E"), load_ring("icon_cow")};
+  for (const Ring& ring : rings) {
+    const std::size_t n = ring.size();
+    const std::string label = std::to_string(n) + " vertices";
+    for (const std::size_t shift : {std::size_t{0}, std::size_t{1}, n / 2 + 1}) {
+      // Target input j is the moved source vertex (j + shift) % n.
+      const Ring copy = cyclic_shift(similarity_transform(ring, 3.5, 33.0, 100.0, -40.0), shift);
+      const auto source = to_polygon<K>(ring), target = to_polygon<K>(copy);
+      const Vertex_correspondence c = least_work(source, target);
+      BOOST_TEST(c.cost <= 1e-12, label << " shift " << shift << ": work " << c.cost);
+      BOOST_TEST_REQUIRE(c.pairs.size() == n);
+      for (std::size_t i = 0; i < n; ++i)
+        BOOST_TEST((c.pairs[i] == Vertex_pair{i, (i + n - shift) % n}), label << " shift " << shift << " pair " << i);
+      BOOST_TEST(c.similarity == 1.0, tt::tolerance(1e-9));
+      // Seen from the copy, and through the known pair: the same.
+      const Vertex_correspondence back = least_work(target, source);
+      BOOST_TEST(back.cost <= 1e-12);
+      for (std::size_t j = 0; j < n; ++j) BOOST_TEST((back.pairs[j] == Vertex_pair{j, (j + shift) % n}));
+      const Vertex_correspondence hinted = least_work(source, target, {}, Vertex_pair{2, (2 + n - shift) % n});
+      BOOST_TEST(hinted.cost <= 1e-12);
+      BOOST_TEST((hinted.start == Vertex_pair{2, (2 + n - shift) % n}));
+      // Any other pairing does work.
+      const Vertex_correspondence wrong = least_work(source, target, {}, Vertex_pair{0, (n - shift + 1) % n});
+      BOOST_TEST(wrong.cost > 1e-6, label << " shift " << shift << ": wrong pairing costs " << wrong.cost);
+    }
+    // A clockwise copy: input k of the reversed ring is vertex (n - k) % n.
+    const Vertex_correspondence from_cw =
+        least_work(to_polygon<K>(ring), to_polygon<K>(reversed(similarity_transform(ring, 0.01, -120.0, 5.0, 5.0))));
+    BOOST_TEST(from_cw.cost <= 1e-12, label << " clockwise copy: work " << from_cw.cost);
+    for (std::size_t i = 0; i < n; ++i) BOOST_TEST((from_cw.pairs[i] == Vertex_pair{i, (n - i) % n}));
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(is_a_legal_correspondence_on_the_test_data, K, Kernels) {
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"glyph_sans_E", "glyph_sans_F"},  {"glyph_sans_L", "glyph_sans_T"},   {"glyph_sans_V", "glyph_sans_W"},
+      {"glyph_sans_M", "glyph_sans_N"},  {"glyph_sans_E", "glyph_serif_E"},  {"state_colorado", "state_wyoming"},
+      {"prim_square", "prim_triangle"},  {"prim_star5", "prim_pentagon"},    {"country_iceland_110m", "country_italy_110m"},
+      {"icon_cow", "icon_deer"},         {"icon_chicken", "icon_rooster"},   {"icon_bison", "icon_cow"}};
+  for (const auto& [a, b] : pairs) {
+    const Ring ra = load_ring(a), rb = load_ring(b);
+    const auto source = to_polygon<K>(ra), target = to_polygon<K>(rb);
+    const std::size_t m = std::max(ra.size(), rb.size());
+    const Vertex_correspondence c = least_work(source, target);
+    BOOST_TEST(legality_problem(c.pairs, ra.size(), rb.size()) == "", a << " to " << b);
+    BOOST_TEST(c.pairs.size() == m);
+    BOOST_TEST((c.pairs.front() == c.start));
+    BOOST_TEST(c.source_vertices == ra.size());
+    BOOST_TEST(c.target_vertices == rb.size());
+    BOOST_TEST((std::isfinite(c.cost) && c.cost > 0), a << " to " << b << ": work " << c.cost);
+    BOOST_TEST(c.similarity == polygon_similarity(source, target, c.pairs), tt::tolerance(1e-12));
+    // Every kernel: the same correspondence, to the last bit.
+    const Vertex_correspondence epick = least_work(to_polygon<Epick>(ra), to_polygon<Epick>(rb));
+    BOOST_TEST((c.pairs == epick.pairs), a << " to " << b);
+    BOOST_TEST(c.cost == epick.cost, a << " to " << b);
+    // Swapping source and target keeps the roles: the same work and pairs.
+    const Vertex_correspondence back = least_work(target, source);
+    BOOST_TEST(same_work(back.cost, c.cost), a << " to " << b);
+    BOOST_TEST(legality_problem(back.pairs, rb.size(), ra.size()) == "", b << " to " << a);
+    if (ra.size() != rb.size()) {
+      std::set<std::pair<std::size_t, std::size_t>> forward, backward;
+      for (const Vertex_pair& p : c.pairs) forward.insert({p.source, p.target});
+      for (const Vertex_pair& p : back.pairs) backward.insert({p.target, p.source});
+      BOOST_TEST((forward == backward), a << " to " << b);
+    }
+    // Through a known pair: that pair first, never less work.
+    const Vertex_pair hint{ra.size() / 2, rb.size() / 3};
+    const Vertex_correspondence hinted = least_work(source, target, {}, hint);
+    BOOST_TEST((hinted.start == hint), a << " to " << b);
+    BOOST_TEST(legality_problem(hinted.pairs, ra.size(), rb.size()) == "", a << " to " << b << " through a pair");
+    BOOST_TEST(hinted.cost >= c.cost * (1 - 1e-12), a << " to " << b);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_the_reason) {
+  const auto e = load<Epick>("glyph_sans_E");
+  const auto f = load<Epick>("glyph_sans_F");
+  CGAL::Polygon_2<Epick> bow_tie;
+  for (auto [x, y] : {std::pair{0.0, 0.0}, {2.0, 2.0}, {2.0, 0.0}, {0.0, 2.0}}) bow_tie.push_back({x, y});
+  BOOST_CHECK_EXCEPTION(least_work(e, bow_tie), Invalid_outline_error, [](const Invalid_outline_error& x) {
+    return std::string(x.what()).rfind("target: the ring is not simple", 0) == 0 &&
+           x.defect() == Outline_defect::not_simple;
+  });
+  BOOST_CHECK_EXCEPTION(least_work(bow_tie, f), Invalid_outline_error, [](const Invalid_outline_error& x) {
+    return std::string(x.what()).rfind("source: ", 0) == 0 && x.defect() == Outline_defect::not_simple;
+  });
+  CGAL::Polygon_2<Epick> two;
+  for (auto [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.0}}) two.push_back({x, y});
+  BOOST_CHECK_EXCEPTION(least_work(e, two), Invalid_outline_error,
+                        [](const Invalid_outline_error& x) { return x.defect() == Outline_defect::too_few_vertices; });
+
+  BOOST_CHECK_EXCEPTION(least_work(e, f, {}, Vertex_pair{12, 0}), Invalid_argument_error,
+                        [](const Invalid_argument_error& x) {
+                          return std::string(x.what()).find("source vertex 12 is out of range") != std::string::npos;
+                        });
+  BOOST_CHECK_EXCEPTION(least_work(e, f, {}, Vertex_pair{0, 10}), Invalid_argument_error,
+                        [](const Invalid_argument_error& x) {
+                          return std::string(x.what()).find("target vertex 10 is out of range") != std::string::npos;
+                        });
+  BOOST_TEST(least_work(e, f, {}, Vertex_pair{11, 9}).pairs.size() == 12u);
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Physical_work_weights> bad = {
+      {-1.0, 1.0, 0.5, 10.0}, {nan, 1.0, 0.5, 10.0}, {1.0, -0.5, 0.5, 10.0}, {1.0, inf, 0.5, 10.0},
+      {1.0, 1.0, 0.0, 10.0},  {1.0, 1.0, 1.5, 10.0}, {1.0, 1.0, nan, 10.0},  {1.0, 1.0, 0.5, -1.0},
+      {1.0, 1.0, 0.5, inf}};
+  for (const Physical_work_weights& w : bad) BOOST_CHECK_THROW(least_work(e, f, w), Invalid_argument_error);
+  BOOST_TEST(least_work(e, f, {0.0, 0.0, 1.0, 0.0}).cost == 0.0);  // no stiffness: no work
+
+  // Too large for the exact search: refused at once, naming the size.
+  const auto many = to_polygon<Epick>(regular_polygon(60000, 10.0));
+  const auto triangle = to_polygon<Epick>({{0, 0}, {2, 0}, {0, 1}});
+  for (const std::optional<Vertex_pair> hint : {std::optional<Vertex_pair>{}, std::optional<Vertex_pair>{Vertex_pair{0, 0}}}) {
+    BOOST_CHECK_EXCEPTION(least_work(many, triangle, {}, hint), Invalid_argument_error,
+                          [](const Invalid_argument_error& x) {
+                            return std::string(x.what()).find("60000 and 3 vertices") != std::string::npos;
+                          });
   }
 }
 

@@ -7,7 +7,11 @@
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/interpolation/affine_transformation.h>
 #include <fuzzymorph/interpolation/angle_smoothness.h>
+#include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/intrinsic_in_between.h>
+#include <fuzzymorph/interpolation/linear_in_between.h>
+#include <fuzzymorph/quality/morph_quality.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 
@@ -621,6 +625,240 @@ BOOST_AUTO_TEST_CASE(bad_arguments_are_rejected) {
   BOOST_CHECK_THROW(Polygon_morpher_2<Epick>(e, to_polygon<Epick>(mirrored), identity_pairs(er.size()),
                                              std::array<std::size_t, 3>{0, 1, 2}),
                     Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The baselines of the quality benchmark: the same correspondence, other
+// in-betweens (Interpolation_method), and the physical correspondence in a morph.
+BOOST_AUTO_TEST_SUITE(interpolation_methods)
+
+const Interpolation_method all_methods[] = {Interpolation_method::fuzzy, Interpolation_method::linear,
+                                            Interpolation_method::intrinsic};
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(every_method_has_exact_end_frames_on_the_same_correspondence, K, Kernels) {
+  const auto e = load<K>("glyph_sans_E");
+  const auto f = load<K>("glyph_sans_F");
+  const Polygon_morpher_2<K> fuzzy(e, f);
+  const std::vector<Point> e_points = points_of(e), f_points = points_of(f);
+  for (const Interpolation_method method : all_methods) {
+    Morph_options options;
+    options.method = method;
+    const Polygon_morpher_2<K> morpher(e, f, options);
+    BOOST_TEST((morpher.correspondence().pairs == fuzzy.correspondence().pairs));
+    // The end frames are the inputs' own vertices, bit for bit.
+    const auto& pairs = morpher.correspondence().pairs;
+    const auto at0 = morpher.vertices_at(0.0), at1 = morpher.vertices_at(1.0);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      BOOST_TEST((at0[k] == e_points[pairs[k].source]));
+      BOOST_TEST((at1[k] == f_points[pairs[k].target]));
+    }
+    BOOST_TEST((points_of(morpher.polygon_at(0.0)) == points_of(fuzzy.polygon_at(0.0))));
+    BOOST_TEST((points_of(morpher.polygon_at(1.0)) == points_of(fuzzy.polygon_at(1.0))));
+    // In between, the methods differ.
+    if (method != Interpolation_method::fuzzy)
+      BOOST_TEST((morpher.vertices_at(0.5) != fuzzy.vertices_at(0.5)));
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(linear_on_a_translation_moves_every_vertex_by_t_times_it, K, Kernels) {
+  const Ring e = load_ring("glyph_sans_E");
+  const double dx = 1234, dy = -567;
+  const Ring moved = similarity_transform(e, 1.0, 0.0, dx, dy);
+  Morph_options options;
+  options.method = Interpolation_method::linear;
+  options.correspondence.hint = Vertex_pair{0, 0};
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
+  for (const double t : {0.1, 0.25, 0.5, 0.9}) {
+    const auto frame = morpher.vertices_at(t);
+    BOOST_REQUIRE_EQUAL(frame.size(), e.size());
+    for (std::size_t k = 0; k < frame.size(); ++k) {
+      const Vertex_pair p = morpher.correspondence().pairs[k];
+      BOOST_TEST(p.source == p.target);
+      // x + t d, one rounding of t d and one of the sum: exact to the last bit.
+      BOOST_TEST(frame[k][0] == e[p.source][0] + t * dx);
+      BOOST_TEST(frame[k][1] == e[p.source][1] + t * dy);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(intrinsic_on_a_rigid_motion_stays_rigid, K, Kernels) {
+  const Ring e = load_ring("glyph_sans_E");
+  const Ring moved = similarity_transform(e, 1.0, 130.0, 2500.0, 900.0);
+  Morph_options options;
+  options.method = Interpolation_method::intrinsic;
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
+  const std::vector<Point> source = points_of(e);
+  const double area = shoelace_area(source);
+  for (int k = 1; k < 10; ++k) {
+    const double t = k / 10.0;
+    const std::vector<Point> frame = points_of(morpher.polygon_at(t));
+    BOOST_REQUIRE_EQUAL(frame.size(), source.size());
+    for (std::size_t v = 0; v < frame.size(); ++v)
+      for (std::size_t w = v + 1; w < frame.size(); ++w)  // every distance, not just the edges
+        BOOST_TEST(std::hypot(frame[v][0] - frame[w][0], frame[v][1] - frame[w][1]) ==
+                       std::hypot(source[v][0] - source[w][0], source[v][1] - source[w][1]),
+                   tt::tolerance(1e-9));
+    BOOST_TEST(shoelace_area(frame) == area, tt::tolerance(1e-9));
+    const double turned = std::atan2(frame[1][1] - frame[0][1], frame[1][0] - frame[0][0]) -
+                          std::atan2(source[1][1] - source[0][1], source[1][0] - source[0][0]);
+    BOOST_TEST(std::remainder(turned * 180 / M_PI, 360.0) == 130.0 * t, tt::tolerance(1e-9));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(intrinsic_blends_lengths_and_angles_and_closes) {
+  // A square into a long rectangle (same correspondence, no rotation): the
+  // edge lengths blend linearly and the corners stay right angles, and the
+  // closure needs no correction because the blend closes by itself.
+  const std::vector<Point> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  const std::vector<Point> rectangle = {{10, 0}, {18, 0}, {18, 1}, {10, 1}};
+  const auto half = intrinsic_in_between(square, rectangle, 0.5);
+  BOOST_TEST(std::hypot(half[1][0] - half[0][0], half[1][1] - half[0][1]) == 5.0, tt::tolerance(1e-12));
+  BOOST_TEST(std::hypot(half[2][0] - half[1][0], half[2][1] - half[1][1]) == 1.5, tt::tolerance(1e-12));
+  BOOST_TEST(half[1][1] - half[0][1] == 0.0, tt::tolerance(1e-12));
+  // A blend that does not close by itself is closed: a triangle into
+  // another one with different angles.
+  const std::vector<Point> a = {{0, 0}, {4, 0}, {0, 3}}, b = {{0, 0}, {1, 0}, {0.5, 5}};
+  for (const double t : {0.2, 0.5, 0.8}) {
+    const auto frame = intrinsic_in_between(a, b, t);
+    const internal::Intrinsic_outline o(frame);
+    for (std::size_t k = 0; k < 3; ++k) BOOST_TEST(std::isfinite(frame[k][0] + frame[k][1]));
+    BOOST_TEST(shoelace_area(frame) > 0);
+    // The turning angles are the blends (lengths took the correction).
+    const internal::Intrinsic_outline oa(a), ob(b);
+    for (std::size_t k = 0; k < 3; ++k)
+      BOOST_TEST(o.turning[k] == (1 - t) * oa.turning[k] + t * ob.turning[k], tt::tolerance(1e-9));
+  }
+  BOOST_CHECK_THROW(intrinsic_in_between(a, square, 0.5), Invalid_argument_error);
+  BOOST_CHECK_THROW(linear_in_between(a, square, 0.5), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Kernels) {
+  const auto e = load<K>("glyph_sans_E");
+  const auto f = load<K>("glyph_sans_F");
+  Morph_options options;
+  options.correspondence_method = Correspondence_method::physical;
+  const Polygon_morpher_2<K> morpher(e, f, options);
+  const Vertex_correspondence physical = physical_correspondence(e, f);
+  BOOST_TEST((morpher.correspondence().pairs == physical.pairs));
+  BOOST_TEST(morpher.correspondence().cost == physical.cost);
+  const std::vector<Point> e_points = points_of(e), f_points = points_of(f);
+  for (const Interpolation_method method : all_methods) {
+    options.method = method;
+    const Polygon_morpher_2<K> m(e, f, options);
+    const auto at0 = m.vertices_at(0.0), at1 = m.vertices_at(1.0);
+    for (std::size_t k = 0; k < physical.pairs.size(); ++k) {
+      BOOST_TEST((at0[k] == e_points[physical.pairs[k].source]));
+      BOOST_TEST((at1[k] == f_points[physical.pairs[k].target]));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// check_frames: each frame decided exactly, with the reason.
+BOOST_AUTO_TEST_SUITE(frame_validity)
+
+struct Fixed_frames {  // a morpher stand-in with known frames
+  std::vector<CGAL::Polygon_2<Epick>> polygons;
+  CGAL::Polygon_2<Epick> polygon_at(double t) const { return polygons[static_cast<std::size_t>(t * 2 + 0.5)]; }
+};
+
+BOOST_AUTO_TEST_CASE(a_self_intersecting_frame_is_found_with_its_edges) {
+  const Fixed_frames frames{{to_polygon<Epick>({{0, 0}, {4, 0}, {4, 4}, {0, 4}}),
+                             to_polygon<Epick>({{0, 0}, {4, 4}, {4, 0}, {0, 4}}),  // a bow tie
+                             to_polygon<Epick>({{0, 0}, {4, 0}, {2, 3}})}};
+  const Frames_check checked = check_frames(frames, {0.0, 0.5, 1.0});
+  BOOST_TEST(checked.frames.size() == 3u);
+  BOOST_TEST(checked.invalid_count() == 1u);
+  BOOST_TEST(checked.frames[0].is_valid());
+  BOOST_TEST(checked.frames[2].is_valid());
+  BOOST_REQUIRE(checked.first_invalid() != nullptr);
+  BOOST_TEST(checked.first_invalid()->t == 0.5);
+  const Outline_check& c = checked.first_invalid()->check;
+  BOOST_TEST((c.defect == Outline_defect::not_simple));
+  BOOST_TEST(c.first_edge == 0u);  // (0,0)-(4,4) crosses (4,0)-(0,4) at (2,2)
+  BOOST_TEST(c.second_edge == 2u);
+  BOOST_TEST(c.x == 2.0);
+  BOOST_TEST(c.y == 2.0);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(known_simple_morphs_pass_and_a_collapsing_one_fails, K, Kernels) {
+  const Polygon_morpher_2<K> e_to_f(load<K>("glyph_sans_E"), load<K>("glyph_sans_F"));
+  std::vector<double> ts;
+  for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
+  BOOST_TEST(check_frames(e_to_f, ts).all_valid());
+  // Linear paths of a triangle turned by 180 degrees meet at its centroid at
+  // t = 1/2: that frame is one point.
+  const Ring triangle = {{0, 100}, {-86.60254, -50}, {86.60254, -50}};
+  const Ring turned = similarity_transform(triangle, 1.0, 180.0, 0.0, 0.0);
+  Morph_options options;
+  options.method = Interpolation_method::linear;
+  options.correspondence.hint = Vertex_pair{0, 0};
+  const Polygon_morpher_2<K> linear(to_polygon<K>(triangle), to_polygon<K>(turned), options);
+  const Frames_check checked = check_frames(linear, ts);
+  BOOST_TEST(checked.invalid_count() >= 1u);
+  BOOST_REQUIRE(checked.first_invalid() != nullptr);
+  BOOST_TEST(checked.first_invalid()->t == 0.5);
+  // The fuzzy morph turns the triangle instead: every frame valid.
+  options.method = Interpolation_method::fuzzy;
+  BOOST_TEST(check_frames(Polygon_morpher_2<K>(to_polygon<K>(triangle), to_polygon<K>(turned), options), ts)
+                 .all_valid());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// morph_quality: each measure against a case where its value is known.
+BOOST_AUTO_TEST_SUITE(quality_measures)
+
+std::vector<std::vector<Point>> frames_of(const Polygon_morpher_2<Epick>& morpher, const std::vector<double>& ts) {
+  std::vector<std::vector<Point>> frames;
+  for (double t : ts) frames.push_back(morpher.vertices_at(t));
+  return frames;
+}
+
+const std::vector<double> eleven = {0, .1, .2, .3, .4, .5, .6, .7, .8, .9, 1};
+
+BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shrinks_to_nothing) {
+  const Ring e = load_ring("glyph_sans_E");
+  Morph_options options;
+  options.method = Interpolation_method::linear;
+  options.correspondence.hint = Vertex_pair{0, 0};
+  const Polygon_morpher_2<Epick> moved(to_polygon<Epick>(e), to_polygon<Epick>(similarity_transform(e, 1, 0, 300, 40)),
+                                       options);
+  const Morph_quality still = morph_quality(frames_of(moved, eleven), eleven);
+  BOOST_TEST(still.area_deviation < 1e-12);
+  BOOST_TEST(still.least_area_ratio == 1.0, tt::tolerance(1e-12));
+  BOOST_TEST(still.edge_length_distortion < 1e-12);
+  BOOST_TEST(still.angle_distortion_degrees < 1e-9);
+  BOOST_TEST(still.path_roughness < 1e-12);
+
+  const Polygon_morpher_2<Epick> half_turn(to_polygon<Epick>(e),
+                                           to_polygon<Epick>(similarity_transform(e, 1, 180, 0, 0)), options);
+  const Morph_quality shrunk = morph_quality(frames_of(half_turn, eleven), eleven);
+  BOOST_TEST(std::abs(shrunk.least_area_ratio) < 1e-9);  // a point at t = 1/2
+  BOOST_TEST(shrunk.area_deviation == 1.0, tt::tolerance(1e-9));
+  BOOST_TEST(shrunk.edge_length_distortion == 1.0, tt::tolerance(1e-9));
+  BOOST_TEST(shrunk.path_roughness < 1e-12);  // straight paths at even speed
+
+  // The fuzzy morph of the half turn is rigid: no area or length change, but
+  // its vertex paths are arcs.
+  options.method = Interpolation_method::fuzzy;
+  const Polygon_morpher_2<Epick> turning(to_polygon<Epick>(e),
+                                         to_polygon<Epick>(similarity_transform(e, 1, 180, 0, 0)), options);
+  const Morph_quality rigid = morph_quality(frames_of(turning, eleven), eleven);
+  BOOST_TEST(rigid.area_deviation < 1e-9);
+  BOOST_TEST(rigid.edge_length_distortion < 1e-9);
+  BOOST_TEST(rigid.angle_distortion_degrees < 1e-7);
+  BOOST_TEST(rigid.path_roughness > 0.01);
+}
+
+BOOST_AUTO_TEST_CASE(bad_frames_are_rejected) {
+  const std::vector<Point> a = {{0, 0}, {1, 0}, {0, 1}};
+  BOOST_CHECK_THROW(morph_quality({a}, {0.0}), Invalid_argument_error);
+  BOOST_CHECK_THROW(morph_quality({a, a}, {0.0, 0.5}), Invalid_argument_error);
+  BOOST_CHECK_THROW(morph_quality({a, {{0, 0}, {1, 0}}}, {0.0, 1.0}), Invalid_argument_error);
+  BOOST_TEST(morph_quality({a, a}, {0.0, 1.0}).area_deviation == 0.0);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

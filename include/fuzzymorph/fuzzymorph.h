@@ -19,6 +19,7 @@
 
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/correspondence/physical_correspondence.h>
 #include <fuzzymorph/correspondence/polygon_similarity.h>
 #include <fuzzymorph/correspondence/similarity_graph.h>
 #include <fuzzymorph/correspondence/triangle_similarity.h>
@@ -26,8 +27,13 @@
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/interpolation/affine_transformation.h>
 #include <fuzzymorph/interpolation/angle_smoothness.h>
+#include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
+#include <fuzzymorph/interpolation/intrinsic_in_between.h>
+#include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
+
+#include <fuzzymorph/quality/morph_quality.h>
 
 #endif  // FUZZYMORPH_FUZZYMORPH_H

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
+#include "pairs_file.h"
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
@@ -38,10 +39,7 @@ struct Batch_options {
   std::size_t max_vertices = 25000;
 };
 
-struct Batch_pair {
-  std::size_t line = 0;
-  std::string id, source, target, hint;
-};
+using Batch_pair = Pairs_file_entry;
 
 struct Batch_result {
   enum Status { ok, failed, skipped } status = failed;
@@ -49,43 +47,6 @@ struct Batch_result {
   std::size_t source_vertices = 0, target_vertices = 0;
   double similarity = 0, seconds = 0;
 };
-
-std::vector<std::string> split_tabs(const std::string& line) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, '\t')) fields.push_back(field);
-  if (!line.empty() && line.back() == '\t') fields.push_back("");
-  return fields;
-}
-
-std::vector<Batch_pair> read_pairs(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Command_error(path + ": cannot open for reading", exit_input_error);
-  std::string line;
-  if (!std::getline(in, line)) throw Command_error(path + ": empty file, expected a header line", exit_input_error);
-  const std::vector<std::string> header = split_tabs(line);
-  const auto column = [&](const std::string& name) -> long {
-    const auto it = std::find(header.begin(), header.end(), name);
-    return it == header.end() ? -1 : static_cast<long>(it - header.begin());
-  };
-  const long id = column("pair_id"), source = column("source_file"), target = column("target_file"), hint = column("hint");
-  if (id < 0 || source < 0 || target < 0)
-    throw Command_error(path + ": line 1: expected the columns pair_id, source_file and target_file", exit_input_error);
-  const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  std::vector<Batch_pair> pairs;
-  for (std::size_t number = 2; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> fields = split_tabs(line);
-    const auto field = [&](long k) { return k >= 0 && static_cast<std::size_t>(k) < fields.size() ? fields[k] : std::string(); };
-    if (field(id).empty() || field(source).empty() || field(target).empty())
-      throw Command_error(path + ": line " + std::to_string(number) + ": missing pair_id, source_file or target_file",
-                          exit_input_error);
-    pairs.push_back({number, field(id), (base / field(source)).string(), (base / field(target)).string(), field(hint)});
-  }
-  return pairs;
-}
 
 std::string extension_of(const std::string& format) {
   if (format == "geojson") return ".geojson";
@@ -126,7 +87,7 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
 void run_batch(const Batch_options& options) {
   if (options.jobs == 0) throw Command_error("--jobs: expected at least 1", exit_usage_error);
   if (options.frames < 2) throw Command_error("--frames: a morph needs at least 2 frames", exit_usage_error);
-  const std::vector<Batch_pair> pairs = read_pairs(options.pairs_path);
+  const std::vector<Batch_pair> pairs = read_pairs_file(options.pairs_path);
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) throw Command_error("cannot create '" + options.out_dir + "': " + error.message(), exit_output_error);

@@ -37,6 +37,9 @@ Command_action add_demo_command(CLI::App& app);
 /// `fuzzymorph batch PAIRS.tsv --out DIR`: many morphs in parallel.
 Command_action add_batch_command(CLI::App& app);
 
+/// `fuzzymorph bench-quality [PAIRS.tsv]`: every method on every pair, measured.
+Command_action add_bench_quality_command(CLI::App& app);
+
 }  // namespace fuzzymorph::cli
 
 #endif  // FUZZYMORPH_CLI_COMMANDS_H

@@ -26,13 +26,14 @@ int main(int argc, char** argv) {
   const Command_action morph = add_morph_command(app);
   const Command_action demo = add_demo_command(app);
   const Command_action batch = add_batch_command(app);
+  const Command_action bench_quality = add_bench_quality_command(app);
 
   // CLI11 would only say that a subcommand is required.
   if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* command) {
                                           return command->get_name() == argv[1];
                                         }).empty()) {
     std::cerr << "fuzzymorph: unknown subcommand '" << argv[1]
-              << "' (available: correspond, morph, demo, batch; run 'fuzzymorph --help')\n";
+              << "' (available: correspond, morph, demo, batch, bench-quality; run 'fuzzymorph --help')\n";
     return exit_usage_error;
   }
 
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("morph")) morph();
     if (app.got_subcommand("demo")) demo();
     if (app.got_subcommand("batch")) batch();
+    if (app.got_subcommand("bench-quality")) bench_quality();
     return exit_ok;
   } catch (const Command_error& e) {
     std::cerr << "fuzzymorph: " << e.what() << '\n';

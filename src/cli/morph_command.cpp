@@ -6,6 +6,7 @@
 #include "frames_output.h"
 
 #include <fuzzymorph/curve/Curve_morpher_2.h>
+#include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 
 #include <CLI/CLI.hpp>
@@ -18,7 +19,9 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace fuzzymorph::cli {
 namespace {
@@ -37,7 +40,24 @@ struct Morph_command_options : Correspondence_arguments {
   std::string keys;
   std::optional<double> tolerance;
   std::string pairing = "ordered";
+  std::string method = "fuzzy";
+  std::string correspondence = "fuzzy";
+  bool strict = false;
 };
+
+/// Checks the frames at `ts` exactly; a summary on stderr when any is not a
+/// valid outline, an error (exit 5) with --strict, before anything is written.
+template <class Morpher>
+void check_rendered_frames(const Morpher& morpher, const std::vector<double>& ts, bool strict) {
+  const Frames_check checked = check_frames(morpher, ts);
+  const Frame_check* first = checked.first_invalid();
+  if (!first) return;
+  std::ostringstream message;
+  message << checked.invalid_count() << " of " << ts.size() << " frames are not valid outlines; the first at t = "
+          << first->t << ": " << first->check.reason;
+  if (strict) throw Command_error(message.str() + " (--strict)", exit_invalid_frames);
+  std::cerr << "fuzzymorph: warning: " << message.str() << " (--strict makes this an error)\n";
+}
 
 const char* rule_name(Control_triple_rule rule) {
   switch (rule) {
@@ -72,6 +92,8 @@ nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph
       {"pivot", {morpher.pivot()[0], morpher.pivot()[1]}},
       {"matrix_blend", options.blend},
       {"collapse", options.collapse},
+      {"method", options.method},
+      {"correspondence", options.correspondence},
   };
 }
 
@@ -112,6 +134,11 @@ void run_morph(const Morph_command_options& options) {
   settings.pivot = options.pivot == "origin" ? Interpolation_pivot::origin : Interpolation_pivot::source_centroid;
   settings.collapse = options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
   settings.smoothness.area_units = options.area_units == "input" ? Area_units::input : Area_units::normalized;
+  settings.method = options.method == "linear"      ? Interpolation_method::linear
+                    : options.method == "intrinsic" ? Interpolation_method::intrinsic
+                                                     : Interpolation_method::fuzzy;
+  settings.correspondence_method =
+      options.correspondence == "physical" ? Correspondence_method::physical : Correspondence_method::fuzzy;
 
   const auto inputs = options.read_outline_inputs();
   const std::vector<double> ts = options.t ? std::vector<double>{*options.t}
@@ -126,6 +153,7 @@ void run_morph(const Morph_command_options& options) {
       write_output(explanation(*morpher, options).dump(2) + "\n", options.output);
       return;
     }
+    check_rendered_frames(*morpher, ts, options.strict);
     write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
     return;
   }
@@ -153,6 +181,7 @@ void run_morph(const Morph_command_options& options) {
     write_output(curve_explanation(*morpher, options).dump(2) + "\n", options.output);
     return;
   }
+  check_rendered_frames(*morpher, ts, options.strict);
   write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
 }
 
@@ -206,6 +235,19 @@ Command_action add_morph_command(CLI::App& app) {
                       "nearest (each source point with its nearest target point, as in the paper)")
       ->check(CLI::IsMember({"ordered", "nearest"}))
       ->capture_default_str();
+  command->add_option("--method", options->method,
+                      "in-betweens: fuzzy (the paper), linear (straight vertex paths), intrinsic (edge lengths\n"
+                      "and turning angles blended, Sederberg et al. 1993); all take the same correspondence")
+      ->check(CLI::IsMember({"fuzzy", "linear", "intrinsic"}))
+      ->capture_default_str();
+  command->add_option("--correspondence", options->correspondence,
+                      "fuzzy (the paper: maximal sim_p) or physical (least stretching and bending work,\n"
+                      "Sederberg and Greenwood 1992)")
+      ->check(CLI::IsMember({"fuzzy", "physical"}))
+      ->capture_default_str();
+  command->add_flag("--strict", options->strict,
+                    "fail (exit 5, nothing written) when an in-between is not a valid outline; without it a\n"
+                    "warning on stderr says how many frames are not (every frame is checked exactly)");
   command->add_flag("--explain", options->explain,
                     "print the control triple, the transformation and its decomposition as JSON instead");
   command->footer(exit_codes_help);

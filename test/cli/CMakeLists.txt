@@ -108,6 +108,38 @@ cli_test(morph_bad_blend EXIT 2 ARGS morph ${E} ${F} --frames 3 --matrix-blend l
 cli_test(morph_bad_input EXIT 3 ARGS morph ${E} ${data}/bad/bow_tie.wkt --frames 3
   STDERR "bad/bow_tie\\.wkt: the ring is not simple" FORBID_STDOUT ".")
 
+# In-between methods, frame validity, the quality benchmark.
+set(quality "${data}/quality")
+set(triangle "${data}/prim_triangle.wkt")
+set(turned "${quality}/triangle_turned.wkt")
+cli_test(morph_method_linear EXIT 0 ARGS morph ${E} ${F} --t 0.5 --method linear STDOUT "^POLYGON \\(\\([^\n]*\\)\\)\n$")
+cli_test(morph_method_intrinsic EXIT 0 ARGS morph ${E} ${F} --frames 3 --method intrinsic
+  STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")
+cli_test(morph_correspondence_physical EXIT 0 ARGS morph ${E} ${F} --explain --correspondence physical --method linear
+  STDOUT "\"correspondence\": \"physical\".*\"method\": \"linear\"")
+cli_test(morph_bad_method EXIT 2 ARGS morph ${E} ${F} --t 0.5 --method spline STDERR "spline")
+cli_test(morph_bad_correspondence EXIT 2 ARGS morph ${E} ${F} --t 0.5 --correspondence elastic STDERR "elastic")
+cli_test(morph_invalid_frames_are_reported EXIT 0 ARGS morph ${triangle} ${turned} --hint 0:0 --method linear --frames 3
+  STDOUT "^POLYGON" STDERR "warning: 1 of 3 frames are not valid outlines; the first at t = 0.5: the ring has 1 distinct vertices.*--strict makes this an error")
+cli_test(morph_strict_fails_on_an_invalid_frame EXIT 5 ARGS morph ${triangle} ${turned} --hint 0:0 --method linear --frames 3
+  --strict STDERR "1 of 3 frames are not valid outlines.*\\(--strict\\)" FORBID_STDOUT ".")
+cli_test(morph_strict_passes_valid_frames EXIT 0 ARGS morph ${triangle} ${turned} --hint 0:0 --frames 3 --strict
+  STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")
+set(bench_out "${CMAKE_CURRENT_BINARY_DIR}/bench_quality")
+cli_test(bench_quality_report EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 5 --out ${bench_out}
+  STDOUT "### Summary over 3 pairs, 5 frames each.*\\| default \\| 3 \\|.*\\| physical/intrinsic \\| 3 \\|.*half_turn \\| default \\| 0 of 5 \\|.*half_turn \\| fuzzy/linear \\| 1 of 5 \\| 1 \\| 0 \\| 1 \\|.*1 large pairs skipped"
+  FILE ${bench_out}/quality.csv FILE_CONTENT "^pair_id,method,status,frames.*\n\"half_turn\",\"fuzzy/linear\",ok,5,3,1,")
+cli_test(bench_quality_html EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 3 --only half_turn --out ${bench_out}_html
+  STDOUT "Summary over 1 pairs" FILE ${bench_out}_html/quality.html FILE_CONTENT "<h2>half_turn</h2>.*<polygon class=\"invalid\"")
+cli_test(bench_quality_all_runs_large_pairs EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 3 --all
+  STDOUT "Summary over 4 pairs.*\\| big \\| default \\|")
+cli_test(bench_quality_peer EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 3 --only e_to_f --peer ${quality}/stub_peer.json
+  STDOUT "\\| stub \\| 0 \\|.*\\| e_to_f \\| stub \\| failed: stub failure")
+cli_test(bench_quality_bad_peer EXIT 3 ARGS bench-quality ${quality}/pairs.tsv --peer ${data}/SOURCES.md STDERR "SOURCES\\.md: not JSON")
+cli_test(bench_quality_unknown_pair EXIT 2 ARGS bench-quality ${quality}/pairs.tsv --only nope STDERR "--only: no pair 'nope'")
+cli_test(bench_quality_missing_pairs EXIT 3 ARGS bench-quality ${quality}/none.tsv STDERR "none\\.tsv: cannot open")
+cli_test(bench_quality_too_few_frames EXIT 2 ARGS bench-quality ${quality}/pairs.tsv --frames 2 STDERR "at least 3 frames")
+
 # Formats in: the same E and F in WKT, GeoJSON and SVG give the same correspondence.
 set(io "${data}/io")
 cli_test(correspond_geojson_and_svg_inputs EXIT 0 ARGS correspond ${io}/glyph_sans_E_feature.geojson

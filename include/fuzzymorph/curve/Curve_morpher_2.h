@@ -20,7 +20,9 @@
 //    Key points pair with their partners.
 // 5. In-betweens from the blended local coordinates in the frame carried by
 //    T_t, as for polygons; the pivot is the area centroid of the flattened
-//    source (or the origin, `Interpolation_pivot::origin`).
+//    source (or the origin, `Interpolation_pivot::origin`). With
+//    `Interpolation_method::linear` or `intrinsic` the same point pairs are
+//    blended by that method instead.
 //
 // Frame t = 0 is the flattened source and t = 1 the flattened target (the
 // points paired, starting at the first key pair, consecutive repeats
@@ -144,6 +146,13 @@ public:
     if (t == 0.0 || t == 1.0) {
       for (const auto& p : pairs_) out.push_back(t == 0.0 ? source_.points[p.first] : target_.points[p.second]);
       return out;
+    }
+    if (options_.morph.method != Interpolation_method::fuzzy) {
+      std::vector<Point> a, b;
+      a.reserve(pairs_.size()), b.reserve(pairs_.size());
+      for (const auto& p : pairs_) a.push_back(source_.points[p.first]), b.push_back(target_.points[p.second]);
+      return options_.morph.method == Interpolation_method::linear ? linear_in_between(a, b, t)
+                                                                   : intrinsic_in_between(a, b, t);
     }
     const Affine_map_2 tt = interpolate_transformation(map_, t, pivot_, options_.morph.blend);
     internal::Local_frame frame;

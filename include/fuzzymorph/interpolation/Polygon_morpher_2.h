@@ -11,6 +11,12 @@
 //   X(t) = B_t + u (A_t - B_t) + v (C_t - B_t).
 // Equivalently X(t) = T_t((1 - t) X1 + t T^-1 X2).
 //
+// Other methods take the same correspondence (`Interpolation_method`): linear
+// vertex paths and the intrinsic blend of Sederberg et al. 1993 are the
+// baselines of the quality benchmark. The correspondence itself may also be
+// the physically based one of Sederberg and Greenwood 1992
+// (`Correspondence_method::physical`).
+//
 // Frame t = 0 is the source and t = 1 the target, exactly (their own
 // vertices, starting at the first pair, consecutive coincident vertices
 // merged). In between there is one vertex per pair. Where several vertices
@@ -24,11 +30,14 @@
 #define FUZZYMORPH_INTERPOLATION_POLYGON_MORPHER_2_H
 
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+#include <fuzzymorph/correspondence/physical_correspondence.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/affine_transformation.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/internal/local_frame.h>
+#include <fuzzymorph/interpolation/intrinsic_in_between.h>
+#include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 
@@ -40,6 +49,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fuzzymorph {
@@ -63,8 +73,25 @@ enum class Collapse_rule {
   spread     ///< they end spread along the edges next to it
 };
 
+/// How the in-between positions are made from the corresponding pairs.
+enum class Interpolation_method {
+  fuzzy,     ///< the paper: the control frame carried by T_t, local coordinates blended (default)
+  linear,    ///< every vertex on a straight line (baseline)
+  intrinsic  ///< edge lengths and turning angles blended, closed by length corrections (Sederberg et al. 1993)
+};
+
+/// Which correspondence the morph uses.
+enum class Correspondence_method {
+  fuzzy,    ///< the paper's: maximal sim_p (default)
+  physical  ///< least stretching and bending work (Sederberg and Greenwood 1992)
+};
+
 struct Morph_options {
   Correspondence_options correspondence{};
+  Correspondence_method correspondence_method = Correspondence_method::fuzzy;
+  /// Used by `Correspondence_method::physical`.
+  Physical_work_weights physical_work{};
+  Interpolation_method method = Interpolation_method::fuzzy;
   Smoothness_weights smoothness{};
   Matrix_blend blend = Matrix_blend::shoemake_duff;
   Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
@@ -80,10 +107,17 @@ public:
   Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                     const Morph_options& options = {})
       : options_(options) {
-    const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
-    source_ = problem.source();
-    target_ = problem.target();
-    correspondence_ = problem.solve(options.correspondence);
+    if (options.correspondence_method == Correspondence_method::physical) {
+      source_ = normalize_outline(source);
+      target_ = normalize_outline(target);
+      correspondence_ =
+          physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
+    } else {
+      const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
+      source_ = problem.source();
+      target_ = problem.target();
+      correspondence_ = problem.solve(options.correspondence);
+    }
     control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
     prepare();
   }
@@ -144,12 +178,11 @@ public:
   /// `Collapse_rule::spread`).
   std::vector<Point> vertices_at(double t) const {
     check_t(t);
-    std::vector<Point> out;
-    out.reserve(local_.size());
-    if (t == 0.0 || t == 1.0) {
-      for (const Local& l : local_) out.push_back(t == 0.0 ? l.source_point : l.target_point);
-      return out;
-    }
+    if (t == 0.0) return source_points_;
+    if (t == 1.0) return target_points_;
+    if (options_.method == Interpolation_method::linear) return linear_in_between(source_points_, target_points_, t);
+    if (options_.method == Interpolation_method::intrinsic)
+      return intrinsic_in_between(source_points_, target_points_, t);
     const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
     const std::array<double, 2> image = map_(pivot_[0], pivot_[1]);
     const Point moved_pivot{(1 - t) * pivot_[0] + t * image[0], (1 - t) * pivot_[1] + t * image[1]};
@@ -159,6 +192,8 @@ public:
     };
     const Point a = carry(frame_[0]), b = carry(frame_[1]), c = carry(frame_[2]);
     const internal::Local_frame frame{a, b, c};
+    std::vector<Point> out;
+    out.reserve(local_.size());
     for (const Local& l : local_)
       out.push_back(internal::point_in_frame((1 - t) * l.u1 + t * l.u2, (1 - t) * l.v1 + t * l.v2, frame));
     return out;
@@ -190,7 +225,6 @@ public:
 private:
   struct Local {
     double u1, v1, u2, v2;
-    Point source_point, target_point;
   };
 
   static Point plain(const typename K::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
@@ -240,8 +274,10 @@ private:
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       const auto l1 = internal::local_coordinates(x1[k], source_frame);
       const auto l2 = internal::local_coordinates(x2[k], target_frame);
-      local_.push_back({l1[0], l1[1], l2[0], l2[1], x1[k], x2[k]});
+      local_.push_back({l1[0], l1[1], l2[0], l2[1]});
     }
+    source_points_ = std::move(x1);
+    target_points_ = std::move(x2);
   }
 
   /// Runs of consecutive pairs on one vertex of `outline`: the middle pair
@@ -298,6 +334,7 @@ private:
   Point pivot_{0, 0};
   std::array<Point, 3> frame_{};
   std::vector<Local> local_;
+  std::vector<Point> source_points_, target_points_;
 };
 
 /// The frames of the fuzzy morph of `source` into `target`, at

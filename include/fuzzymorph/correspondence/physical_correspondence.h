@@ -1,0 +1,434 @@
+// physical_correspondence: the vertex correspondence of least physical work
+// (Sederberg and Greenwood 1992, "A physically based approach to 2D shape
+// blending", SIGGRAPH '92), a second method beside the fuzzy correspondence
+// (`compute_vertex_correspondence`), with the same result type, so
+// `Polygon_morpher_2` (the constructor taking pairs) morphs along it
+// unchanged.
+//
+//   fuzzymorph::Vertex_correspondence c =
+//       fuzzymorph::physical_correspondence(source, target);
+//   fuzzymorph::Polygon_morpher_2<K> morph(source, target, c.pairs);
+//
+// One outline is thought of as a piece of wire bent and stretched into the
+// other; the correspondence is the one that costs the least work.
+//
+// The model. Both outlines are validated and normalized (`normalize_outline`:
+// counter-clockwise, consecutive duplicates merged), and every length is
+// divided by its outline's perimeter, so the work does not depend on the size
+// of either outline (nor on its position or rotation). The larger outline has
+// M vertices, the smaller N (M >= N; when the source is the smaller one the
+// roles swap, and the pairs are swapped back at the end). A correspondence is
+// a cyclic path of M pairs (k, j_k), k = 0..M-1 over the larger outline's
+// vertices in order, j advancing by 0 (an east step) or 1 (a north-east step)
+// from one pair to the next, the closing step from pair M-1 back to pair 0
+// included, with exactly N north-east steps among the M steps: every vertex of
+// both outlines is used, the same legal set as the fuzzy search. The step into
+// pair (k, j) costs
+//
+//   stretching: the larger outline's edge (k-1 -> k), of length L0, against
+//     the smaller outline's edge (j-1 -> j) after a north-east step, or
+//     against an edge of length 0 after an east step (the edge collapses):
+//       W_s = k_s (L1 - L0)^2 / ((1 - c_s) min(L0, L1) + c_s max(L0, L1))
+//     (0 when both lengths are 0), Sederberg and Greenwood's stretching work
+//     with exponent e_s = 2;
+//   bending: the turning angle theta0 at vertex k of the larger outline (the
+//     signed exterior angle in (-pi, pi], positive for a left turn, i.e. a
+//     convex vertex of the counter-clockwise ring) against the smaller
+//     outline's turning angle theta1 at j after a north-east step (j newly
+//     reached), or 0 after an east step (j repeated: a point on a straight
+//     stretch):
+//       W_b = k_b (dtheta + m_b dtheta*)^2,  dtheta = |theta1 - theta0|,
+//     where dtheta* = dtheta when both turns are non-zero and of opposite
+//     signs (a convex vertex becoming a reflex one or the other way round),
+//     else 0: their bending work with exponent e_b = 2. The sign of a turn is
+//     decided by an exact orientation predicate, its size in double.
+//
+// The total work is the sum over the M steps; every edge of both outlines is
+// stretched once, every vertex of the smaller outline bent once (at the first
+// pair of its run), every vertex of the larger outline once. The search
+// minimizes it over all starts (the vertex of the smaller outline paired with
+// vertex 0 of the larger one), or over the paths through a known pair, with
+// one dynamic program per start over the band of legal cells: M (M - N + 1)
+// cells a start, N starts, O(M^2 (M - N + 1)) at worst. Searches of more than
+// 2e9 cells are refused at once (`Invalid_argument_error`, naming the size).
+// Ties are broken deterministically: between the two steps into a cell the
+// north-east one wins; between starts whose works agree up to rounding
+// (1e-12 M relative, or both below 1e-24 M), the one whose smaller-outline
+// vertex has the smallest input index.
+//
+// The result is laid out exactly as the fuzzy one: one pair per vertex of the
+// larger outline, in its counter-clockwise order, input indices, source
+// first, `pairs.front() == start` (the known pair, or vertex 0 of the larger
+// outline with the best start). Two fields differ in meaning:
+//   - `cost` is the minimal total work (not a sum of 1 - sim_t);
+//   - `similarity` is the fuzzy sim_p of these pairs (mean sim_t of the vertex
+//     triangles, default `Similarity_weights`, as `polygon_similarity`
+//     computes it), so both methods can be compared on the same scale.
+//
+// Everything is computed in double: the kernel only supplies the points
+// (`CGAL::to_double`) and the orientation predicate, so every kernel gives the
+// same correspondence for the same double coordinates.
+//
+// Kernel requirements: those of `normalize_outline` and `vertex_triangles`.
+#ifndef FUZZYMORPH_CORRESPONDENCE_PHYSICAL_CORRESPONDENCE_H
+#define FUZZYMORPH_CORRESPONDENCE_PHYSICAL_CORRESPONDENCE_H
+
+#include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+#include <fuzzymorph/correspondence/internal/cyclic_path.h>
+#include <fuzzymorph/correspondence/triangle_similarity.h>
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/polygon/internal/predicate_kernel.h>
+#include <fuzzymorph/polygon/normalize_outline.h>
+
+#include <CGAL/Polygon_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fuzzymorph {
+
+/// The constants of Sederberg and Greenwood's work terms (exponents e_s =
+/// e_b = 2). Lengths are fractions of the perimeter and angles are in
+/// radians, so the defaults weigh a fully collapsed edge of a tenth of the
+/// perimeter (work 0.2) like a 0.45-radian difference of turns. A turn that
+/// changes sign costs (1 + m_b)^2 = 121 times as much: between unlike outlines
+/// these terms dominate (works of hundreds for the 250-vertex icons).
+struct Physical_work_weights {
+  /// k_s: stiffness against stretching; finite, >= 0.
+  double stretching = 1;
+  /// k_b: stiffness against bending; finite, >= 0.
+  double bending = 1;
+  /// c_s, in (0, 1]: how the stretched edge is measured in the denominator of
+  /// the stretching work, (1 - c_s) min(L0, L1) + c_s max(L0, L1). Small
+  /// values make collapsing an edge expensive (collapsing an edge of length L
+  /// costs k_s L / c_s); 0 would forbid it and is refused.
+  double stretch_blend = 0.5;
+  /// m_b: extra bending work when an angle's turn changes sign (a convex
+  /// vertex becomes reflex or the other way round); finite, >= 0.
+  double sign_change = 10;
+};
+
+/// Throws `Invalid_argument_error` unless the weights lie in their domains.
+inline void check_physical_work_weights(const Physical_work_weights& w) {
+  const auto fail = [](const std::string& what, double value) {
+    std::ostringstream message;
+    message << "physical work weights: " << what << ", got " << value;
+    throw Invalid_argument_error(message.str());
+  };
+  if (!std::isfinite(w.stretching) || w.stretching < 0) fail("stretching (k_s) must be finite and >= 0", w.stretching);
+  if (!std::isfinite(w.bending) || w.bending < 0) fail("bending (k_b) must be finite and >= 0", w.bending);
+  if (!std::isfinite(w.sign_change) || w.sign_change < 0)
+    fail("sign_change (m_b) must be finite and >= 0", w.sign_change);
+  if (!(w.stretch_blend > 0 && w.stretch_blend <= 1))
+    fail("stretch_blend (c_s) must lie in (0, 1]; with 0 collapsing an edge would cost infinite work",
+         w.stretch_blend);
+}
+
+namespace internal {
+
+/// Searches of more cells than this are refused (see the header comment).
+constexpr double physical_max_cells = 2e9;
+
+/// Per vertex of a normalized ring: the length of the edge arriving at it as
+/// a fraction of the perimeter, and its turning angle in (-pi, pi].
+struct Physical_outline {
+  std::vector<double> arriving_edge;
+  std::vector<double> turn;
+};
+
+template <class K>
+Physical_outline physical_outline(const CGAL::Polygon_2<K>& ring) {
+  const std::size_t n = ring.size();
+  std::vector<double> x(n), y(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    x[k] = CGAL::to_double(ring[k].x());
+    y[k] = CGAL::to_double(ring[k].y());
+  }
+  Physical_outline result;
+  result.arriving_edge.resize(n);
+  result.turn.resize(n);
+  double perimeter = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t p = k == 0 ? n - 1 : k - 1;
+    result.arriving_edge[k] = std::hypot(x[k] - x[p], y[k] - y[p]);
+    perimeter += result.arriving_edge[k];
+  }
+  constexpr double pi = 3.14159265358979323846;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t p = k == 0 ? n - 1 : k - 1;
+    const std::size_t q = k + 1 == n ? 0 : k + 1;
+    // Unit directions of the arriving and the leaving edge (distinct vertices:
+    // neither difference is zero).
+    const double ax = x[k] - x[p], ay = y[k] - y[p], la = std::hypot(ax, ay);
+    const double bx = x[q] - x[k], by = y[q] - y[k], lb = std::hypot(bx, by);
+    const double ux = ax / la, uy = ay / la, vx = bx / lb, vy = by / lb;
+    const double cross = ux * vy - uy * vx;
+    const double dot = ux * vx + uy * vy;
+    // The sign (whether the turn changes sign decides the m_b term) is exact.
+    const CGAL::Orientation side = CGAL::orientation(to_predicate_kernel<K>(ring[p]), to_predicate_kernel<K>(ring[k]),
+                                                     to_predicate_kernel<K>(ring[q]));
+    double turn = 0;
+    if (side == CGAL::COLLINEAR) {
+      // Straight on, or doubling back (which `check_outline` rejects).
+      turn = CGAL::angle(to_predicate_kernel<K>(ring[p]), to_predicate_kernel<K>(ring[k]),
+                         to_predicate_kernel<K>(ring[q])) == CGAL::OBTUSE ? 0.0 : pi;
+    } else {
+      double size = std::atan2(std::abs(cross), dot);  // [0, pi]
+      // Keep a strict turn off the values reserved for exact collinearity.
+      if (size == 0.0) size = std::numeric_limits<double>::denorm_min();
+      if (size >= pi && side == CGAL::RIGHT_TURN) size = std::nextafter(pi, 0.0);
+      turn = side == CGAL::LEFT_TURN ? size : -size;
+    }
+    result.turn[k] = turn;
+    result.arriving_edge[k] /= perimeter;
+  }
+  return result;
+}
+
+/// W_s of an edge of length l0 against one of length l1 (e_s = 2).
+inline double physical_stretching_work(double l0, double l1, const Physical_work_weights& w) {
+  const double low = std::min(l0, l1), high = std::max(l0, l1);
+  if (high == 0) return 0;
+  const double d = l1 - l0;
+  return w.stretching * d * d / ((1 - w.stretch_blend) * low + w.stretch_blend * high);
+}
+
+/// W_b of a turn t0 against a turn t1 (e_b = 2).
+inline double physical_bending_work(double t0, double t1, const Physical_work_weights& w) {
+  double d = std::abs(t1 - t0);
+  if ((t0 > 0 && t1 < 0) || (t0 < 0 && t1 > 0)) d += w.sign_change * d;
+  return w.bending * d * d;
+}
+
+/// The work of every step, for one rotation of the larger outline's rows.
+/// Step i (i = 1..M) leads into pair i, pair M being pair 0 again; its larger
+/// vertex is row i mod M, shifted by `row_shift`. The smaller outline's
+/// measures are stored twice over so that column start + c needs no modulo.
+class Physical_steps {
+public:
+  Physical_steps(const Physical_outline& larger, const Physical_outline& smaller, std::size_t row_shift,
+                 const Physical_work_weights& w)
+      : m_(larger.turn.size()), n_(smaller.turn.size()), w_(w) {
+    edge0_.resize(m_);
+    turn0_.resize(m_);
+    east_.resize(m_);
+    for (std::size_t i = 1; i <= m_; ++i) {
+      const std::size_t row = (i + row_shift) % m_;
+      edge0_[i - 1] = larger.arriving_edge[row];
+      turn0_[i - 1] = larger.turn[row];
+      east_[i - 1] = physical_stretching_work(edge0_[i - 1], 0.0, w) + physical_bending_work(turn0_[i - 1], 0.0, w);
+    }
+    edge1_.resize(2 * n_);
+    turn1_.resize(2 * n_);
+    for (std::size_t j = 0; j < 2 * n_; ++j) {
+      edge1_[j] = smaller.arriving_edge[j % n_];
+      turn1_[j] = smaller.turn[j % n_];
+    }
+  }
+
+  std::size_t rows() const noexcept { return m_; }
+  std::size_t columns() const noexcept { return n_; }
+  /// Work of the east step i (the larger edge collapses, the smaller outline
+  /// holds still).
+  double east(std::size_t i) const { return east_[i - 1]; }
+  /// Work of the north-east step i reaching column `column` (< 2N, unreduced).
+  double north_east(std::size_t i, std::size_t column) const {
+    return physical_stretching_work(edge0_[i - 1], edge1_[column], w_) +
+           physical_bending_work(turn0_[i - 1], turn1_[column], w_);
+  }
+
+private:
+  std::size_t m_, n_;
+  Physical_work_weights w_;
+  std::vector<double> edge0_, turn0_, east_, edge1_, turn1_;
+};
+
+/// The least-work legal cyclic path from column `start` in row 0. In row i
+/// the column offset c = j - start lies in [max(0, i - (M - N)), min(i, N)];
+/// D[i][c] = min(D[i-1][c] + east(i), D[i-1][c-1] + north_east(i, start + c)),
+/// ties going to the north-east step; the work is D[M][N]. With `keep_path`
+/// false only the work is computed, in O(N) memory.
+inline Cyclic_path least_work_cyclic_path(const Physical_steps& steps, std::size_t start, bool keep_path) {
+  constexpr double infinity = std::numeric_limits<double>::infinity();
+  const std::size_t m = steps.rows(), n = steps.columns();
+  const std::size_t slack = m - n;  // number of east steps
+  const auto lowest = [&](std::size_t i) { return i > slack ? i - slack : std::size_t{0}; };
+  const auto highest = [&](std::size_t i) { return std::min(i, n); };
+  const std::size_t width = slack + 1;
+
+  std::vector<double> previous(n + 1, infinity), current(n + 1, infinity);
+  std::vector<bool> came_north_east;  // [(i - 1) * width + c - lowest(i)], one bit a cell
+  if (keep_path) came_north_east.assign(m * width, false);
+  previous[0] = 0.0;
+  for (std::size_t i = 1; i <= m; ++i) {
+    const std::size_t lo = lowest(i), hi = highest(i);
+    const std::size_t previous_lo = lowest(i - 1), previous_hi = highest(i - 1);
+    const double east_work = steps.east(i);
+    for (std::size_t c = lo; c <= hi; ++c) {
+      const double east = c <= previous_hi ? previous[c] + east_work : infinity;
+      const double north_east =
+          c >= 1 && c - 1 >= previous_lo ? previous[c - 1] + steps.north_east(i, start + c) : infinity;
+      const bool take_north_east = north_east <= east;
+      current[c] = take_north_east ? north_east : east;
+      if (keep_path && take_north_east) came_north_east[(i - 1) * width + (c - lo)] = true;
+    }
+    for (std::size_t c = previous_lo; c <= previous_hi; ++c) previous[c] = infinity;
+    for (std::size_t c = lo; c <= hi; ++c) previous[c] = current[c];
+  }
+
+  Cyclic_path path;
+  path.start = start;
+  path.cost = previous[n];
+  if (!keep_path) return path;
+  path.column.assign(m, 0);
+  std::size_t c = n;
+  for (std::size_t i = m; i >= 1; --i) {
+    const bool north_east = came_north_east[(i - 1) * width + (c - lowest(i))];
+    if (north_east) --c;
+    std::size_t column = start + c;
+    if (column >= n) column -= n;
+    path.column[i - 1] = column;  // pair i - 1
+  }
+  return path;
+}
+
+/// The worker behind `physical_correspondence`.
+template <class K>
+class Physical_correspondence_2 {
+public:
+  Physical_correspondence_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                            const Physical_work_weights& weights)
+      : weights_(checked(weights)), source_(normalize_named(source, "source")),
+        target_(normalize_named(target, "target")), swapped_(source_.size() < target_.size()),
+        larger_measures_(physical_outline(larger().polygon)), smaller_measures_(physical_outline(smaller().polygon)) {}
+
+  Vertex_correspondence solve(const std::optional<Vertex_pair>& hint) const {
+    const std::size_t m = larger().size(), n = smaller().size();
+    const double cells = (hint ? 1.0 : static_cast<double>(n)) * static_cast<double>(m) *
+                         static_cast<double>(m - n + 1);
+    if (cells > physical_max_cells) {
+      std::ostringstream message;
+      message.precision(3);
+      message << "physical_correspondence: outlines of " << m << " and " << n << " vertices need " << cells
+              << " cells of dynamic programming (" << m << " x " << (m - n + 1) << " a start, "
+              << (hint ? 1 : n) << (hint ? " start" : " starts") << "), the limit is " << physical_max_cells
+              << "; simplify the outlines" << (hint ? "" : " or give a known pair (one start)");
+      throw Invalid_argument_error(message.str());
+    }
+    std::size_t row_shift = 0;  // larger vertex of pair 0
+    std::vector<std::size_t> starts;
+    if (hint) {
+      check_hint(*hint);
+      const std::size_t source_vertex = source_.normalized_index[hint->source];
+      const std::size_t target_vertex = target_.normalized_index[hint->target];
+      row_shift = swapped_ ? target_vertex : source_vertex;
+      starts.push_back(swapped_ ? source_vertex : target_vertex);
+    } else {
+      for (std::size_t s = 0; s < n; ++s) starts.push_back(s);
+    }
+    const Physical_steps steps(larger_measures_, smaller_measures_, row_shift, weights_);
+    Cyclic_path best;
+    for (std::size_t s : starts) {
+      Cyclic_path candidate = least_work_cyclic_path(steps, s, false);
+      if (is_better(best, candidate, m)) best = std::move(candidate);
+    }
+    best = least_work_cyclic_path(steps, best.start, true);
+    return to_result(best, row_shift);
+  }
+
+private:
+  static const Physical_work_weights& checked(const Physical_work_weights& w) {
+    check_physical_work_weights(w);
+    return w;
+  }
+
+  static Normalized_outline<K> normalize_named(const CGAL::Polygon_2<K>& polygon, const char* role) {
+    try {
+      return normalize_outline(polygon);
+    } catch (const Invalid_outline_error& e) {
+      throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
+    }
+  }
+
+  const Normalized_outline<K>& larger() const { return swapped_ ? target_ : source_; }
+  const Normalized_outline<K>& smaller() const { return swapped_ ? source_ : target_; }
+
+  void check_hint(const Vertex_pair& hint) const {
+    const auto check = [](std::size_t index, std::size_t count, const char* role) {
+      if (index >= count)
+        throw Invalid_argument_error("hint: " + std::string(role) + " vertex " + std::to_string(index) +
+                                     " is out of range (the " + role + " has " + std::to_string(count) +
+                                     " input vertices, 0.." + std::to_string(count - 1) + ")");
+    };
+    check(hint.source, source_.normalized_index.size(), "source");
+    check(hint.target, target_.normalized_index.size(), "target");
+  }
+
+  /// Works equal up to rounding (1e-12 M relative, or both below 1e-24 M)
+  /// are a tie, going to the start of smallest input index.
+  bool is_better(const Cyclic_path& best, const Cyclic_path& candidate, std::size_t m) const {
+    if (std::isinf(best.cost)) return true;
+    const double tolerance = 1e-12 * static_cast<double>(m) * std::max(best.cost, 1e-12);
+    const auto input_of = [&](std::size_t s) { return smaller().input_index[s]; };
+    return candidate.cost < best.cost - tolerance ||
+           (candidate.cost <= best.cost + tolerance && input_of(candidate.start) < input_of(best.start));
+  }
+
+  Vertex_correspondence to_result(const Cyclic_path& path, std::size_t row_shift) const {
+    const std::size_t m = larger().size();
+    const std::vector<Vertex_triangle> larger_triangles = vertex_triangles(larger().polygon);
+    const std::vector<Vertex_triangle> smaller_triangles = vertex_triangles(smaller().polygon);
+    const Similarity_weights similarity_weights{};
+    Vertex_correspondence result;
+    result.pairs.reserve(m);
+    double dissimilarity = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      std::size_t row = i + row_shift;
+      if (row >= m) row -= m;
+      const std::size_t column = path.column[i];
+      dissimilarity += 1 - triangle_similarity(larger_triangles[row], smaller_triangles[column], similarity_weights);
+      const std::size_t big = larger().input_index[row];
+      const std::size_t small = smaller().input_index[column];
+      result.pairs.push_back(swapped_ ? Vertex_pair{small, big} : Vertex_pair{big, small});
+    }
+    result.cost = path.cost;
+    result.similarity = 1.0 - dissimilarity / static_cast<double>(m);
+    result.start = result.pairs.front();
+    result.source_vertices = source_.size();
+    result.target_vertices = target_.size();
+    return result;
+  }
+
+  Physical_work_weights weights_;
+  Normalized_outline<K> source_;
+  Normalized_outline<K> target_;
+  bool swapped_;
+  Physical_outline larger_measures_;
+  Physical_outline smaller_measures_;
+};
+
+}  // namespace internal
+
+/// The correspondence of least stretching and bending work from `source` to
+/// `target` (see the header comment for the model), through `hint` when given
+/// (input indices, source first), otherwise over all starts. Throws
+/// `Invalid_outline_error` for an outline `check_outline` rejects (the reason
+/// prefixed by "source: " or "target: ") and `Invalid_argument_error` for
+/// weights outside their domains, a hint out of range, or outlines too large
+/// for the exact search (more than 2e9 cells).
+template <class K>
+Vertex_correspondence physical_correspondence(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                                              const Physical_work_weights& weights = {},
+                                              const std::optional<Vertex_pair>& hint = std::nullopt) {
+  return internal::Physical_correspondence_2<K>(source, target, weights).solve(hint);
+}
+
+}  // namespace fuzzymorph
+
+#endif  // FUZZYMORPH_CORRESPONDENCE_PHYSICAL_CORRESPONDENCE_H
