@@ -240,7 +240,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(outlines_beyond_the_range_of_the_arithmetic_are_re
   // At both ends of the range the morph is finite.
   for (const Ring& ring : {largest, smallest}) {
     const double size = ring[2][0];
-    const Polygon_morpher_2<K> morph(to_polygon<K>(ring), to_polygon<K>(scaled(triangle, size / 2)));
+    const Polygon_morpher_2<K> morph(to_polygon<K>(ring), to_polygon<K>(scaled(triangle, size / 2)),
+                                     Morph_options::paper());
     for (const double t : {0.25, 0.5, 0.75})
       for (const auto& p : morph.polygon_at(t))
         BOOST_TEST((std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))), size << " " << t);

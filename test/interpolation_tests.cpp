@@ -303,7 +303,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(falls_back_to_the_largest_frame_when_no_pair_is_co
   const Ring star = load_ring("prim_star5");
   std::vector<Vertex_pair> shifted;
   for (std::size_t k = 0; k < star.size(); ++k) shifted.push_back({k, (k + 1) % star.size()});
-  const Polygon_morpher_2<K> morpher(to_polygon<K>(star), to_polygon<K>(star), shifted);
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(star), to_polygon<K>(star), shifted, std::nullopt,
+                                     Morph_options::paper());
   BOOST_TEST((morpher.control_triple().rule == Control_triple_rule::largest_frame));
   BOOST_TEST(morpher.control_triple().product == 0.0);
   const auto frames = morpher.frames(5);
@@ -318,7 +319,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_frame_whose_sides_round_to_parallel_is_no_frame,
   const Ring thin = {{1319, 1378}, {844, 1e86}, {1319, 1165}};
   const Ring triangle = {{0, 0}, {100, 0}, {50, 100}};
   BOOST_REQUIRE(check_outline(to_polygon<K>(thin)).is_valid());
-  BOOST_CHECK_EXCEPTION(Polygon_morpher_2<K>(to_polygon<K>(thin), to_polygon<K>(triangle)), Invalid_argument_error,
+  BOOST_CHECK_EXCEPTION(Polygon_morpher_2<K>(to_polygon<K>(thin), to_polygon<K>(triangle), Morph_options::paper()),
+                        Invalid_argument_error,
                         [](const Invalid_argument_error& e) {
                           return std::string(e.what()).find("double rounding") != std::string::npos;
                         });
@@ -329,7 +331,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_frame_whose_sides_round_to_parallel_is_no_frame,
   // With a fourth vertex there are frames to use, and the in-betweens are finite.
   const Ring four = {{1319, 1378}, {844, 1e86}, {1319, 1165}, {1400, 1200}};
   const Ring square = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
-  const Polygon_morpher_2<K> morpher(to_polygon<K>(four), to_polygon<K>(square));
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(four), to_polygon<K>(square), Morph_options::paper());
   // Every frame through the far vertex is as thin; only 0, 2, 3 is usable.
   for (const Vertex_pair& pair : morpher.control_triple().pairs) BOOST_TEST(pair.source != 1u);
   for (const double t : {0.25, 0.5, 0.75})
@@ -358,7 +360,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(far_from_the_origin_or_tiny_the_morph_moves_with_i
   for (const Case& c : {Case{"glyph_sans_E", "glyph_sans_F", std::nullopt, 3e-7},
                         Case{"icon_cow", "icon_deer", Vertex_pair{153, 99}, 2e-4}}) {
     const Ring a = load_ring(c.source), b = load_ring(c.target);
-    Morph_options options;
+    Morph_options options = Morph_options::paper();
     options.correspondence.hint = c.hint;
     const Polygon_morpher_2<K> reference(to_polygon<K>(a), to_polygon<K>(b), options);
     double size = 0;
@@ -398,7 +400,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(rigid_motion_stays_rigid_and_turns_linearly, K, Ke
   const std::vector<Point> source = points_of(e);
   const double area = shoelace_area(source);
   for (const Matrix_blend blend : {Matrix_blend::shoemake_duff, Matrix_blend::paper}) {
-    Morph_options options;
+    Morph_options options = Morph_options::paper();
     options.blend = blend;
     const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
     BOOST_TEST(morpher.correspondence().similarity == 1.0, tt::tolerance(1e-12));
@@ -437,7 +439,8 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(affine_images_interpolate_as_the_transformation, K
     ++tried;
     const Point offset{shift(random), shift(random)};
     const Ring image = apply(a, offset, f);
-    const Polygon_morpher_2<K> morpher(to_polygon<K>(f), to_polygon<K>(image), identity_pairs(f.size()));
+    const Polygon_morpher_2<K> morpher(to_polygon<K>(f), to_polygon<K>(image), identity_pairs(f.size()), std::nullopt,
+                                       Morph_options::paper());
     Matrix_2 stretch{};
     const Matrix_2 q = independent_rotation(a, stretch);
     const double theta = std::atan2(q[1][0], q[0][0]) * 180 / M_PI;
@@ -462,11 +465,11 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(affine_images_interpolate_as_the_transformation, K
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(frames_do_not_depend_on_where_the_outlines_sit, K, Kernels) {
   const Ring e = load_ring("glyph_sans_E"), f = load_ring("glyph_sans_F");
-  const Polygon_morpher_2<K> here(to_polygon<K>(e), to_polygon<K>(f));
+  const Polygon_morpher_2<K> here(to_polygon<K>(e), to_polygon<K>(f), Morph_options::paper());
   for (const Point v : {Point{1e6, -2e6}, Point{-3.5e5, 7.25e5}, Point{12.5, 0.25}}) {
     const Ring ev = similarity_transform(e, 1, 0, v[0], v[1]);
     const Ring fv = similarity_transform(f, 1, 0, v[0], v[1]);
-    const Polygon_morpher_2<K> there(to_polygon<K>(ev), to_polygon<K>(fv));
+    const Polygon_morpher_2<K> there(to_polygon<K>(ev), to_polygon<K>(fv), Morph_options::paper());
     BOOST_TEST((there.correspondence().pairs == here.correspondence().pairs));
     for (const double t : {0.0, 0.3, 0.5, 0.9, 1.0}) {
       std::vector<Point> expected = points_of(here.polygon_at(t));
@@ -477,7 +480,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(frames_do_not_depend_on_where_the_outlines_sit, K,
   }
   // About the origin (the paper's pivot) a turning morph does depend on v:
   // the shape swings around the origin.
-  Morph_options paper;
+  Morph_options paper = Morph_options::paper();
   paper.pivot = Interpolation_pivot::origin;
   const Ring turned = similarity_transform(e, 1, 90, 0, 0);
   const Polygon_morpher_2<K> near(to_polygon<K>(e), to_polygon<K>(turned), paper);
@@ -499,7 +502,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(endpoints_are_exactly_source_and_target, K, Kernel
     const auto source = load<K>(a);
     const auto target = load<K>(b);
     for (const Collapse_rule collapse : {Collapse_rule::converge, Collapse_rule::spread}) {
-      Morph_options options;
+      Morph_options options = Morph_options::paper();
       options.collapse = collapse;
       const Polygon_morpher_2<K> morpher(source, target, options);
       const auto first = morpher.polygon_at(0.0);
@@ -517,7 +520,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(endpoints_are_exactly_source_and_target, K, Kernel
   const Ring square = load_ring("prim_square");
   const auto a = to_polygon<K>(square);
   const auto b = to_polygon<K>(similarity_transform(square, 2, 30, 5, 5));
-  const Polygon_morpher_2<K> morpher(a, b);
+  const Polygon_morpher_2<K> morpher(a, b, Morph_options::paper());
   const auto first = morpher.polygon_at(0.0), last = morpher.polygon_at(1.0);
   const std::size_t s0 = morpher.correspondence().pairs.front().source;
   const std::size_t t0 = morpher.correspondence().pairs.front().target;
@@ -530,9 +533,9 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(endpoints_are_exactly_source_and_target, K, Kernel
 BOOST_AUTO_TEST_CASE_TEMPLATE(collapsed_vertices_converge_or_spread_along_target_edges, K, Kernels) {
   const auto e = load<K>("glyph_sans_E");
   const auto f = load<K>("glyph_sans_F");
-  Morph_options spread;
+  Morph_options spread = Morph_options::paper();
   spread.collapse = Collapse_rule::spread;
-  const Polygon_morpher_2<K> converging(e, f);
+  const Polygon_morpher_2<K> converging(e, f, Morph_options::paper());
   const Polygon_morpher_2<K> spreading(e, f, spread);
   const auto near_end = converging.vertices_at(1.0);
   const auto spread_end = spreading.vertices_at(1.0);
@@ -581,7 +584,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(paper_experiments_produce_every_frame, K, Kernels)
   for (const auto& [a, b, hinted] : cases) {
     if (std::is_same_v<K, Epeck> && a != "glyph_sans_E") continue;  // slow, and the same numbers
     const Ring ra = load_ring(a), rb = load_ring(b);
-    Morph_options options;
+    Morph_options options = Morph_options::paper();
     if (hinted) options.correspondence.hint = Vertex_pair{rightmost(ra), rightmost(rb)};
     const Polygon_morpher_2<K> morpher(to_polygon<K>(ra), to_polygon<K>(rb), options);
     const auto frames = morpher.frames(11);
@@ -608,7 +611,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(paper_experiments_produce_every_frame, K, Kernels)
 BOOST_AUTO_TEST_CASE(bad_arguments_are_rejected) {
   const auto e = load<Epick>("glyph_sans_E");
   const auto f = load<Epick>("glyph_sans_F");
-  const Polygon_morpher_2<Epick> morpher(e, f);
+  const Polygon_morpher_2<Epick> morpher(e, f, Morph_options::paper());
   BOOST_CHECK_THROW(morpher.polygon_at(-0.1), Invalid_argument_error);
   BOOST_CHECK_THROW(morpher.polygon_at(1.0000001), Invalid_argument_error);
   BOOST_CHECK_THROW(morpher.frames(1), Invalid_argument_error);
@@ -639,10 +642,10 @@ const Interpolation_method all_methods[] = {Interpolation_method::fuzzy, Interpo
 BOOST_AUTO_TEST_CASE_TEMPLATE(every_method_has_exact_end_frames_on_the_same_correspondence, K, Kernels) {
   const auto e = load<K>("glyph_sans_E");
   const auto f = load<K>("glyph_sans_F");
-  const Polygon_morpher_2<K> fuzzy(e, f);
+  const Polygon_morpher_2<K> fuzzy(e, f, Morph_options::paper());
   const std::vector<Point> e_points = points_of(e), f_points = points_of(f);
   for (const Interpolation_method method : all_methods) {
-    Morph_options options;
+    Morph_options options = Morph_options::paper();
     options.method = method;
     const Polygon_morpher_2<K> morpher(e, f, options);
     BOOST_TEST((morpher.correspondence().pairs == fuzzy.correspondence().pairs));
@@ -665,7 +668,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(linear_on_a_translation_moves_every_vertex_by_t_ti
   const Ring e = load_ring("glyph_sans_E");
   const double dx = 1234, dy = -567;
   const Ring moved = similarity_transform(e, 1.0, 0.0, dx, dy);
-  Morph_options options;
+  Morph_options options = Morph_options::paper();
   options.method = Interpolation_method::linear;
   options.correspondence.hint = Vertex_pair{0, 0};
   const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
@@ -685,7 +688,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(linear_on_a_translation_moves_every_vertex_by_t_ti
 BOOST_AUTO_TEST_CASE_TEMPLATE(intrinsic_on_a_rigid_motion_stays_rigid, K, Kernels) {
   const Ring e = load_ring("glyph_sans_E");
   const Ring moved = similarity_transform(e, 1.0, 130.0, 2500.0, 900.0);
-  Morph_options options;
+  Morph_options options = Morph_options::paper();
   options.method = Interpolation_method::intrinsic;
   const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
   const std::vector<Point> source = points_of(e);
@@ -736,7 +739,7 @@ BOOST_AUTO_TEST_CASE(intrinsic_blends_lengths_and_angles_and_closes) {
 BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Kernels) {
   const auto e = load<K>("glyph_sans_E");
   const auto f = load<K>("glyph_sans_F");
-  Morph_options options;
+  Morph_options options = Morph_options::paper();
   options.correspondence_method = Correspondence_method::physical;
   const Polygon_morpher_2<K> morpher(e, f, options);
   const Vertex_correspondence physical = physical_correspondence(e, f);
@@ -784,7 +787,7 @@ BOOST_AUTO_TEST_CASE(a_self_intersecting_frame_is_found_with_its_edges) {
 }
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(known_simple_morphs_pass_and_a_collapsing_one_fails, K, Kernels) {
-  const Polygon_morpher_2<K> e_to_f(load<K>("glyph_sans_E"), load<K>("glyph_sans_F"));
+  const Polygon_morpher_2<K> e_to_f(load<K>("glyph_sans_E"), load<K>("glyph_sans_F"), Morph_options::paper());
   std::vector<double> ts;
   for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
   BOOST_TEST(check_frames(e_to_f, ts).all_valid());
@@ -792,7 +795,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(known_simple_morphs_pass_and_a_collapsing_one_fail
   // t = 1/2: that frame is one point.
   const Ring triangle = {{0, 100}, {-86.60254, -50}, {86.60254, -50}};
   const Ring turned = similarity_transform(triangle, 1.0, 180.0, 0.0, 0.0);
-  Morph_options options;
+  Morph_options options = Morph_options::paper();
   options.method = Interpolation_method::linear;
   options.correspondence.hint = Vertex_pair{0, 0};
   const Polygon_morpher_2<K> linear(to_polygon<K>(triangle), to_polygon<K>(turned), options);
@@ -821,7 +824,7 @@ const std::vector<double> eleven = {0, .1, .2, .3, .4, .5, .6, .7, .8, .9, 1};
 
 BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shrinks_to_nothing) {
   const Ring e = load_ring("glyph_sans_E");
-  Morph_options options;
+  Morph_options options = Morph_options::paper();
   options.method = Interpolation_method::linear;
   options.correspondence.hint = Vertex_pair{0, 0};
   const Polygon_morpher_2<Epick> moved(to_polygon<Epick>(e), to_polygon<Epick>(similarity_transform(e, 1, 0, 300, 40)),

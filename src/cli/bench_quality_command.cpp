@@ -53,23 +53,37 @@ struct Method {
   Morph_options options;
 };
 
+/// The default, the paper, the baselines (linear and intrinsic in-betweens on
+/// either correspondence), and the default with one of its choices undone.
 std::vector<Method> library_methods() {
-  const auto make = [](Correspondence_method c, Interpolation_method i) {
-    Morph_options o;
-    o.correspondence_method = c;
-    o.method = i;
-    o.collapse = Collapse_rule::converge;
-    return o;
-  };
   using C = Correspondence_method;
   using I = Interpolation_method;
+  const auto paper_with = [](C c, I i) {
+    Morph_options o = Morph_options::paper();
+    o.correspondence_method = c;
+    o.method = i;
+    return o;
+  };
+  const auto default_with = [](auto change) {
+    Morph_options o;
+    change(o);
+    return o;
+  };
   return {{"default", Morph_options{}},
-          {"fuzzy/fuzzy (paper)", make(C::fuzzy, I::fuzzy)},
-          {"fuzzy/linear", make(C::fuzzy, I::linear)},
-          {"fuzzy/intrinsic", make(C::fuzzy, I::intrinsic)},
-          {"physical/fuzzy", make(C::physical, I::fuzzy)},
-          {"physical/linear", make(C::physical, I::linear)},
-          {"physical/intrinsic", make(C::physical, I::intrinsic)}};
+          {"paper (fuzzy/fuzzy)", Morph_options::paper()},
+          {"fuzzy/linear", paper_with(C::fuzzy, I::linear)},
+          {"fuzzy/intrinsic", paper_with(C::fuzzy, I::intrinsic)},
+          {"physical/fuzzy", paper_with(C::physical, I::fuzzy)},
+          {"physical/linear", paper_with(C::physical, I::linear)},
+          {"physical/intrinsic", paper_with(C::physical, I::intrinsic)},
+          {"default, no fallback", default_with([](Morph_options& o) { o.fallback.clear(); })},
+          {"default, fuzzy correspondence",
+           default_with([](Morph_options& o) { o.correspondence_method = C::fuzzy; })},
+          {"default, control triple",
+           default_with([](Morph_options& o) { o.transformation = Transformation_rule::control_triple; })},
+          {"default, affine fit",
+           default_with([](Morph_options& o) { o.transformation = Transformation_rule::least_squares_affine; })},
+          {"default, converging collapse", default_with([](Morph_options& o) { o.collapse = Collapse_rule::converge; })}};
 }
 
 struct Result {

@@ -31,7 +31,7 @@ struct Morph_command_options : Correspondence_arguments {
   std::optional<double> t;
   std::string blend = "shoemake-duff";
   std::string pivot = "centroid";
-  std::string collapse = "converge";
+  std::optional<std::string> collapse;
   std::string area_units = "normalized";
   std::string format = "wkt";
   std::string output;
@@ -40,8 +40,11 @@ struct Morph_command_options : Correspondence_arguments {
   std::string keys;
   std::optional<double> tolerance;
   std::string pairing = "ordered";
-  std::string method = "fuzzy";
-  std::string correspondence = "fuzzy";
+  std::optional<std::string> method;
+  std::optional<std::string> correspondence;
+  std::optional<std::string> transformation;
+  bool paper = false;
+  bool no_fallback = false;
   bool strict = false;
 };
 
@@ -59,11 +62,44 @@ void check_rendered_frames(const Morpher& morpher, const std::vector<double>& ts
   std::cerr << "fuzzymorph: warning: " << message.str() << " (--strict makes this an error)\n";
 }
 
+const char* method_name(Interpolation_method method) {
+  switch (method) {
+    case Interpolation_method::fuzzy: return "fuzzy";
+    case Interpolation_method::linear: return "linear";
+    case Interpolation_method::intrinsic: return "intrinsic";
+    case Interpolation_method::fuzzy_intrinsic: return "fuzzy-intrinsic";
+  }
+  return "";
+}
+
+const char* transformation_name(Transformation_rule rule) {
+  switch (rule) {
+    case Transformation_rule::control_triple: return "triple";
+    case Transformation_rule::least_squares_affine: return "affine";
+    case Transformation_rule::least_squares_similarity: return "similarity";
+  }
+  return "";
+}
+
+nlohmann::json fallback_names(const std::vector<Interpolation_method>& methods) {
+  nlohmann::json names = nlohmann::json::array();
+  for (const Interpolation_method m : methods) names.push_back(method_name(m));
+  return names;
+}
+
+Interpolation_method method_named(const std::string& name) {
+  if (name == "linear") return Interpolation_method::linear;
+  if (name == "intrinsic") return Interpolation_method::intrinsic;
+  if (name == "fuzzy-intrinsic") return Interpolation_method::fuzzy_intrinsic;
+  return Interpolation_method::fuzzy;
+}
+
 const char* rule_name(Control_triple_rule rule) {
   switch (rule) {
     case Control_triple_rule::smoothness: return "smoothness";
     case Control_triple_rule::largest_frame: return "largest-frame fallback (no valid triple had smooth_t > 0)";
     case Control_triple_rule::given: return "given";
+    case Control_triple_rule::none: return "none (T fitted to all pairs)";
   }
   return "";
 }
@@ -91,9 +127,11 @@ nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph
                          {"stretch", {{d.stretch[0][0], d.stretch[0][1]}, {d.stretch[1][0], d.stretch[1][1]}}}}},
       {"pivot", {morpher.pivot()[0], morpher.pivot()[1]}},
       {"matrix_blend", options.blend},
-      {"collapse", options.collapse},
-      {"method", options.method},
-      {"correspondence", options.correspondence},
+      {"collapse", morpher.options().collapse == Collapse_rule::spread ? "spread" : "converge"},
+      {"method", method_name(morpher.options().method)},
+      {"correspondence", morpher.correspondence_method() == Correspondence_method::physical ? "physical" : "fuzzy"},
+      {"transformation", transformation_name(morpher.options().transformation)},
+      {"fallback", fallback_names(morpher.options().fallback)},
   };
 }
 
@@ -128,23 +166,31 @@ void run_morph(const Morph_command_options& options) {
   if (options.t && !(*options.t >= 0.0 && *options.t <= 1.0))
     throw Command_error("--t: expected a number in [0, 1]", exit_usage_error);
 
-  Morph_options settings;
-  settings.correspondence = options.options();
-  settings.blend = options.blend == "paper" ? Matrix_blend::paper : Matrix_blend::shoemake_duff;
-  settings.pivot = options.pivot == "origin" ? Interpolation_pivot::origin : Interpolation_pivot::source_centroid;
-  settings.collapse = options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
-  settings.smoothness.area_units = options.area_units == "input" ? Area_units::input : Area_units::normalized;
-  settings.method = options.method == "linear"      ? Interpolation_method::linear
-                    : options.method == "intrinsic" ? Interpolation_method::intrinsic
-                                                     : Interpolation_method::fuzzy;
-  settings.correspondence_method =
-      options.correspondence == "physical" ? Correspondence_method::physical : Correspondence_method::fuzzy;
-
   const auto inputs = options.read_outline_inputs();
   const std::vector<double> ts = options.t ? std::vector<double>{*options.t}
                                  : options.frames ? frame_times(*options.frames)
                                                   : std::vector<double>{};
   const bool curved = inputs.first.is_curved() || inputs.second.is_curved() || !options.keys.empty();
+  // The library's defaults (the paper's for curves, as Curve_morph_options),
+  // or the paper's; then what was given.
+  Morph_options settings = options.paper || curved ? Morph_options::paper() : Morph_options{};
+  settings.correspondence = options.options();
+  settings.blend = options.blend == "paper" ? Matrix_blend::paper : Matrix_blend::shoemake_duff;
+  settings.pivot = options.pivot == "origin" ? Interpolation_pivot::origin : Interpolation_pivot::source_centroid;
+  if (options.collapse)
+    settings.collapse = *options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
+  settings.smoothness.area_units = options.area_units == "input" ? Area_units::input : Area_units::normalized;
+  if (options.method) settings.method = method_named(*options.method);
+  if (options.transformation)
+    settings.transformation = *options.transformation == "affine"       ? Transformation_rule::least_squares_affine
+                              : *options.transformation == "similarity" ? Transformation_rule::least_squares_similarity
+                                                                        : Transformation_rule::control_triple;
+  if (options.correspondence)
+    settings.correspondence_method = *options.correspondence == "physical" ? Correspondence_method::physical
+                                     : *options.correspondence == "fuzzy"  ? Correspondence_method::fuzzy
+                                                                           : Correspondence_method::automatic;
+  if (options.no_fallback) settings.fallback.clear();
+
   if (!curved) {
     std::optional<Polygon_morpher_2<Kernel>> morpher;
     run_reporting_files([&] { morpher.emplace(inputs.first.polygon, inputs.second.polygon, settings); },
@@ -209,9 +255,8 @@ Command_action add_morph_command(CLI::App& app) {
       ->check(CLI::IsMember({"centroid", "origin"}))
       ->capture_default_str();
   command->add_option("--collapse", options->collapse,
-                      "vertices sharing a partner: converge on it, or spread along its edges")
-      ->check(CLI::IsMember({"converge", "spread"}))
-      ->capture_default_str();
+                      "vertices sharing a partner: converge on it (the paper), or spread along its edges (default)")
+      ->check(CLI::IsMember({"converge", "spread"}));
   command->add_option("--area-units", options->area_units,
                       "smooth_a area term: normalized (scale invariant) or input (the paper's literal units)")
       ->check(CLI::IsMember({"normalized", "input"}))
@@ -236,15 +281,24 @@ Command_action add_morph_command(CLI::App& app) {
       ->check(CLI::IsMember({"ordered", "nearest"}))
       ->capture_default_str();
   command->add_option("--method", options->method,
-                      "in-betweens: fuzzy (the paper), linear (straight vertex paths), intrinsic (edge lengths\n"
-                      "and turning angles blended, Sederberg et al. 1993); all take the same correspondence")
-      ->check(CLI::IsMember({"fuzzy", "linear", "intrinsic"}))
-      ->capture_default_str();
+                      "in-betweens: fuzzy (the paper, default), linear (straight vertex paths), intrinsic (edge\n"
+                      "lengths and turning angles blended, Sederberg et al. 1993), fuzzy-intrinsic (the fuzzy\n"
+                      "frame, the shapes inside it blended intrinsically); all take the same correspondence")
+      ->check(CLI::IsMember({"fuzzy", "linear", "intrinsic", "fuzzy-intrinsic"}));
   command->add_option("--correspondence", options->correspondence,
-                      "fuzzy (the paper: maximal sim_p) or physical (least stretching and bending work,\n"
-                      "Sederberg and Greenwood 1992)")
-      ->check(CLI::IsMember({"fuzzy", "physical"}))
-      ->capture_default_str();
+                      "auto (default: physical up to 5e8 cells of search, fuzzy beyond), fuzzy (the paper:\n"
+                      "maximal sim_p) or physical (least stretching and bending work, Sederberg and Greenwood 1992)")
+      ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
+  command->add_option("--transformation", options->transformation,
+                      "T: similarity (default: least squares over every pair, rotation and uniform scale),\n"
+                      "affine (least squares, any affine map), triple (the paper: exact on the control triple)")
+      ->check(CLI::IsMember({"triple", "affine", "similarity"}));
+  command->add_flag("--no-fallback", options->no_fallback,
+                    "keep every frame of --method even where it is not a valid outline (by default such a\n"
+                    "frame is replaced by the first valid one of intrinsic, fuzzy-intrinsic, linear)");
+  command->add_flag("--paper", options->paper,
+                    "Zhang 1996 as printed: fuzzy correspondence, control triple, converging collapse, no\n"
+                    "fallback (options given as well still apply)");
   command->add_flag("--strict", options->strict,
                     "fail (exit 5, nothing written) when an in-between is not a valid outline; without it a\n"
                     "warning on stderr says how many frames are not (every frame is checked exactly)");

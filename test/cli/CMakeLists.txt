@@ -89,15 +89,19 @@ endforeach()
 # fuzzymorph morph: frames as WKT lines, exact endpoints, the explanation.
 set(e_wkt [=[POLYGON \(\(201 0, 1163 0, 1163 170, 403 170, 403 711, 1114 711, 1114 881, 403 881, 403 1323, 1145 1323, 1145 1493, 201 1493, 201 0\)\)]=])
 set(f_wkt_from_9 [=[POLYGON \(\(201 1493, 201 0, 403 0, 403 713, 995 713, 995 883, 403 883, 403 1323, 1059 1323, 1059 1493, 201 1493\)\)]=])
-cli_test(morph_frames EXIT 0 ARGS morph ${E} ${F} --frames 3
+cli_test(morph_frames EXIT 0 ARGS morph ${E} ${F} --frames 3 --paper
   STDOUT "^${e_wkt}\nPOLYGON \\(\\([^\n]+\\)\\)\n${f_wkt_from_9}\n$")
 cli_test(morph_single_t EXIT 0 ARGS morph ${E} ${F} --t 0.5 STDOUT "^POLYGON \\(\\([^\n]+\\)\\)\n$")
 cli_test(morph_t_zero_is_the_source EXIT 0 ARGS morph ${E} ${F} --t 0 STDOUT "^${e_wkt}\n$")
-cli_test(morph_paper_options EXIT 0 ARGS morph ${E} ${F} --frames 4 --matrix-blend paper --pivot origin
+cli_test(morph_paper_options EXIT 0 ARGS morph ${E} ${F} --frames 4 --paper --matrix-blend paper --pivot origin
   --collapse spread --area-units input --hint 0:0 --solver dijkstra
   STDOUT "^POLYGON [^\n]+\nPOLYGON [^\n]+\nPOLYGON [^\n]+\nPOLYGON [^\n]+\n$")
-cli_test(morph_explain EXIT 0 ARGS morph ${E} ${F} --explain
-  STDOUT "\"control_triple\".*\"rule\": \"smoothness\".*\"smooth_t\".*\"decomposition\".*\"theta_degrees\".*\"similarity\"")
+cli_test(morph_explain EXIT 0 ARGS morph ${E} ${F} --explain --paper
+  STDOUT "\"collapse\": \"converge\".*\"control_triple\".*\"rule\": \"smoothness\".*\"smooth_t\".*\"correspondence\": \"fuzzy\".*\"decomposition\".*\"theta_degrees\".*\"fallback\": \\[\\].*\"similarity\".*\"transformation\": \"triple\"")
+cli_test(morph_explain_default EXIT 0 ARGS morph ${E} ${F} --explain
+  STDOUT "\"collapse\": \"spread\".*\"rule\": \"none \\(T fitted to all pairs\\)\".*\"correspondence\": \"physical\".*\"fallback\": \\[.*\"intrinsic\",.*\"fuzzy-intrinsic\",.*\"linear\".*\"transformation\": \"similarity\"")
+cli_test(morph_explain_paper_with_a_change EXIT 0 ARGS morph ${E} ${F} --explain --paper --method fuzzy-intrinsic --no-fallback
+  STDOUT "\"correspondence\": \"fuzzy\".*\"method\": \"fuzzy-intrinsic\".*\"transformation\": \"triple\"")
 cli_test(morph_help EXIT 0 ARGS morph --help STDOUT "--frames.*--matrix-blend.*--explain")
 cli_test(morph_needs_frames_or_t EXIT 2 ARGS morph ${E} ${F} STDERR "exactly one of --frames N and --t T")
 cli_test(morph_frames_and_t EXIT 2 ARGS morph ${E} ${F} --frames 3 --t 0.5 STDERR "excludes")
@@ -119,9 +123,9 @@ cli_test(morph_correspondence_physical EXIT 0 ARGS morph ${E} ${F} --explain --c
   STDOUT "\"correspondence\": \"physical\".*\"method\": \"linear\"")
 cli_test(morph_bad_method EXIT 2 ARGS morph ${E} ${F} --t 0.5 --method spline STDERR "spline")
 cli_test(morph_bad_correspondence EXIT 2 ARGS morph ${E} ${F} --t 0.5 --correspondence elastic STDERR "elastic")
-cli_test(morph_invalid_frames_are_reported EXIT 0 ARGS morph ${triangle} ${turned} --hint 0:0 --method linear --frames 3
+cli_test(morph_invalid_frames_are_reported EXIT 0 ARGS morph ${triangle} ${turned} --hint 0:0 --paper --method linear --frames 3
   STDOUT "^POLYGON" STDERR "warning: 1 of 3 frames are not valid outlines; the first at t = 0.5: the ring has 1 distinct vertices.*--strict makes this an error")
-cli_test(morph_strict_fails_on_an_invalid_frame EXIT 5 ARGS morph ${triangle} ${turned} --hint 0:0 --method linear --frames 3
+cli_test(morph_strict_fails_on_an_invalid_frame EXIT 5 ARGS morph ${triangle} ${turned} --hint 0:0 --paper --method linear --frames 3
   --strict STDERR "1 of 3 frames are not valid outlines.*\\(--strict\\)" FORBID_STDOUT ".")
 cli_test(morph_strict_passes_valid_frames EXIT 0 ARGS morph ${triangle} ${turned} --hint 0:0 --frames 3 --strict
   STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")
@@ -171,7 +175,7 @@ cli_test(morph_svg_animation EXIT 0 ARGS morph ${E} ${F} --frames 5 --format svg
   STDOUT "^<svg .*<animate attributeName=\"d\" dur=\"8s\" repeatCount=\"indefinite\" values=\"M[^\"]+\"/>.*</svg>\n$")
 cli_test(morph_svg_animation_needs_frames EXIT 2 ARGS morph ${E} ${F} --t 0.5 --format svg-anim
   STDERR "an animation needs --frames")
-cli_test(morph_output_file EXIT 0 ARGS morph ${E} ${F} --frames 2 -o ${CMAKE_CURRENT_BINARY_DIR}/two_frames.wkt
+cli_test(morph_output_file EXIT 0 ARGS morph ${E} ${F} --frames 2 --paper -o ${CMAKE_CURRENT_BINARY_DIR}/two_frames.wkt
   FORBID_STDOUT "." FILE ${CMAKE_CURRENT_BINARY_DIR}/two_frames.wkt FILE_CONTENT "^${e_wkt}\n${f_wkt_from_9}\n$")
 cli_test(morph_unwritable_output EXIT 4 ARGS morph ${E} ${F} --frames 2 -o /proc/no/such/dir/x.wkt
   STDERR "cannot write '/proc/no/such/dir/x\\.wkt'")
@@ -182,7 +186,7 @@ cli_test(demo EXIT 0 ARGS demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo
   FILE ${CMAKE_CURRENT_BINARY_DIR}/demo/e-to-f/frames.wkt FILE_CONTENT "^${e_wkt}\n")
 cli_test(demo_unwritable EXIT 4 ARGS demo --out /proc/no/such/dir STDERR "cannot create '/proc/no/such/dir'")
 cli_test(batch_ok EXIT 0 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_ok --jobs 2 --max-vertices 100
-  STDOUT "\\| e_to_f \\| ok \\| 12 to 10 \\| 0\\.9375.*\\| cow_to_deer \\| skipped \\|.*2 ok, 0 failed, 1 skipped"
+  STDOUT "\\| e_to_f \\| ok \\| 12 to 10 \\| 0\\.8973.*\\| cow_to_deer \\| skipped \\|.*2 ok, 0 failed, 1 skipped"
   FILE ${CMAKE_CURRENT_BINARY_DIR}/batch_ok/e_to_f.wkt FILE_CONTENT "^${e_wkt}\n")
 cli_test(batch_errors_do_not_stop_the_rest EXIT 3 ARGS batch ${data}/batch/mixed.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_mixed
   STDOUT "\\| missing \\| failed \\|[^\n]*cannot open.*\\| bow_tie \\| failed \\|[^\n]*not simple.*\\| f_to_e \\| ok \\|.*1 ok, 2 failed, 0 skipped"

@@ -18,7 +18,7 @@ add_test(NAME package.consumer
 set_tests_properties(package.consumer PROPERTIES
   FIXTURES_REQUIRED installed_package
   LABELS package
-  PASS_REGULAR_EXPRESSION "0 -> 9\n.*POLYGON \\(\\(.*sim_p = 0\\.937")
+  PASS_REGULAR_EXPRESSION "0 -> 0\n1 -> 1\n2 -> 1\n.*POLYGON \\(\\(.*sim_p = 0\\.897")
 
 # The installed CLI runs.
 add_test(NAME package.installed_cli

@@ -61,8 +61,12 @@ enum class Point_pairing {
 };
 
 struct Curve_morph_options {
-  /// Correspondence, smoothness, blend and pivot, used on the key polygons.
-  Morph_options morph{};
+  /// Correspondence, smoothness, blend and pivot, used on the key polygons;
+  /// the method blends the point pairs. The paper's settings: the polygon
+  /// defaults (physical correspondence, fitted T, fallback) were chosen on
+  /// polygons, and on the few key points of a curve the paper's rules did as
+  /// well or better (doc/quality.md); the fallback does not apply to curves.
+  Morph_options morph = Morph_options::paper();
   Flattening_options flattening{};
   Key_point_options key_points{};
   Point_pairing pairing = Point_pairing::ordered;
@@ -147,14 +151,26 @@ public:
       for (const auto& p : pairs_) out.push_back(t == 0.0 ? source_.points[p.first] : target_.points[p.second]);
       return out;
     }
-    if (options_.morph.method != Interpolation_method::fuzzy) {
+    const Interpolation_method method = options_.morph.method;
+    if (method == Interpolation_method::linear || method == Interpolation_method::intrinsic) {
       std::vector<Point> a, b;
       a.reserve(pairs_.size()), b.reserve(pairs_.size());
       for (const auto& p : pairs_) a.push_back(source_.points[p.first]), b.push_back(target_.points[p.second]);
-      return options_.morph.method == Interpolation_method::linear ? linear_in_between(a, b, t)
-                                                                   : intrinsic_in_between(a, b, t);
+      return method == Interpolation_method::linear ? linear_in_between(a, b, t) : intrinsic_in_between(a, b, t);
     }
     const Affine_map_2 tt = interpolate_transformation(map_, t, pivot_, options_.morph.blend);
+    if (method == Interpolation_method::fuzzy_intrinsic) {
+      const Affine_map_2 back = map_.inverse();
+      std::vector<Point> a, b;
+      a.reserve(pairs_.size()), b.reserve(pairs_.size());
+      for (const auto& p : pairs_) {
+        a.push_back(source_.points[p.first]);
+        b.push_back(back(target_.points[p.second][0], target_.points[p.second][1]));
+      }
+      std::vector<Point> blended = intrinsic_in_between(a, b, t);
+      for (Point& x : blended) x = tt(x[0], x[1]);
+      return blended;
+    }
     internal::Local_frame frame;
     for (int k = 0; k < 3; ++k) frame[k] = tt(source_frame_[k][0], source_frame_[k][1]);
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
@@ -375,12 +391,10 @@ private:
   void finish() {
     const Polygon_morpher_2<K>& km = *key_morpher_;
     map_ = Affine_map_2::from(km.transformation());
-    const Control_triple& control = km.control_triple();
-    internal::Local_frame target_frame;
-    for (int k = 0; k < 3; ++k) {
-      source_frame_[k] = source_.points[source_.keys[control.pairs[k].source]];
-      target_frame[k] = target_.points[target_.keys[control.pairs[k].target]];
-    }
+    // The key morph's frames (its control points, or a fitted frame), in
+    // the same coordinates as the flattened points.
+    source_frame_ = km.source_frame();
+    const internal::Local_frame target_frame = km.target_frame();
     pivot_ = options_.morph.pivot == Interpolation_pivot::source_centroid ? internal::area_centroid(source_.points)
                                                                           : Point{0, 0};
     source_local_.clear();

@@ -34,16 +34,19 @@
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/affine_transformation.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/fit_affine_transformation.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
+#include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 
 #include <CGAL/Aff_transformation_2.h>
 #include <CGAL/Polygon_2.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -77,25 +80,63 @@ enum class Collapse_rule {
 enum class Interpolation_method {
   fuzzy,     ///< the paper: the control frame carried by T_t, local coordinates blended (default)
   linear,    ///< every vertex on a straight line (baseline)
-  intrinsic  ///< edge lengths and turning angles blended, closed by length corrections (Sederberg et al. 1993)
+  intrinsic,  ///< edge lengths and turning angles blended, closed by length corrections (Sederberg et al. 1993)
+  /// the fuzzy frame carried by T_t, and inside it the source and the target
+  /// mapped back by T^-1 blended intrinsically instead of linearly
+  fuzzy_intrinsic
 };
 
 /// Which correspondence the morph uses.
 enum class Correspondence_method {
-  fuzzy,    ///< the paper's: maximal sim_p (default)
-  physical  ///< least stretching and bending work (Sederberg and Greenwood 1992)
+  fuzzy,     ///< the paper's: maximal sim_p
+  physical,  ///< least stretching and bending work (Sederberg and Greenwood 1992)
+  /// physical where its search stays within `automatic_physical_max_cells`
+  /// (a few seconds), fuzzy beyond (default; doc/quality.md says why)
+  automatic
 };
 
+/// `Correspondence_method::automatic` uses the physical correspondence up to
+/// this many cells of dynamic programming (M (M - N + 1) per start, N starts).
+constexpr double automatic_physical_max_cells = 5e8;
+
+/// Where the affine transformation T comes from.
+enum class Transformation_rule {
+  control_triple,            ///< the paper: exact on three control pairs (smooth_t)
+  least_squares_affine,      ///< fitted to every pair (`fit_affine_transformation`)
+  least_squares_similarity   ///< the same, restricted to rotation and uniform scale
+};
+
+/// The defaults are the settings the quality benchmark found best over the
+/// shared pairs (doc/quality.md); `Morph_options::paper()` gives the paper's
+/// method exactly.
 struct Morph_options {
   Correspondence_options correspondence{};
-  Correspondence_method correspondence_method = Correspondence_method::fuzzy;
+  Correspondence_method correspondence_method = Correspondence_method::automatic;
   /// Used by `Correspondence_method::physical`.
   Physical_work_weights physical_work{};
   Interpolation_method method = Interpolation_method::fuzzy;
+  Transformation_rule transformation = Transformation_rule::least_squares_similarity;
+  /// Methods tried in order at a t where `method` gives a frame that is not
+  /// a valid outline (every in-between is then checked exactly, which costs
+  /// O(n log n) a frame); the first valid one is used. Empty: no check.
+  std::vector<Interpolation_method> fallback{Interpolation_method::intrinsic, Interpolation_method::fuzzy_intrinsic,
+                                             Interpolation_method::linear};
   Smoothness_weights smoothness{};
   Matrix_blend blend = Matrix_blend::shoemake_duff;
   Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
-  Collapse_rule collapse = Collapse_rule::converge;
+  Collapse_rule collapse = Collapse_rule::spread;
+
+  /// Zhang 1996 as printed: the fuzzy correspondence, T through the control
+  /// triple of largest smooth_t, collapsed vertices converging, every frame
+  /// from the blended local coordinates (no check, no fallback).
+  static Morph_options paper() {
+    Morph_options o;
+    o.correspondence_method = Correspondence_method::fuzzy;
+    o.transformation = Transformation_rule::control_triple;
+    o.collapse = Collapse_rule::converge;
+    o.fallback.clear();
+    return o;
+  }
 };
 
 template <class K>
@@ -107,9 +148,15 @@ public:
   Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                     const Morph_options& options = {})
       : options_(options) {
-    if (options.correspondence_method == Correspondence_method::physical) {
-      source_ = normalize_outline(source);
-      target_ = normalize_outline(target);
+    source_ = normalize_named(source, "source");
+    target_ = normalize_named(target, "target");
+    const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
+    const double physical_cells = (options.correspondence.hint ? 1.0 : static_cast<double>(n)) *
+                                  static_cast<double>(m) * static_cast<double>(m - n + 1);
+    physical_ = options.correspondence_method == Correspondence_method::physical ||
+                (options.correspondence_method == Correspondence_method::automatic &&
+                 physical_cells <= automatic_physical_max_cells);
+    if (physical_) {
       correspondence_ =
           physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
     } else {
@@ -118,7 +165,10 @@ public:
       target_ = problem.target();
       correspondence_ = problem.solve(options.correspondence);
     }
-    control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
+    if (options.transformation == Transformation_rule::control_triple)
+      control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
+    else
+      control_.rule = Control_triple_rule::none;
     prepare();
   }
 
@@ -153,14 +203,27 @@ public:
             "the given control triple is degenerate: its source or target points are collinear (or so nearly "
             "that double rounding makes them so), or their orientations differ");
       control_ = internal::make_control_triple(frames, pairs, *control, Control_triple_rule::given);
-    } else {
+    } else if (options.transformation == Transformation_rule::control_triple) {
       control_ = choose_control_triple(source_, target_, pairs, options.smoothness);
+    } else {
+      control_.rule = Control_triple_rule::none;
     }
     prepare();
   }
 
   const Vertex_correspondence& correspondence() const noexcept { return correspondence_; }
+  /// Which correspondence was computed: physical or fuzzy (given pairs: fuzzy).
+  Correspondence_method correspondence_method() const noexcept {
+    return physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
+  }
+  /// The control triple; `rule == Control_triple_rule::none` when T was
+  /// fitted to all pairs (`Transformation_rule::least_squares_*`).
   const Control_triple& control_triple() const noexcept { return control_; }
+  /// The frames the local coordinates refer to: (A, B, C) on the source and
+  /// their images under T on the target (the control points, or a frame at
+  /// the source's centroid when T was fitted).
+  const internal::Local_frame& source_frame() const noexcept { return frame_; }
+  const internal::Local_frame& target_frame() const noexcept { return target_frame_; }
   /// T, taking the source control points onto the target ones.
   const CGAL::Aff_transformation_2<K>& transformation() const noexcept { return transformation_; }
   const Polar_decomposition& decomposition() const noexcept { return decomposition_; }
@@ -180,23 +243,13 @@ public:
     check_t(t);
     if (t == 0.0) return source_points_;
     if (t == 1.0) return target_points_;
-    if (options_.method == Interpolation_method::linear) return linear_in_between(source_points_, target_points_, t);
-    if (options_.method == Interpolation_method::intrinsic)
-      return intrinsic_in_between(source_points_, target_points_, t);
-    const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
-    const std::array<double, 2> image = map_(pivot_[0], pivot_[1]);
-    const Point moved_pivot{(1 - t) * pivot_[0] + t * image[0], (1 - t) * pivot_[1] + t * image[1]};
-    const auto carry = [&](const Point& x) {
-      const double dx = x[0] - pivot_[0], dy = x[1] - pivot_[1];
-      return Point{moved_pivot[0] + m[0][0] * dx + m[0][1] * dy, moved_pivot[1] + m[1][0] * dx + m[1][1] * dy};
-    };
-    const Point a = carry(frame_[0]), b = carry(frame_[1]), c = carry(frame_[2]);
-    const internal::Local_frame frame{a, b, c};
-    std::vector<Point> out;
-    out.reserve(local_.size());
-    for (const Local& l : local_)
-      out.push_back(internal::point_in_frame((1 - t) * l.u1 + t * l.u2, (1 - t) * l.v1 + t * l.v2, frame));
-    return out;
+    std::vector<Point> out = in_between(options_.method, t);
+    if (options_.fallback.empty() || is_valid_frame(out)) return out;
+    for (const Interpolation_method method : options_.fallback) {
+      std::vector<Point> candidate = in_between(method, t);
+      if (is_valid_frame(candidate)) return candidate;
+    }
+    return out;  // no method gives a valid frame here
   }
 
   /// The in-between polygon at t in [0, 1]: exactly the source at 0 and the
@@ -227,6 +280,46 @@ private:
     double u1, v1, u2, v2;
   };
 
+  /// The frame at t in (0, 1) by `method`.
+  std::vector<Point> in_between(Interpolation_method method, double t) const {
+    if (method == Interpolation_method::linear) return linear_in_between(source_points_, target_points_, t);
+    if (method == Interpolation_method::intrinsic) return intrinsic_in_between(source_points_, target_points_, t);
+    const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
+    const std::array<double, 2> image = map_(pivot_[0], pivot_[1]);
+    const Point moved_pivot{(1 - t) * pivot_[0] + t * image[0], (1 - t) * pivot_[1] + t * image[1]};
+    const auto carry = [&](const Point& x) {
+      const double dx = x[0] - pivot_[0], dy = x[1] - pivot_[1];
+      return Point{moved_pivot[0] + m[0][0] * dx + m[0][1] * dy, moved_pivot[1] + m[1][0] * dx + m[1][1] * dy};
+    };
+    if (method == Interpolation_method::fuzzy_intrinsic) {
+      std::vector<Point> out = intrinsic_in_between(source_points_, aligned_target_points_, t);
+      for (Point& x : out) x = carry(x);
+      return out;
+    }
+    const Point a = carry(frame_[0]), b = carry(frame_[1]), c = carry(frame_[2]);
+    const internal::Local_frame frame{a, b, c};
+    std::vector<Point> out;
+    out.reserve(local_.size());
+    for (const Local& l : local_)
+      out.push_back(internal::point_in_frame((1 - t) * l.u1 + t * l.u2, (1 - t) * l.v1 + t * l.v2, frame));
+    return out;
+  }
+
+  /// Whether the frame is a valid outline, decided exactly (`check_outline`).
+  static bool is_valid_frame(const std::vector<Point>& points) {
+    CGAL::Polygon_2<K> polygon;
+    for (const Point& p : points) polygon.push_back(typename K::Point_2(p[0], p[1]));
+    return check_outline(polygon).is_valid();
+  }
+
+  static Normalized_outline<K> normalize_named(const CGAL::Polygon_2<K>& polygon, const char* role) {
+    try {
+      return normalize_outline(polygon);
+    } catch (const Invalid_outline_error& e) {
+      throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
+    }
+  }
+
   static Point plain(const typename K::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
   static Vertex_triangle vertex_triangle_of(const Normalized_outline<K>& o, std::size_t input_index) {
@@ -243,24 +336,6 @@ private:
 
   void prepare() {
     const auto& pairs = correspondence_.pairs;
-    std::array<typename K::Point_2, 3> s, d;
-    for (int k = 0; k < 3; ++k) {
-      s[k] = source_.polygon[source_.normalized_index[control_.pairs[k].source]];
-      d[k] = target_.polygon[target_.normalized_index[control_.pairs[k].target]];
-    }
-    transformation_ = affine_transformation<K>(s, d);
-    map_ = Affine_map_2::from(transformation_);
-    decomposition_ = polar_decomposition(map_.linear);  // throws on a reflection
-    if (options_.pivot == Interpolation_pivot::source_centroid) {
-      pivot_ = area_centroid(source_.polygon);
-    } else {
-      pivot_ = {0.0, 0.0};
-    }
-    // The paper's frames: B is the middle pair of the triple.
-    std::array<Point, 3> source_frame{plain(s[0]), plain(s[1]), plain(s[2])};
-    std::array<Point, 3> target_frame{plain(d[0]), plain(d[1]), plain(d[2])};
-    frame_ = source_frame;
-
     std::vector<Point> x1, x2;
     for (const Vertex_pair& p : pairs) {
       x1.push_back(plain(source_.polygon[source_.normalized_index[p.source]]));
@@ -270,11 +345,52 @@ private:
       spread_collapsed(x2, [&](const Vertex_pair& p) { return target_.normalized_index[p.target]; }, target_);
       spread_collapsed(x1, [&](const Vertex_pair& p) { return source_.normalized_index[p.source]; }, source_);
     }
+    std::optional<Affine_map_2> fitted;
+    if (control_.rule == Control_triple_rule::none)
+      fitted = fit_affine_transformation(x1, x2,
+                                         options_.transformation == Transformation_rule::least_squares_similarity
+                                             ? Affine_fit::similarity
+                                             : Affine_fit::affine);
+    if (control_.rule == Control_triple_rule::none && !fitted)  // nothing to fit: the paper's triple
+      control_ = choose_control_triple(source_, target_, pairs, options_.smoothness);
+    if (fitted) {
+      map_ = *fitted;
+      transformation_ = map_.to_cgal<K>();
+      // A frame at the source's centroid, as large as the outline; the
+      // target frame is its image.
+      const Point c = area_centroid(source_.polygon);
+      double extent = 0;
+      for (const Point& p : x1) extent = std::max({extent, std::abs(p[0] - c[0]), std::abs(p[1] - c[1])});
+      frame_ = {Point{c[0] + extent, c[1]}, c, Point{c[0], c[1] + extent}};
+      for (int k = 0; k < 3; ++k) target_frame_[k] = map_(frame_[k][0], frame_[k][1]);
+    } else {
+      std::array<typename K::Point_2, 3> s, d;
+      for (int k = 0; k < 3; ++k) {
+        s[k] = source_.polygon[source_.normalized_index[control_.pairs[k].source]];
+        d[k] = target_.polygon[target_.normalized_index[control_.pairs[k].target]];
+      }
+      transformation_ = affine_transformation<K>(s, d);
+      map_ = Affine_map_2::from(transformation_);
+      // The paper's frames: B is the middle pair of the triple.
+      frame_ = {plain(s[0]), plain(s[1]), plain(s[2])};
+      target_frame_ = {plain(d[0]), plain(d[1]), plain(d[2])};
+    }
+    decomposition_ = polar_decomposition(map_.linear);  // throws on a reflection
+    if (options_.pivot == Interpolation_pivot::source_centroid) {
+      pivot_ = area_centroid(source_.polygon);
+    } else {
+      pivot_ = {0.0, 0.0};
+    }
     local_.clear();
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const auto l1 = internal::local_coordinates(x1[k], source_frame);
-      const auto l2 = internal::local_coordinates(x2[k], target_frame);
+      const auto l1 = internal::local_coordinates(x1[k], frame_);
+      const auto l2 = internal::local_coordinates(x2[k], target_frame_);
       local_.push_back({l1[0], l1[1], l2[0], l2[1]});
+    }
+    aligned_target_points_.clear();
+    {
+      const Affine_map_2 back = map_.inverse();
+      for (const Point& x : x2) aligned_target_points_.push_back(back(x[0], x[1]));
     }
     source_points_ = std::move(x1);
     target_points_ = std::move(x2);
@@ -324,6 +440,7 @@ private:
   }
 
   Morph_options options_;
+  bool physical_ = false;
   Normalized_outline<K> source_;
   Normalized_outline<K> target_;
   Vertex_correspondence correspondence_;
@@ -332,9 +449,11 @@ private:
   Affine_map_2 map_;
   Polar_decomposition decomposition_;
   Point pivot_{0, 0};
-  std::array<Point, 3> frame_{};
+  internal::Local_frame frame_{};
+  internal::Local_frame target_frame_{};
   std::vector<Local> local_;
   std::vector<Point> source_points_, target_points_;
+  std::vector<Point> aligned_target_points_;  // T^-1 of the target points (fuzzy_intrinsic)
 };
 
 /// The frames of the fuzzy morph of `source` into `target`, at

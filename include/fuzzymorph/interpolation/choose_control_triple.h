@@ -49,7 +49,8 @@ namespace fuzzymorph {
 enum class Control_triple_rule {
   smoothness,      ///< maximal smooth_t (the paper's rule)
   largest_frame,   ///< fallback: no valid triple had smooth_t > 0
-  given            ///< chosen by the caller
+  given,           ///< chosen by the caller
+  none             ///< no control triple: the transformation was fitted to all pairs
 };
 
 struct Control_triple {
