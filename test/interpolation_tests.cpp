@@ -736,6 +736,64 @@ BOOST_AUTO_TEST_CASE(intrinsic_blends_lengths_and_angles_and_closes) {
   BOOST_CHECK_THROW(linear_in_between(a, square, 0.5), Invalid_argument_error);
 }
 
+BOOST_AUTO_TEST_CASE(a_fitted_transformation_recovers_an_affine_or_similar_copy) {
+  const Ring e = load_ring("glyph_sans_E");
+  const Matrix_2 shear{{{1.2, 0.5}, {-0.3, 0.9}}};
+  Ring sheared, similar;
+  for (const auto& p : e) {
+    sheared.push_back({shear[0][0] * p[0] + shear[0][1] * p[1] + 40, shear[1][0] * p[0] + shear[1][1] * p[1] - 70});
+  }
+  similar = similarity_transform(e, 2.5, 33.0, -900.0, 120.0);
+  const auto affine = fit_affine_transformation(points_of(e), points_of(sheared), Affine_fit::affine);
+  BOOST_REQUIRE(affine.has_value());
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) BOOST_TEST(affine->linear[r][c] == shear[r][c], tt::tolerance(1e-12));
+  BOOST_TEST(affine->translation[0] == 40.0, tt::tolerance(1e-9));
+  BOOST_TEST(affine->translation[1] == -70.0, tt::tolerance(1e-9));
+  const auto rigid = fit_affine_transformation(points_of(e), points_of(similar), Affine_fit::similarity);
+  BOOST_REQUIRE(rigid.has_value());
+  const double c = 2.5 * std::cos(33.0 * M_PI / 180), s = 2.5 * std::sin(33.0 * M_PI / 180);
+  BOOST_TEST(rigid->linear[0][0] == c, tt::tolerance(1e-12));
+  BOOST_TEST(rigid->linear[1][0] == s, tt::tolerance(1e-12));
+  BOOST_TEST(rigid->translation[0] == -900.0, tt::tolerance(1e-9));
+  // A similarity fitted to a sheared copy stays a rotation times a scale.
+  const auto restricted = fit_affine_transformation(points_of(e), points_of(sheared), Affine_fit::similarity);
+  BOOST_REQUIRE(restricted.has_value());
+  BOOST_TEST(restricted->linear[0][0] == restricted->linear[1][1], tt::tolerance(1e-12));
+  BOOST_TEST(restricted->linear[0][1] == -restricted->linear[1][0], tt::tolerance(1e-12));
+  // A mirror image has no orientation-preserving affine fit: the similarity is used instead.
+  Ring mirrored;
+  for (const auto& p : e) mirrored.push_back({-p[0], p[1]});
+  const auto fallback = fit_affine_transformation(points_of(e), points_of(mirrored), Affine_fit::affine);
+  BOOST_REQUIRE(fallback.has_value());
+  BOOST_TEST(fallback->linear[0][0] == fallback->linear[1][1], tt::tolerance(1e-12));
+  BOOST_TEST(!fit_affine_transformation(std::vector<Point>(3, Point{1, 1}), std::vector<Point>(3, Point{2, 2})));
+  BOOST_CHECK_THROW(fit_affine_transformation(points_of(e), std::vector<Point>(3, Point{0, 0})),
+                    Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_fitted_morph_of_an_affine_copy_is_the_interpolated_map, K, Kernels) {
+  // With T fitted to an exact affine copy, T^-1 of the target is the source,
+  // and every in-between is T_t of the source.
+  const Ring e = load_ring("glyph_sans_E");
+  Ring image;
+  for (const auto& p : e) image.push_back({1.1 * p[0] + 0.4 * p[1] + 300, -0.2 * p[0] + 0.8 * p[1] - 50});
+  Morph_options options = Morph_options::paper();
+  options.transformation = Transformation_rule::least_squares_affine;
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(image), options);
+  BOOST_TEST((morpher.control_triple().rule == Control_triple_rule::none));
+  for (const double t : {0.25, 0.5, 0.75}) {
+    const Affine_map_2 tt_map =
+        interpolate_transformation(Affine_map_2::from(morpher.transformation()), t, morpher.pivot());
+    const auto frame = morpher.vertices_at(t);
+    for (std::size_t k = 0; k < frame.size(); ++k) {
+      const auto& x = e[morpher.correspondence().pairs[k].source];
+      const auto expected = tt_map(x[0], x[1]);
+      BOOST_TEST(std::hypot(frame[k][0] - expected[0], frame[k][1] - expected[1]) < 1e-8);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Kernels) {
   const auto e = load<K>("glyph_sans_E");
   const auto f = load<K>("glyph_sans_F");
@@ -807,6 +865,35 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(known_simple_morphs_pass_and_a_collapsing_one_fail
   options.method = Interpolation_method::fuzzy;
   BOOST_TEST(check_frames(Polygon_morpher_2<K>(to_polygon<K>(triangle), to_polygon<K>(turned), options), ts)
                  .all_valid());
+}
+
+// The reference case of doc/quality.md: the paper's morph of the cow into the
+// deer has frames that cross themselves; the default's (physical
+// correspondence, fitted T, spread collapse, fallback) has none.
+BOOST_AUTO_TEST_CASE(the_default_morph_keeps_frames_valid_where_the_paper_folds) {
+  const auto cow = load<Epick>("icon_cow");
+  const auto deer = load<Epick>("icon_deer");
+  std::vector<double> ts;
+  for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
+  const Polygon_morpher_2<Epick> paper(cow, deer, Morph_options::paper());
+  BOOST_TEST(check_frames(paper, ts).invalid_count() >= 1u);
+  const Polygon_morpher_2<Epick> fine(cow, deer);
+  BOOST_TEST((fine.correspondence_method() == Correspondence_method::physical));
+  BOOST_TEST((fine.control_triple().rule == Control_triple_rule::none));
+  BOOST_TEST(check_frames(fine, ts).all_valid());
+  // The fallback only replaces frames that are not valid outlines.
+  Morph_options plain;
+  plain.fallback.clear();
+  const Polygon_morpher_2<Epick> unchecked(cow, deer, plain);
+  std::size_t replaced = 0;
+  for (const double t : ts) {
+    const CGAL::Polygon_2<Epick> own = unchecked.polygon_at(t);
+    if (check_outline(own).is_valid())
+      BOOST_TEST((points_of(own) == points_of(fine.polygon_at(t))), t);
+    else
+      ++replaced;
+  }
+  BOOST_TEST(replaced >= 1u);  // the fallback did something here
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -46,18 +46,21 @@ struct Demo_pair {
 };
 
 // The paper's experiments (Zhang 1996, figures 6 to 10) on real outlines,
-// plus a generalization morph of a coastline. The hints are the one given
-// pair the paper uses for its animal and dancer figures.
+// plus a generalization morph of a coastline. The paper gives one pair for
+// its animal and dancer figures; the default morph needs none (with the
+// paper's pairs it had invalid frames: doc/quality.md), so they are noted,
+// not used. Polygons get the default morph, curves the paper's settings.
 const std::vector<Demo_pair>& demo_pairs() {
   static const std::vector<Demo_pair> pairs = {
       {"e-to-f", "E to F", "glyph_sans_E.wkt", "glyph_sans_F.wkt", std::nullopt,
        "DejaVu Sans letters, fully automatic correspondence (the paper's figure 6)."},
-      {"cow-to-deer", "Cow to deer", "icon_cow.wkt", "icon_deer.wkt", Vertex_pair{153, 99},
-       "One given pair: the tips of the noses (the paper's figure 7)."},
-      {"chicken-to-rooster", "Chicken to rooster", "icon_chicken.wkt", "icon_rooster.wkt", Vertex_pair{225, 217},
-       "One given pair: the tips of the beaks (the paper's figure 9)."},
+      {"cow-to-deer", "Cow to deer", "icon_cow.wkt", "icon_deer.wkt", std::nullopt,
+       "The paper's figure 7, automatic (the paper gives one pair, the noses: --hint 153:99)."},
+      {"chicken-to-rooster", "Chicken to rooster", "icon_chicken.wkt", "icon_rooster.wkt", std::nullopt,
+       "The paper's figure 9, automatic (the paper gives one pair, the beaks: --hint 225:217)."},
       {"high-kick-to-body-balance", "High kick to body balance", "icon_high_kick.wkt", "icon_body_balance.wkt",
-       Vertex_pair{142, 178}, "Two human poses, one given pair: the tops of the heads (the paper's figure 8)."},
+       std::nullopt, "Two human poses, the paper's figure 8, automatic (the paper gives one pair, the tops of the "
+       "heads: --hint 142:178)."},
       {"circle-to-hexagon", "Circle to hexagon", "prim_circle64.svgpath", "prim_hexagon.wkt", std::nullopt,
        "A circle (four cubic Bezier arcs) into a hexagon through three key pairs given by hand, as in the "
        "paper's figure 10.",
@@ -123,8 +126,7 @@ void run_demo(const std::string& out_dir) {
     std::optional<Curve_morpher_2<Kernel>> curve_morpher;
     const bool curved = source.is_curved() || target.is_curved();
     if (curved) {
-      Curve_morph_options curve_options;
-      curve_options.morph = options;
+      Curve_morph_options curve_options;  // the paper's settings on the key polygons
       if (pair.keys) curve_morpher.emplace(source.as_curve(), target.as_curve(), parse_key_pairs(pair.keys), curve_options);
       else curve_morpher.emplace(source.as_curve(), target.as_curve(), curve_options);
     } else {
@@ -158,11 +160,17 @@ void run_demo(const std::string& out_dir) {
     else
       std::snprintf(sizes, sizeof sizes, "%zu to %zu vertices", morpher.correspondence().source_vertices,
                     morpher.correspondence().target_vertices);
+    char transformation[96];
+    if (morpher.control_triple().rule == Control_triple_rule::none)
+      std::snprintf(transformation, sizeof transformation, "T fitted to all pairs");
+    else
+      std::snprintf(transformation, sizeof transformation, "control triple smooth_t %.3f",
+                    morpher.control_triple().product);
     std::snprintf(facts, sizeof facts,
-                  "%s; sim_p %.4f; control triple smooth_t %.3f; rotation %.1f degrees; "
-                  "%zu of 11 frames simple; %.2f s",
-                  sizes, morpher.correspondence().similarity, morpher.control_triple().product,
-                  morpher.decomposition().theta, simple, seconds);
+                  "%s; %s correspondence, sim_p %.4f; %s; rotation %.1f degrees; %zu of 11 frames valid; %.2f s",
+                  sizes, morpher.correspondence_method() == Correspondence_method::physical ? "physical" : "fuzzy",
+                  morpher.correspondence().similarity, transformation, morpher.decomposition().theta, simple,
+                  seconds);
     std::string hint_text;
     if (pair.hint) hint_text = " (--hint " + std::to_string(pair.hint->source) + ":" + std::to_string(pair.hint->target) + ")";
     if (pair.keys) hint_text = std::string(" (--keys '") + pair.keys + "')";
