@@ -127,7 +127,8 @@ void frames_20k(::benchmark::State& state) {
   static const Polygon_morpher_2<Kernel> morpher = [] {
     std::vector<Vertex_pair> pairs;
     for (std::size_t k = 0; k < 20000; ++k) pairs.push_back({k, k});
-    return Polygon_morpher_2<Kernel>(source, target, pairs);
+    // The paper's in-betweens, unchecked: the cost of frame generation itself.
+    return Polygon_morpher_2<Kernel>(source, target, pairs, std::nullopt, Morph_options::paper());
   }();
   for (auto _ : state) {
     std::size_t points = 0;

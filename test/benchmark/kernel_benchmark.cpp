@@ -30,7 +30,7 @@ void morph_in_kernel(::benchmark::State& state) {
   static const auto source = in_kernel<K>(fuzzymorph::benchmark::resampled("country_italy_10m", 400));
   static const auto target = in_kernel<K>(fuzzymorph::benchmark::resampled("country_france_50m", 300));
   for (auto _ : state) {
-    const Polygon_morpher_2<K> morph(source, target);
+    const Polygon_morpher_2<K> morph(source, target, Morph_options::paper());
     std::size_t valid = 0;
     for (const auto& frame : morph.frames(11)) valid += check_outline(frame).is_valid() ? 1 : 0;
     ::benchmark::DoNotOptimize(valid);

@@ -6,7 +6,10 @@
 // blend, 3 the origin pivot, 4 the spread collapse, 5 a hint read from the
 // next two bytes, 6 a multiresolution base small enough to refine, 7 a scale
 // byte next: both polygons are multiplied by 2^(8 b), b a signed byte, from
-// 2^-1024 to 2^1016). Small integers make valid outlines common, and every
+// 2^-1024 to 2^1016); then an optional method byte (absent or bit 0 clear: the
+// paper's method, as before it existed; bit 0 set: the default morph, with
+// bits 1-2 the in-betweens, 3-4 the transformation rule, 5 the physical
+// correspondence, 6 no fallback). Small integers make valid outlines common, and every
 // number type holds them exactly, so whatever goes wrong is the algorithm's;
 // a power of two keeps them exact at any scale, so the scales show where the
 // arithmetic stops (an outline beyond it must be refused, not morphed into
@@ -131,7 +134,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::uint8_t flags = 0;
   (void)in.byte(flags);
 
-  Morph_options options;
+  Morph_options options = Morph_options::paper();
   options.correspondence.solver = static_cast<Correspondence_solver>(flags & 3);
   if (flags & 4) options.blend = Matrix_blend::paper;
   if (flags & 8) options.pivot = Interpolation_pivot::origin;
@@ -150,6 +153,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (Polygon* polygon : {&*source, &*target})
       for (auto& p : polygon->container())
         p = Epick::Point_2(std::ldexp(p.x(), exponent), std::ldexp(p.y(), exponent));
+  }
+
+  std::uint8_t method = 0;
+  if (in.byte(method) && (method & 1)) {
+    const Morph_options paper = options;
+    options = Morph_options{};
+    options.correspondence = paper.correspondence;
+    options.blend = paper.blend;
+    options.pivot = paper.pivot;
+    options.method = static_cast<Interpolation_method>((method >> 1) & 3);
+    options.transformation = static_cast<Transformation_rule>(((method >> 3) & 3) % 3);
+    if (method & 32) options.correspondence_method = Correspondence_method::physical;
+    if (method & 64) options.fallback.clear();
   }
 
   const Outline_check source_check = check_outline(*source), target_check = check_outline(*target);
