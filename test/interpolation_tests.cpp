@@ -794,6 +794,30 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_fitted_morph_of_an_affine_copy_is_the_interpolat
   }
 }
 
+BOOST_AUTO_TEST_CASE(intrinsic_frames_can_keep_the_blended_area) {
+  // E into F (12 to 10 vertices): the intrinsic blend as published changes
+  // the area; scaled, every in-between has (1 - t) A0 + t A1, and its turning
+  // angles are those of the published frame (a uniform scale keeps angles).
+  const auto e = load<Epick>("glyph_sans_E");
+  const auto f = load<Epick>("glyph_sans_F");
+  Morph_options published = Morph_options::paper();
+  published.method = Interpolation_method::intrinsic;
+  Morph_options scaled = published;
+  scaled.blend_intrinsic_area = true;
+  const Polygon_morpher_2<Epick> a(e, f, published), b(e, f, scaled);
+  const double a0 = shoelace_area(b.vertices_at(0.0)), a1 = shoelace_area(b.vertices_at(1.0));
+  double largest_change = 0;
+  for (const double t : {0.2, 0.5, 0.8}) {
+    const auto plain = a.vertices_at(t), kept = b.vertices_at(t);
+    const double blend = (1 - t) * a0 + t * a1;
+    BOOST_TEST(shoelace_area(kept) == blend, tt::tolerance(1e-9));
+    largest_change = std::max(largest_change, std::abs(shoelace_area(plain) - blend) / blend);
+    const internal::Intrinsic_outline oa(plain), ob(kept);
+    for (std::size_t k = 0; k < plain.size(); ++k) BOOST_TEST(std::abs(oa.turning[k] - ob.turning[k]) < 1e-9);
+  }
+  BOOST_TEST(largest_change > 1e-3);  // the scaling did something
+}
+
 BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Kernels) {
   const auto e = load<K>("glyph_sans_E");
   const auto f = load<K>("glyph_sans_F");

@@ -81,8 +81,9 @@ std::vector<Method> library_methods() {
            default_with([](Morph_options& o) { o.correspondence_method = C::fuzzy; })},
           {"default, control triple",
            default_with([](Morph_options& o) { o.transformation = Transformation_rule::control_triple; })},
-          {"default, affine fit",
-           default_with([](Morph_options& o) { o.transformation = Transformation_rule::least_squares_affine; })},
+          {"default, similarity fit",
+           default_with([](Morph_options& o) { o.transformation = Transformation_rule::least_squares_similarity; })},
+          {"default, intrinsic area as published", default_with([](Morph_options& o) { o.blend_intrinsic_area = false; })},
           {"default, converging collapse", default_with([](Morph_options& o) { o.collapse = Collapse_rule::converge; })}};
 }
 

@@ -290,8 +290,8 @@ Command_action add_morph_command(CLI::App& app) {
                       "maximal sim_p) or physical (least stretching and bending work, Sederberg and Greenwood 1992)")
       ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
   command->add_option("--transformation", options->transformation,
-                      "T: similarity (default: least squares over every pair, rotation and uniform scale),\n"
-                      "affine (least squares, any affine map), triple (the paper: exact on the control triple)")
+                      "T: affine (default: least squares over every pair), similarity (least squares,\n"
+                      "rotation and uniform scale only), triple (the paper: exact on the control triple)")
       ->check(CLI::IsMember({"triple", "affine", "similarity"}));
   command->add_flag("--no-fallback", options->no_fallback,
                     "keep every frame of --method even where it is not a valid outline (by default such a\n"

@@ -115,7 +115,7 @@ struct Morph_options {
   /// Used by `Correspondence_method::physical`.
   Physical_work_weights physical_work{};
   Interpolation_method method = Interpolation_method::fuzzy;
-  Transformation_rule transformation = Transformation_rule::least_squares_similarity;
+  Transformation_rule transformation = Transformation_rule::least_squares_affine;
   /// Methods tried in order at a t where `method` gives a frame that is not
   /// a valid outline (every in-between is then checked exactly, which costs
   /// O(n log n) a frame); the first valid one is used. Empty: no check.
@@ -125,6 +125,11 @@ struct Morph_options {
   Matrix_blend blend = Matrix_blend::shoemake_duff;
   Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
   Collapse_rule collapse = Collapse_rule::spread;
+  /// Intrinsic and fuzzy-intrinsic frames scaled about their centroid to the
+  /// blend of the end areas, (1 - t) A0 + t A1: the intrinsic blend keeps
+  /// lengths and angles but not area, and a uniform scale keeps a valid frame
+  /// valid. false: Sederberg et al. as published.
+  bool blend_intrinsic_area = true;
 
   /// Zhang 1996 as printed: the fuzzy correspondence, T through the control
   /// triple of largest smooth_t, collapsed vertices converging, every frame
@@ -135,6 +140,7 @@ struct Morph_options {
     o.transformation = Transformation_rule::control_triple;
     o.collapse = Collapse_rule::converge;
     o.fallback.clear();
+    o.blend_intrinsic_area = false;
     return o;
   }
 };
@@ -283,7 +289,8 @@ private:
   /// The frame at t in (0, 1) by `method`.
   std::vector<Point> in_between(Interpolation_method method, double t) const {
     if (method == Interpolation_method::linear) return linear_in_between(source_points_, target_points_, t);
-    if (method == Interpolation_method::intrinsic) return intrinsic_in_between(source_points_, target_points_, t);
+    if (method == Interpolation_method::intrinsic)
+      return with_blended_area(intrinsic_in_between(source_points_, target_points_, t), t);
     const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
     const std::array<double, 2> image = map_(pivot_[0], pivot_[1]);
     const Point moved_pivot{(1 - t) * pivot_[0] + t * image[0], (1 - t) * pivot_[1] + t * image[1]};
@@ -294,7 +301,7 @@ private:
     if (method == Interpolation_method::fuzzy_intrinsic) {
       std::vector<Point> out = intrinsic_in_between(source_points_, aligned_target_points_, t);
       for (Point& x : out) x = carry(x);
-      return out;
+      return with_blended_area(std::move(out), t);
     }
     const Point a = carry(frame_[0]), b = carry(frame_[1]), c = carry(frame_[2]);
     const internal::Local_frame frame{a, b, c};
@@ -303,6 +310,19 @@ private:
     for (const Local& l : local_)
       out.push_back(internal::point_in_frame((1 - t) * l.u1 + t * l.u2, (1 - t) * l.v1 + t * l.v2, frame));
     return out;
+  }
+
+  /// `frame` scaled about its area centroid to (1 - t) A0 + t A1, when
+  /// `blend_intrinsic_area` is set and both areas are positive.
+  std::vector<Point> with_blended_area(std::vector<Point> frame, double t) const {
+    if (!options_.blend_intrinsic_area) return frame;
+    const double area = internal::signed_area(frame);
+    const double wanted = (1 - t) * source_area_ + t * target_area_;
+    if (!(area > 0) || !(wanted > 0)) return frame;
+    const double scale = std::sqrt(wanted / area);
+    const Point c = internal::area_centroid(frame);
+    for (Point& p : frame) p = {c[0] + scale * (p[0] - c[0]), c[1] + scale * (p[1] - c[1])};
+    return frame;
   }
 
   /// Whether the frame is a valid outline, decided exactly (`check_outline`).
@@ -392,6 +412,8 @@ private:
       const Affine_map_2 back = map_.inverse();
       for (const Point& x : x2) aligned_target_points_.push_back(back(x[0], x[1]));
     }
+    source_area_ = internal::signed_area(x1);
+    target_area_ = internal::signed_area(x2);
     source_points_ = std::move(x1);
     target_points_ = std::move(x2);
   }
@@ -453,7 +475,8 @@ private:
   internal::Local_frame target_frame_{};
   std::vector<Local> local_;
   std::vector<Point> source_points_, target_points_;
-  std::vector<Point> aligned_target_points_;  // T^-1 of the target points (fuzzy_intrinsic)
+  std::vector<Point> aligned_target_points_;
+  double source_area_ = 0, target_area_ = 0;  // T^-1 of the target points (fuzzy_intrinsic)
 };
 
 /// The frames of the fuzzy morph of `source` into `target`, at

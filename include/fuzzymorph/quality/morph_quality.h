@@ -27,6 +27,7 @@
 #define FUZZYMORPH_QUALITY_MORPH_QUALITY_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 
 #include <algorithm>
@@ -48,17 +49,6 @@ struct Morph_quality {
 };
 
 namespace internal {
-
-inline double signed_area(const std::vector<std::array<double, 2>>& p) {
-  const std::size_t n = p.size();
-  double twice = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto& a = p[k];
-    const auto& b = p[(k + 1) % n];
-    twice += (a[0] - p[0][0]) * (b[1] - p[0][1]) - (b[0] - p[0][0]) * (a[1] - p[0][1]);
-  }
-  return twice / 2;
-}
 
 inline double bounding_diagonal(const std::vector<std::array<double, 2>>& p) {
   double x0 = p[0][0], x1 = p[0][0], y0 = p[0][1], y1 = p[0][1];

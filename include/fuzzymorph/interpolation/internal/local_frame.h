@@ -31,6 +31,18 @@ inline Frame_point point_in_frame(double u, double v, const Local_frame& f) {
           f[1][1] + u * (f[0][1] - f[1][1]) + v * (f[2][1] - f[1][1])};
 }
 
+/// Signed area (positive counter-clockwise), summed about the first point.
+inline double signed_area(const std::vector<Frame_point>& p) {
+  const std::size_t n = p.size();
+  double twice = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& a = p[k];
+    const auto& b = p[(k + 1) % n];
+    twice += (a[0] - p[0][0]) * (b[1] - p[0][1]) - (b[0] - p[0][0]) * (a[1] - p[0][1]);
+  }
+  return twice / 2;
+}
+
 /// The area centroid of a simple closed polygon (shoelace sums taken about
 /// its first vertex, for precision far from the origin).
 inline Frame_point area_centroid(const std::vector<Frame_point>& polygon) {
