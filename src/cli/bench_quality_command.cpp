@@ -286,18 +286,6 @@ std::string csv_report(const std::vector<Result>& results) {
   return out.str();
 }
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
-
 /// One pair: a row of small SVG frames per method, all on one scale; invalid
 /// frames in red.
 std::string html_pair(const std::string& pair, const std::vector<const Result*>& rows) {

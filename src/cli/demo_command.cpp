@@ -97,17 +97,6 @@ Outline_input read_embedded(std::string_view name) {
   return input;
 }
 
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
-  }
-  return out;
-}
-
 
 void run_demo(const std::string& out_dir) {
   namespace fs = std::filesystem;

@@ -49,4 +49,16 @@ void write_output(const std::string& text, const std::string& path) {
   if (!out) throw Command_error("cannot write '" + path + "'", exit_output_error);
 }
 
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
 }  // namespace fuzzymorph::cli

@@ -38,6 +38,9 @@ std::string render_frames(const Morph_view& morph, const std::string& format, co
 /// t = k / (count - 1), k = 0..count-1.
 std::vector<double> frame_times(std::size_t count);
 
+/// `text` with &, <, > and " escaped for HTML.
+std::string html_escape(const std::string& text);
+
 /// Writes `text` to `path`, or to standard output when `path` is empty or
 /// "-"; a Command_error (exit 4) when it cannot.
 void write_output(const std::string& text, const std::string& path);

@@ -92,7 +92,7 @@ public:
   /// (with the reason) or `Invalid_argument_error` (bad weights).
   Fuzzy_correspondence_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                          const Similarity_weights& weights = {})
-      : source_(normalize_named(source, "source")), target_(normalize_named(target, "target")),
+      : source_(internal::normalize_named(source, "source")), target_(internal::normalize_named(target, "target")),
         swapped_(source_.size() < target_.size()),
         matrix_(vertex_triangles(larger().polygon), vertex_triangles(smaller().polygon),
                 checked(weights)),
@@ -183,14 +183,6 @@ public:
   }
 
 private:
-  static Normalized_outline<K> normalize_named(const CGAL::Polygon_2<K>& polygon,
-                                               const char* role) {
-    try {
-      return normalize_outline(polygon);
-    } catch (const Invalid_outline_error& e) {
-      throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
-    }
-  }
 
   static const Similarity_weights& checked(const Similarity_weights& w) {
     check_similarity_weights(w);

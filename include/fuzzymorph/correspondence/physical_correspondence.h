@@ -304,8 +304,8 @@ class Physical_correspondence_2 {
 public:
   Physical_correspondence_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                             const Physical_work_weights& weights)
-      : weights_(checked(weights)), source_(normalize_named(source, "source")),
-        target_(normalize_named(target, "target")), swapped_(source_.size() < target_.size()),
+      : weights_(checked(weights)), source_(internal::normalize_named(source, "source")),
+        target_(internal::normalize_named(target, "target")), swapped_(source_.size() < target_.size()),
         larger_measures_(physical_outline(larger().polygon)), smaller_measures_(physical_outline(smaller().polygon)) {}
 
   Vertex_correspondence solve(const std::optional<Vertex_pair>& hint) const {
@@ -348,13 +348,6 @@ private:
     return w;
   }
 
-  static Normalized_outline<K> normalize_named(const CGAL::Polygon_2<K>& polygon, const char* role) {
-    try {
-      return normalize_outline(polygon);
-    } catch (const Invalid_outline_error& e) {
-      throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
-    }
-  }
 
   const Normalized_outline<K>& larger() const { return swapped_ ? target_ : source_; }
   const Normalized_outline<K>& smaller() const { return swapped_ ? source_ : target_; }

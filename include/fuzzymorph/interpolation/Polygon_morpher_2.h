@@ -154,8 +154,8 @@ public:
   Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                     const Morph_options& options = {})
       : options_(options) {
-    source_ = normalize_named(source, "source");
-    target_ = normalize_named(target, "target");
+    source_ = internal::normalize_named(source, "source");
+    target_ = internal::normalize_named(target, "target");
     const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
     const double physical_cells = (options.correspondence.hint ? 1.0 : static_cast<double>(n)) *
                                   static_cast<double>(m) * static_cast<double>(m - n + 1);
@@ -332,13 +332,6 @@ private:
     return check_outline(polygon).is_valid();
   }
 
-  static Normalized_outline<K> normalize_named(const CGAL::Polygon_2<K>& polygon, const char* role) {
-    try {
-      return normalize_outline(polygon);
-    } catch (const Invalid_outline_error& e) {
-      throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
-    }
-  }
 
   static Point plain(const typename K::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 

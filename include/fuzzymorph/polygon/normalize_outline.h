@@ -18,6 +18,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace fuzzymorph {
@@ -94,6 +95,20 @@ Normalized_outline<K> normalize_outline(const CGAL::Polygon_2<K>& polygon) {
   return result;
 }
 
+namespace internal {
+
+/// `normalize_outline`, its error prefixed with the outline's role ("source",
+/// "target") so that a message names which input is at fault.
+template <class K>
+Normalized_outline<K> normalize_named(const CGAL::Polygon_2<K>& polygon, const char* role) {
+  try {
+    return normalize_outline(polygon);
+  } catch (const Invalid_outline_error& e) {
+    throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
+  }
+}
+
+}  // namespace internal
 }  // namespace fuzzymorph
 
 #endif  // FUZZYMORPH_POLYGON_NORMALIZE_OUTLINE_H
