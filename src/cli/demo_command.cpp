@@ -38,7 +38,6 @@ struct Demo_pair {
   const char* title;
   const char* source;
   const char* target;
-  std::optional<Vertex_pair> hint;
   const char* note;
   /// Curved outlines: the key pairs as `morph --keys` takes them, or none
   /// for automatic key points.
@@ -52,23 +51,23 @@ struct Demo_pair {
 // not used. Polygons get the default morph, curves the paper's settings.
 const std::vector<Demo_pair>& demo_pairs() {
   static const std::vector<Demo_pair> pairs = {
-      {"e-to-f", "E to F", "glyph_sans_E.wkt", "glyph_sans_F.wkt", std::nullopt,
+      {"e-to-f", "E to F", "glyph_sans_E.wkt", "glyph_sans_F.wkt",
        "DejaVu Sans letters, fully automatic correspondence (the paper's figure 6)."},
-      {"cow-to-deer", "Cow to deer", "icon_cow.wkt", "icon_deer.wkt", std::nullopt,
+      {"cow-to-deer", "Cow to deer", "icon_cow.wkt", "icon_deer.wkt",
        "The paper's figure 7, automatic (the paper gives one pair, the noses: --hint 153:99)."},
-      {"chicken-to-rooster", "Chicken to rooster", "icon_chicken.wkt", "icon_rooster.wkt", std::nullopt,
+      {"chicken-to-rooster", "Chicken to rooster", "icon_chicken.wkt", "icon_rooster.wkt",
        "The paper's figure 9, automatic (the paper gives one pair, the beaks: --hint 225:217)."},
       {"high-kick-to-body-balance", "High kick to body balance", "icon_high_kick.wkt", "icon_body_balance.wkt",
-       std::nullopt, "Two human poses, the paper's figure 8, automatic (the paper gives one pair, the tops of the "
-       "heads: --hint 142:178)."},
-      {"circle-to-hexagon", "Circle to hexagon", "prim_circle64.svgpath", "prim_hexagon.wkt", std::nullopt,
+       "Two human poses, the paper's figure 8, automatic (the paper gives one pair, the tops of the heads: "
+       "--hint 142:178)."},
+      {"circle-to-hexagon", "Circle to hexagon", "prim_circle64.svgpath", "prim_hexagon.wkt",
        "A circle (four cubic Bezier arcs) into a hexagon through three key pairs given by hand, as in the "
        "paper's figure 10.",
        "100,0:0; -50,86.6:2; -50,-86.6:4"},
-      {"c-to-g", "C to G, with curves", "glyph_sans_C.svgpath", "glyph_sans_G.svgpath", std::nullopt,
+      {"c-to-g", "C to G, with curves", "glyph_sans_C.svgpath", "glyph_sans_G.svgpath",
        "DejaVu Sans letters with their quadratic curves; key points (corners, points of greatest curvature) "
        "and their correspondence chosen automatically."},
-      {"italy-110m-to-10m", "Italy, 1:110m to 1:10m", "country_italy_110m.wkt", "country_italy_10m.wkt", std::nullopt,
+      {"italy-110m-to-10m", "Italy, 1:110m to 1:10m", "country_italy_110m.wkt", "country_italy_10m.wkt",
        "A generalization morph: 65 to 1934 vertices, automatic."},
   };
   return pairs;
@@ -109,8 +108,7 @@ void run_demo(const std::string& out_dir) {
   for (const Demo_pair& pair : demo_pairs()) {
     const auto started = std::chrono::steady_clock::now();
     const Outline_input source = read_embedded(pair.source), target = read_embedded(pair.target);
-    Morph_options options;
-    options.correspondence.hint = pair.hint;
+    const Morph_options options;
     std::optional<Polygon_morpher_2<Kernel>> polygon_morpher;
     std::optional<Curve_morpher_2<Kernel>> curve_morpher;
     const bool curved = source.is_curved() || target.is_curved();
@@ -160,11 +158,9 @@ void run_demo(const std::string& out_dir) {
                   sizes, morpher.correspondence_method() == Correspondence_method::physical ? "physical" : "fuzzy",
                   morpher.correspondence().similarity, transformation, morpher.decomposition().theta, simple,
                   seconds);
-    std::string hint_text;
-    if (pair.hint) hint_text = " (--hint " + std::to_string(pair.hint->source) + ":" + std::to_string(pair.hint->target) + ")";
-    if (pair.keys) hint_text = std::string(" (--keys '") + pair.keys + "')";
+    const std::string keys_text = pair.keys ? std::string(" (--keys '") + pair.keys + "')" : std::string();
     sections += "<section id=\"" + std::string(pair.id) + "\">\n<h2>" + html_escape(pair.title) + "</h2>\n<p>" +
-                html_escape(pair.note) + html_escape(hint_text) + "<br><small>" + facts + "</small></p>\n" +
+                html_escape(pair.note) + html_escape(keys_text) + "<br><small>" + facts + "</small></p>\n" +
                 "<div class=\"filmstrip\">\n" + filmstrip + "</div>\n<div class=\"animation\">\n" + animation +
                 "</div>\n<p><a href=\"" + pair.id + "/frames.wkt\">frames as WKT</a> &middot; <a href=\"" + pair.id +
                 "/filmstrip.svg\">filmstrip.svg</a> &middot; <a href=\"" + pair.id + "/animation.svg\">animation.svg</a></p>\n" +

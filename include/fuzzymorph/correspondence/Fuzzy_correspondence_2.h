@@ -85,6 +85,42 @@ struct Vertex_correspondence {
   std::size_t target_vertices = 0;
 };
 
+namespace internal {
+
+/// Where a search over the pairs of two normalized outlines starts: the
+/// larger outline's vertex of row 0, and the smaller outline's candidate
+/// vertices paired with it (all of them, or the one a known pair names, after
+/// checking its input indices). `swapped`: the source is the smaller outline.
+struct Search_starts {
+  std::size_t row_shift = 0;
+  std::vector<std::size_t> starts;
+};
+
+template <class K>
+Search_starts search_starts(const std::optional<Vertex_pair>& hint, const Normalized_outline<K>& source,
+                            const Normalized_outline<K>& target, bool swapped) {
+  Search_starts result;
+  if (!hint) {
+    for (std::size_t s = 0; s < (swapped ? source : target).size(); ++s) result.starts.push_back(s);
+    return result;
+  }
+  const auto check = [](std::size_t index, std::size_t count, const char* role) {
+    if (index >= count)
+      throw Invalid_argument_error("hint: " + std::string(role) + " vertex " + std::to_string(index) +
+                                   " is out of range (the " + role + " has " + std::to_string(count) +
+                                   " input vertices, 0.." + std::to_string(count - 1) + ")");
+  };
+  check(hint->source, source.normalized_index.size(), "source");
+  check(hint->target, target.normalized_index.size(), "target");
+  const std::size_t source_vertex = source.normalized_index[hint->source];
+  const std::size_t target_vertex = target.normalized_index[hint->target];
+  result.row_shift = swapped ? target_vertex : source_vertex;
+  result.starts.push_back(swapped ? source_vertex : target_vertex);
+  return result;
+}
+
+}  // namespace internal
+
 template <class K>
 class Fuzzy_correspondence_2 {
 public:
@@ -133,17 +169,9 @@ public:
               << max_exact_pairs << "); use the multi-resolution solver (--solver multires) without a known pair";
       throw Invalid_argument_error(message.str());
     }
-    std::size_t row_shift = 0;  // P0 vertex of row 0
-    std::vector<std::size_t> starts;
-    if (hint) {
-      check_hint(*hint);
-      const std::size_t source_vertex = source_.normalized_index[hint->source];
-      const std::size_t target_vertex = target_.normalized_index[hint->target];
-      row_shift = swapped_ ? target_vertex : source_vertex;
-      starts.push_back(swapped_ ? source_vertex : target_vertex);
-    } else {
-      for (std::size_t s = 0; s < n; ++s) starts.push_back(s);
-    }
+    const internal::Search_starts search = internal::search_starts(hint, source_, target_, swapped_);
+    const std::size_t row_shift = search.row_shift;
+    const std::vector<std::size_t>& starts = search.starts;
     const auto cost = [&](std::size_t i, std::size_t j) {
       std::size_t row = i + row_shift;
       if (row >= m) row -= m;
@@ -192,17 +220,6 @@ private:
   const Normalized_outline<K>& larger() const { return swapped_ ? target_ : source_; }
   const Normalized_outline<K>& smaller() const { return swapped_ ? source_ : target_; }
 
-  void check_hint(const Vertex_pair& hint) const {
-    const auto check = [](std::size_t index, std::size_t count, const char* role) {
-      if (index >= count)
-        throw Invalid_argument_error("hint: " + std::string(role) + " vertex " +
-                                     std::to_string(index) + " is out of range (the " + role +
-                                     " has " + std::to_string(count) + " input vertices, 0.." +
-                                     std::to_string(count - 1) + ")");
-    };
-    check(hint.source, source_.normalized_index.size(), "source");
-    check(hint.target, target_.normalized_index.size(), "target");
-  }
 
   static void check_dijkstra_size(std::size_t m, std::size_t n) {
     // The extended graph has (M + 1) 2N nodes and twice as many edges; past

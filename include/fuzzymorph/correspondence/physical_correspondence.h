@@ -135,6 +135,12 @@ namespace internal {
 /// Searches of more cells than this are refused (see the header comment).
 constexpr double physical_max_cells = 2e9;
 
+/// Cells the search visits for outlines of m >= n vertices: m (m - n + 1) per
+/// start, one start with a known pair, n without.
+inline double physical_correspondence_cells(std::size_t m, std::size_t n, bool known_pair) {
+  return (known_pair ? 1.0 : static_cast<double>(n)) * static_cast<double>(m) * static_cast<double>(m - n + 1);
+}
+
 /// Per vertex of a normalized ring: the length of the edge arriving at it as
 /// a fraction of the perimeter, and its turning angle in (-pi, pi].
 struct Physical_outline {
@@ -310,8 +316,7 @@ public:
 
   Vertex_correspondence solve(const std::optional<Vertex_pair>& hint) const {
     const std::size_t m = larger().size(), n = smaller().size();
-    const double cells = (hint ? 1.0 : static_cast<double>(n)) * static_cast<double>(m) *
-                         static_cast<double>(m - n + 1);
+    const double cells = physical_correspondence_cells(m, n, hint.has_value());
     if (cells > physical_max_cells) {
       std::ostringstream message;
       message.precision(3);
@@ -321,17 +326,9 @@ public:
               << "; simplify the outlines" << (hint ? "" : " or give a known pair (one start)");
       throw Invalid_argument_error(message.str());
     }
-    std::size_t row_shift = 0;  // larger vertex of pair 0
-    std::vector<std::size_t> starts;
-    if (hint) {
-      check_hint(*hint);
-      const std::size_t source_vertex = source_.normalized_index[hint->source];
-      const std::size_t target_vertex = target_.normalized_index[hint->target];
-      row_shift = swapped_ ? target_vertex : source_vertex;
-      starts.push_back(swapped_ ? source_vertex : target_vertex);
-    } else {
-      for (std::size_t s = 0; s < n; ++s) starts.push_back(s);
-    }
+    const internal::Search_starts search = internal::search_starts(hint, source_, target_, swapped_);
+    const std::size_t row_shift = search.row_shift;
+    const std::vector<std::size_t>& starts = search.starts;
     const Physical_steps steps(larger_measures_, smaller_measures_, row_shift, weights_);
     Cyclic_path best;
     for (std::size_t s : starts) {
@@ -352,16 +349,6 @@ private:
   const Normalized_outline<K>& larger() const { return swapped_ ? target_ : source_; }
   const Normalized_outline<K>& smaller() const { return swapped_ ? source_ : target_; }
 
-  void check_hint(const Vertex_pair& hint) const {
-    const auto check = [](std::size_t index, std::size_t count, const char* role) {
-      if (index >= count)
-        throw Invalid_argument_error("hint: " + std::string(role) + " vertex " + std::to_string(index) +
-                                     " is out of range (the " + role + " has " + std::to_string(count) +
-                                     " input vertices, 0.." + std::to_string(count - 1) + ")");
-    };
-    check(hint.source, source_.normalized_index.size(), "source");
-    check(hint.target, target_.normalized_index.size(), "target");
-  }
 
   /// Works equal up to rounding (1e-12 M relative, or both below 1e-24 M)
   /// are a tie, going to the start of smallest input index.

@@ -154,14 +154,15 @@ public:
   Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                     const Morph_options& options = {})
       : options_(options) {
-    source_ = internal::normalize_named(source, "source");
-    target_ = internal::normalize_named(target, "target");
-    const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
-    const double physical_cells = (options.correspondence.hint ? 1.0 : static_cast<double>(n)) *
-                                  static_cast<double>(m) * static_cast<double>(m - n + 1);
-    physical_ = options.correspondence_method == Correspondence_method::physical ||
-                (options.correspondence_method == Correspondence_method::automatic &&
-                 physical_cells <= automatic_physical_max_cells);
+    // The automatic choice needs the sizes; the fuzzy worker normalizes itself.
+    if (options.correspondence_method != Correspondence_method::fuzzy) {
+      source_ = internal::normalize_named(source, "source");
+      target_ = internal::normalize_named(target, "target");
+      const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
+      physical_ = options.correspondence_method == Correspondence_method::physical ||
+                  internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value()) <=
+                      automatic_physical_max_cells;
+    }
     if (physical_) {
       correspondence_ =
           physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
