@@ -201,9 +201,9 @@ BOOST_AUTO_TEST_CASE(divide_and_conquer_matches_one_band_per_start) {
       std::vector<double> per_start(n);
       for (std::size_t s = 0; s < n; ++s) per_start[s] = internal::shortest_cyclic_path_dp(m, n, s, w, false).cost;
       std::vector<bool> seen(n, false);
-      internal::all_starts_divide_and_conquer(m, n, w, [&](std::size_t s, double c, const internal::Column_path& path) {
+      internal::all_starts_divide_and_conquer(m, n, w, [&](std::size_t s, double c, auto& path) {
         BOOST_TEST(std::abs(c - per_start[s]) <= 1e-9, m << "x" << n << " ties " << ties << " start " << s);
-        const internal::Cyclic_path p = internal::to_cyclic_path(s, c, path, n);
+        const internal::Cyclic_path p = internal::to_cyclic_path(s, c, path.columns(), n);
         BOOST_TEST(is_legal(p, n));
         BOOST_TEST(std::abs(path_cost(w, p) - c) <= 1e-9);
         seen[s] = true;

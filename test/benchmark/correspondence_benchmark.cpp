@@ -30,21 +30,26 @@ const Fuzzy_correspondence_2<Kernel>& real_problem() {
   return problem;
 }
 
+// Uniform random weights, stored as the library stores its own (the banded
+// tiles of Similarity_matrix), so that only the weights differ from the
+// real case.
 struct Random_costs {
-  std::size_t n;
-  std::vector<double> w;
-  double operator()(std::size_t i, std::size_t j) const { return w[i * n + j]; }
+  internal::Banded_value_table table;
+  Random_costs(std::size_t m, std::size_t n, unsigned seed) : table(m, n) {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> uniform(0, 1);
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::size_t j = 0; j < n; ++j) table(i, j) = uniform(random);
+  }
+  double operator()(std::size_t i, std::size_t j) const { return table(i, j); }
+  double at(std::size_t i, std::size_t j) const { return table(i, j); }
+  void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
+    table.fill(i, from, to, out, [](double v) { return v; });
+  }
 };
 
 const Random_costs& random_costs() {
-  static const Random_costs costs = [] {
-    std::mt19937 random(1);
-    std::uniform_real_distribution<double> uniform(0, 1);
-    Random_costs c{1500, {}};
-    c.w.resize(2000 * 1500);
-    for (double& v : c.w) v = uniform(random);
-    return c;
-  }();
+  static const Random_costs costs(2000, 1500, 1);
   return costs;
 }
 
@@ -61,7 +66,7 @@ void all_starts_random(::benchmark::State& state) {
   const auto& costs = random_costs();
   for (auto _ : state) {
     double best = 1e300;
-    internal::all_starts_divide_and_conquer(2000, 1500, costs, [&](std::size_t, double c, const internal::Column_path&) {
+    internal::all_starts_divide_and_conquer_rows(2000, 1500, costs, [&](std::size_t, double c, auto&) {
       best = std::min(best, c);
     });
     ::benchmark::DoNotOptimize(best);
@@ -72,13 +77,10 @@ BENCHMARK(all_starts_random)->Name("divide_and_conquer/random/2000x1500")->Unit(
 // How the cost grows: random weights, n = 3m/4 (doc/benchmarks.md).
 void all_starts_growth(::benchmark::State& state) {
   const std::size_t m = static_cast<std::size_t>(state.range(0)), n = m * 3 / 4;
-  std::mt19937 random(3);
-  std::uniform_real_distribution<double> uniform(0, 1);
-  Random_costs costs{n, std::vector<double>(m * n)};
-  for (double& v : costs.w) v = uniform(random);
+  const Random_costs costs(m, n, 3);
   for (auto _ : state) {
     double best = 1e300;
-    internal::all_starts_divide_and_conquer(m, n, costs, [&](std::size_t, double c, const internal::Column_path&) {
+    internal::all_starts_divide_and_conquer_rows(m, n, costs, [&](std::size_t, double c, auto&) {
       best = std::min(best, c);
     });
     ::benchmark::DoNotOptimize(best);
@@ -115,21 +117,36 @@ void dijkstra_one_start(::benchmark::State& state) {
 }
 BENCHMARK(dijkstra_one_start)->Name("dijkstra_one_start/real/2000x1500")->Unit(::benchmark::kMillisecond)->Iterations(3);
 
+void dijkstra_one_start_random(::benchmark::State& state) {
+  const auto& costs = random_costs();
+  internal::Dijkstra_solver dijkstra(2000, 1500, costs);
+  std::size_t start = 0;
+  for (auto _ : state) {
+    const internal::Cyclic_path path = dijkstra.shortest_path(start);
+    start = (start + 577) % 1500;
+    ::benchmark::DoNotOptimize(path.cost);
+  }
+}
+BENCHMARK(dijkstra_one_start_random)->Name("dijkstra_one_start/random/2000x1500")->Unit(::benchmark::kMillisecond)
+    ->Iterations(3);
+
 // 100 frames of a 20,000-vertex morph (the correspondence given: an outline
 // and an affine image of it).
-void frames_20k(::benchmark::State& state) {
+Polygon_morpher_2<Kernel> morpher_20k(const Morph_options& options) {
   static const auto source = resampled("country_canada_10m", 20000);
   static const auto target = [] {
     CGAL::Polygon_2<Kernel> t;
     for (const auto& p : source) t.push_back(Kernel::Point_2(1.3 * p.x() + 0.2 * p.y() + 5, -0.1 * p.x() + 0.9 * p.y()));
     return t;
   }();
-  static const Polygon_morpher_2<Kernel> morpher = [] {
-    std::vector<Vertex_pair> pairs;
-    for (std::size_t k = 0; k < 20000; ++k) pairs.push_back({k, k});
-    // The paper's in-betweens, unchecked: the cost of frame generation itself.
-    return Polygon_morpher_2<Kernel>(source, target, pairs, std::nullopt, Morph_options::paper());
-  }();
+  std::vector<Vertex_pair> pairs;
+  for (std::size_t k = 0; k < 20000; ++k) pairs.push_back({k, k});
+  return Polygon_morpher_2<Kernel>(source, target, pairs, std::nullopt, options);
+}
+
+void frames_20k(::benchmark::State& state) {
+  // The paper's in-betweens, unchecked: the cost of frame generation itself.
+  static const Polygon_morpher_2<Kernel> morpher = morpher_20k(Morph_options::paper());
   for (auto _ : state) {
     std::size_t points = 0;
     for (int k = 0; k < 100; ++k) points += morpher.vertices_at(k / 99.0).size();
@@ -137,6 +154,18 @@ void frames_20k(::benchmark::State& state) {
   }
 }
 BENCHMARK(frames_20k)->Name("frames/100_of_20000_vertices")->Unit(::benchmark::kMillisecond);
+
+void frames_20k_default(::benchmark::State& state) {
+  // The default: fitted T, and every frame checked exactly for the fallback.
+  static const Polygon_morpher_2<Kernel> morpher = morpher_20k(Morph_options{});
+  for (auto _ : state) {
+    std::size_t points = 0;
+    for (int k = 0; k < 100; ++k) points += morpher.vertices_at(k / 99.0).size();
+    ::benchmark::DoNotOptimize(points);
+  }
+}
+BENCHMARK(frames_20k_default)->Name("frames/100_of_20000_vertices/default_checked")->Unit(::benchmark::kMillisecond)
+    ->Iterations(1);
 
 class Recording_reporter : public ::benchmark::ConsoleReporter {
 public:
@@ -163,6 +192,8 @@ int main(int argc, char** argv) {
   std::printf("\nRatios measured in this run:\n");
   ratio("Dijkstra per start x 1500 starts / divide and conquer (real)", "dijkstra_one_start/real/2000x1500/iterations:3",
         1500, "divide_and_conquer/real/2000x1500", 30000);
+  ratio("Dijkstra per start x 1500 starts / divide and conquer (random)",
+        "dijkstra_one_start/random/2000x1500/iterations:3", 1500, "divide_and_conquer/random/2000x1500", 30000);
   ratio("one band per start / divide and conquer (random)", "one_band_per_start/random/2000x1500/iterations:1", 1,
         "divide_and_conquer/random/2000x1500", 1);
   for (const char* kernel : {"Simple_cartesian<double>", "Epeck", "Simple_cartesian<Exact_rational>"}) {

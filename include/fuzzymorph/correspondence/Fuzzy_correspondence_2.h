@@ -196,11 +196,11 @@ public:
     } else if (solver == Correspondence_solver::divide_and_conquer && !hint) {
       // Without a hint the rows are not shifted: the matrix gives whole rows.
       internal::all_starts_divide_and_conquer_rows(
-          m, n, matrix_, [&](std::size_t s, double c, const internal::Column_path& path) {
+          m, n, matrix_, [&](std::size_t s, double c, auto& path) {
             internal::Cyclic_path candidate;
             candidate.start = s;
             candidate.cost = c;
-            if (is_better(best, candidate, m)) best = internal::to_cyclic_path(s, c, path, n);
+            if (is_better(best, candidate, m)) best = internal::to_cyclic_path(s, c, path.columns(), n);
           });
     } else {
       for (std::size_t s : starts)

@@ -16,6 +16,7 @@
 #ifndef FUZZYMORPH_CORRESPONDENCE_SIMILARITY_GRAPH_H
 #define FUZZYMORPH_CORRESPONDENCE_SIMILARITY_GRAPH_H
 
+#include <fuzzymorph/correspondence/internal/banded_value_table.h>
 #include <fuzzymorph/correspondence/triangle_similarity.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -41,11 +42,9 @@ public:
       : rows_(std::move(rows)), columns_(std::move(columns)), weights_(w) {
     const std::size_t m = rows_.size(), n = columns_.size();
     if (m * n <= dense_limit) {
-      shift_.resize(m);
-      for (std::size_t i = 0; i < m; ++i) shift_[i] = (i * n / m) % n;
-      values_.resize(m * n);
+      values_ = internal::Banded_value_table(m, n);
       for (std::size_t i = 0; i < m; ++i)
-        for (std::size_t j = 0; j < n; ++j) values_[index(i, j)] = triangle_similarity(rows_[i], columns_[j], weights_);
+        for (std::size_t j = 0; j < n; ++j) values_(i, j) = triangle_similarity(rows_[i], columns_[j], weights_);
     }
   }
 
@@ -54,7 +53,7 @@ public:
   bool is_dense() const noexcept { return !values_.empty(); }
   /// s(i, j) in [0, 1].
   double similarity(std::size_t i, std::size_t j) const {
-    return values_.empty() ? triangle_similarity(rows_[i], columns_[j], weights_) : values_[index(i, j)];
+    return values_.empty() ? triangle_similarity(rows_[i], columns_[j], weights_) : values_(i, j);
   }
   /// 1 - s(i, j): the node weight of the complement graph.
   double cost(std::size_t i, std::size_t j) const { return 1.0 - similarity(i, j); }
@@ -63,39 +62,20 @@ public:
   /// The costs of row i for the columns from..to (inclusive; column j is
   /// vertex j mod N, as in the extended graph) into out[0..].
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
-    const std::size_t n = columns_.size();
     if (is_dense()) {
-      const std::size_t m = rows_.size();
-      std::size_t skewed = index_column(i, from < n ? from : from < 2 * n ? from - n : from % n);
-      for (std::size_t j = from; j <= to; ++j) {
-        *out++ = 1.0 - values_[skewed * m + i];
-        if (++skewed == n) skewed = 0;
-      }
+      values_.fill(i, from, to, out, [](double s) { return 1.0 - s; });
     } else {
+      const std::size_t n = columns_.size();
       for (std::size_t j = from, c = from % n; j <= to; ++j, c = c + 1 == n ? 0 : c + 1)
         *out++ = 1.0 - triangle_similarity(rows_[i], columns_[c], weights_);  // per cell dominates here
     }
   }
 
 private:
-  // Storage follows the bands: a complete path advances N columns over M
-  // rows, so column j of row i is stored in "skewed column" (j - iN/M) mod N,
-  // column-major. A band that walks down the rows then reads consecutive
-  // memory in each of its few skewed columns instead of one cache line per
-  // row of a row-major matrix.
-  // Dense storage only (shift_ is filled with it); no division per call,
-  // it runs once per band row.
-  std::size_t index_column(std::size_t i, std::size_t j) const {
-    const std::size_t shift = shift_[i];
-    return j >= shift ? j - shift : j + columns_.size() - shift;
-  }
-  std::size_t index(std::size_t i, std::size_t j) const { return index_column(i, j) * rows_.size() + i; }
-
   std::vector<Vertex_triangle> rows_;
   std::vector<Vertex_triangle> columns_;
   Similarity_weights weights_;
-  std::vector<std::size_t> shift_;
-  std::vector<double> values_;
+  internal::Banded_value_table values_;  // dense storage, empty past dense_limit
 };
 
 /// What a node of the similarity graph stands for.

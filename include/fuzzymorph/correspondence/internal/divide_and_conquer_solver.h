@@ -21,6 +21,7 @@
 #ifndef FUZZYMORPH_CORRESPONDENCE_INTERNAL_DIVIDE_AND_CONQUER_SOLVER_H
 #define FUZZYMORPH_CORRESPONDENCE_INTERNAL_DIVIDE_AND_CONQUER_SOLVER_H
 
+#include <fuzzymorph/correspondence/internal/band_row_kernels.h>
 #include <fuzzymorph/correspondence/internal/cyclic_path.h>
 
 #include <algorithm>
@@ -29,6 +30,7 @@
 #include <limits>
 #include <utility>
 #include <vector>
+
 
 namespace fuzzymorph {
 namespace internal {
@@ -50,7 +52,8 @@ using Column_path = std::vector<std::uint32_t>;
 template <class Row_costs>
 class Band_solver {
 public:
-  Band_solver(std::size_t m, std::size_t n, const Row_costs& costs) : m_(m), n_(n), costs_(costs) {}
+  Band_solver(std::size_t m, std::size_t n, const Row_costs& costs)
+      : m_(m), n_(n), costs_(costs), row_(band_row_kernel()) {}
 
   double solve(std::size_t start, const Column_path* lower, const Column_path* upper, Column_path& path) {
     constexpr double infinity = std::numeric_limits<double>::infinity();
@@ -89,18 +92,7 @@ public:
       const double* north_east = east - 1;                      // column lo + t - 1
       double* out = current_.data() + 1;
       std::uint64_t* row_bits = bits_.data() + offset_[i];
-      // Bits gather in a register, 64 cells at a time: a read-modify-write
-      // of memory per cell would chain every cell to the previous one.
-      for (std::size_t base = 0; base < width; base += 64) {
-        const std::size_t end = std::min(width, base + 64);
-        std::uint64_t word = 0;
-        for (std::size_t t = base; t < end; ++t) {
-          const bool take_north_east = north_east[t] <= east[t];
-          out[t] = (take_north_east ? north_east[t] : east[t]) + weights_[t];
-          word |= static_cast<std::uint64_t>(take_north_east) << (t - base);
-        }
-        row_bits[base >> 6] = word;
-      }
+      row_(north_east, east, weights_.data(), out, row_bits, width);
       current_[0] = infinity;
       std::swap(previous_, current_);
     }
@@ -120,6 +112,7 @@ public:
 private:
   std::size_t m_, n_;
   const Row_costs& costs_;
+  Band_row_kernel row_;
   std::vector<std::size_t> lo_, hi_, offset_;
   std::vector<std::uint64_t> bits_;
   std::vector<double> previous_, current_, weights_;
@@ -131,19 +124,119 @@ struct Callable_row_costs {
   const Cost& cost;
   std::size_t n;
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
-    std::size_t c = from < n ? from : from % n;
+    std::size_t c = from < n ? from : from < 2 * n ? from - n : from % n;
     for (std::size_t j = from; j <= to; ++j, c = c + 1 == n ? 0 : c + 1) *out++ = cost(i, c);
   }
   double at(std::size_t i, std::size_t j) const { return cost(i, j); }
 };
 
-/// The cost of the best path of every start column, and the lowest optimal
-/// path of each, handed to `visit(start, cost, path)` as they are found.
+/// The costs of up to `lanes` consecutive starts at once, inside the band
+/// [lower, upper] (inclusive) that holds their lowest optimal paths.
+///
+/// Deep in the divide and conquer the bands are a few cells wide, and one
+/// band per start pays its per-row overhead (bounds, weights, branches) for
+/// a handful of cells. Here every cell of the band carries one value per
+/// start, and the row's work is shared. A start's own parallelogram needs no
+/// test: its value is finite only on cells reachable from it, and cells that
+/// cannot reach its end column never feed one that can. No back-pointers:
+/// the path of a start found here is recovered by `Band_solver` inside the
+/// same band.
+template <class Row_costs>
+class Lane_band_solver {
+public:
+  static constexpr std::size_t lanes = 16;
+
+  Lane_band_solver(std::size_t m, std::size_t n, const Row_costs& costs)
+      : m_(m), n_(n), costs_(costs), row_(lane_row_kernel<lanes>()) {}
+
+  /// cost[l] for start first + l, l < count <= lanes.
+  void solve(std::size_t first, std::size_t count, const Column_path& lower, const Column_path& upper,
+             double* cost) {
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    const std::size_t slack = m_ - n_, last = first + count - 1;
+    std::size_t widest = 1;
+    lo_.resize(m_ + 1);
+    hi_.resize(m_ + 1);
+    for (std::size_t i = 0; i <= m_; ++i) {
+      // The band, narrowed to the union of the starts' parallelograms.
+      lo_[i] = std::max<std::size_t>(lower[i], first + (i > slack ? i - slack : 0));
+      hi_[i] = std::min<std::size_t>(upper[i], last + std::min(i, n_));
+      widest = std::max(widest, hi_[i] - lo_[i] + 1);
+    }
+    // Cell t of a row is at [(t + 1) lanes, (t + 2) lanes): one padding cell
+    // of +infinity on each side.
+    previous_.assign((widest + 2) * lanes, infinity);
+    current_.assign((widest + 2) * lanes, infinity);
+    weights_.resize(widest);
+    for (std::size_t l = 0; l < count; ++l) previous_[(first + l - lo_[0] + 1) * lanes + l] = 0.0;
+    for (std::size_t i = 1; i <= m_; ++i) {
+      const std::size_t lo = lo_[i], width = hi_[i] - lo + 1, plo = lo_[i - 1];
+      std::fill_n(previous_.data() + (hi_[i - 1] - plo + 2) * lanes, lanes, infinity);
+      if (i < m_) {
+        costs_.fill(i, lo, hi_[i], weights_.data());
+      } else {
+        std::fill_n(weights_.data(), width, 0.0);
+      }
+      const double* east = previous_.data() + (lo - plo + 1) * lanes;
+      double* out = current_.data() + lanes;
+      row_(east, weights_.data(), out, width);
+      std::swap(previous_, current_);
+    }
+    for (std::size_t l = 0; l < count; ++l) {
+      const std::size_t s = first + l;
+      cost[l] = previous_[(s + n_ - lo_[m_] + 1) * lanes + l] + costs_.at(0, s < n_ ? s : s % n_);
+    }
+  }
+
+private:
+  std::size_t m_, n_;
+  const Row_costs& costs_;
+  Lane_row_kernel<lanes> row_;
+  std::vector<std::size_t> lo_, hi_;
+  std::vector<double> previous_, current_, weights_;
+};
+
+/// The lowest optimal path of one start as the divide and conquer found it:
+/// stored, or solved again inside the band that bounds it when first asked.
+template <class Row_costs>
+class Start_path {
+public:
+  const Column_path& columns() {
+    if (!ready_) {
+      band_->solve(start_, lower_, upper_, *path_);
+      ready_ = true;
+    }
+    return *path_;
+  }
+
+private:
+  template <class R, class V>
+  friend void all_starts_divide_and_conquer_rows(std::size_t, std::size_t, const R&, V&&);
+  Start_path(Band_solver<Row_costs>* band, std::size_t start, const Column_path* lower, const Column_path* upper,
+             Column_path* path, bool ready)
+      : band_(band), start_(start), lower_(lower), upper_(upper), path_(path), ready_(ready) {}
+  Band_solver<Row_costs>* band_;
+  std::size_t start_;
+  const Column_path *lower_, *upper_;
+  Column_path* path_;
+  bool ready_;
+};
+
+/// The cost of the best path of every start column, handed to
+/// `visit(start, cost, Start_path&)` as they are found; `columns()` of the
+/// third argument gives that start's lowest optimal path (M + 1 absolute
+/// columns), valid during the call.
 template <class Row_costs, class Visit>
 void all_starts_divide_and_conquer_rows(std::size_t m, std::size_t n, const Row_costs& costs, Visit&& visit) {
   Band_solver<Row_costs> band(m, n, costs);
+  Lane_band_solver<Row_costs> lanes(m, n, costs);
+  constexpr std::size_t lane_count = Lane_band_solver<Row_costs>::lanes;
   Column_path first;
-  visit(std::size_t{0}, band.solve(0, nullptr, nullptr, first), first);
+  {
+    const double c = band.solve(0, nullptr, nullptr, first);
+    Start_path<Row_costs> path(&band, 0, nullptr, nullptr, &first, true);
+    visit(std::size_t{0}, c, path);
+  }
   if (n == 1) return;
   Column_path last = first;
   for (auto& column : last) column += static_cast<std::uint32_t>(n);
@@ -155,13 +248,30 @@ void all_starts_divide_and_conquer_rows(std::size_t m, std::size_t n, const Row_
   std::vector<Frame> stack;
   stack.push_back({0, n, std::move(first), std::move(last)});
   Column_path middle;
+  double lane_cost[lane_count];
   while (!stack.empty()) {
     Frame frame = std::move(stack.back());
     stack.pop_back();
     if (frame.hi - frame.lo <= 1) continue;
-    const std::size_t mid = frame.lo + (frame.hi - frame.lo) / 2;
+    if (frame.hi - frame.lo - 1 <= lane_count) {
+      // Every start strictly between lo and hi, in one pass.
+      const std::size_t count = frame.hi - frame.lo - 1;
+      lanes.solve(frame.lo + 1, count, frame.lower, frame.upper, lane_cost);
+      for (std::size_t l = 0; l < count; ++l) {
+        Start_path<Row_costs> path(&band, frame.lo + 1 + l, &frame.lower, &frame.upper, &middle, false);
+        visit(frame.lo + 1 + l, lane_cost[l], path);
+      }
+      continue;
+    }
+    // The middle start, rounded to a multiple of lane_count + 1 from lo, so
+    // that the leaves come out with every lane used.
+    const std::size_t unit = lane_count + 1, units = (frame.hi - frame.lo + unit - 1) / unit;
+    const std::size_t mid = frame.lo + unit * (units / 2);
     const double c = band.solve(mid, &frame.lower, &frame.upper, middle);
-    visit(mid, c, middle);
+    {
+      Start_path<Row_costs> path(&band, mid, nullptr, nullptr, &middle, true);
+      visit(mid, c, path);
+    }
     stack.push_back({mid, frame.hi, middle, std::move(frame.upper)});
     stack.push_back({frame.lo, mid, std::move(frame.lower), middle});
   }

@@ -73,18 +73,31 @@ inline Cyclic_path refine(const Cyclic_path& rough, std::size_t mc, std::size_t 
     const std::size_t high = std::min<std::size_t>(estimate[i - 1] + 1, start0 + std::min(i, n));
     estimate[i] = static_cast<std::uint32_t>(std::clamp(target, low, high));
   }
-  Band_solver<Similarity_matrix> band(m, n, matrix);
   Column_path lower(m + 1), upper(m + 1), path;
   for (std::size_t i = 0; i <= m; ++i) {
     lower[i] = static_cast<std::uint32_t>(estimate[i] - radius);
     upper[i] = static_cast<std::uint32_t>(estimate[i] + radius);
   }
-  Cyclic_path best;
-  for (std::size_t start = start0 - radius; start <= start0 + radius; ++start) {
-    const double c = band.solve(start, &lower, &upper, path);
-    if (c < best.cost) best = to_cyclic_path(start % n, c, path, n);
+  // Every start within the radius, a batch of lanes per pass (each lane's
+  // optimum inside the band is what one band per start would find); then
+  // the path of the best one.
+  Lane_band_solver<Similarity_matrix> lanes(m, n, matrix);
+  constexpr std::size_t lane_count = Lane_band_solver<Similarity_matrix>::lanes;
+  double cost[lane_count];
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::size_t best_start = start0;
+  for (std::size_t first = start0 - radius; first <= start0 + radius; first += lane_count) {
+    const std::size_t count = std::min(lane_count, start0 + radius + 1 - first);
+    lanes.solve(first, count, lower, upper, cost);
+    for (std::size_t l = 0; l < count; ++l)
+      if (cost[l] < best_cost) {
+        best_cost = cost[l];
+        best_start = first + l;
+      }
   }
-  return best;
+  Band_solver<Similarity_matrix> band(m, n, matrix);
+  const double c = band.solve(best_start, &lower, &upper, path);
+  return to_cyclic_path(best_start % n, c, path, n);
 }
 
 /// The `keep` best paths found (distinct starts, best first) for `rows` (more
@@ -96,9 +109,9 @@ inline std::vector<Cyclic_path> multiresolution_paths(const Plain_points& rows, 
   std::vector<Cyclic_path> result;
   const auto by_cost = [](const Cyclic_path& a, const Cyclic_path& b) { return a.cost < b.cost; };
   if (m <= base || n < 6) {
-    all_starts_divide_and_conquer_rows(m, n, matrix, [&](std::size_t s, double c, const Column_path& path) {
+    all_starts_divide_and_conquer_rows(m, n, matrix, [&](std::size_t s, double c, auto& path) {
       if (result.size() < keep || c < result.back().cost) {
-        result.push_back(to_cyclic_path(s, c, path, n));
+        result.push_back(to_cyclic_path(s, c, path.columns(), n));
         std::sort(result.begin(), result.end(), by_cost);
         if (result.size() > keep) result.pop_back();
       }
