@@ -231,10 +231,58 @@ BOOST_AUTO_TEST_CASE(divide_and_conquer_matches_one_band_per_start) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(lanes_match_one_band_per_start_in_any_band) {
+  // The multi-resolution search runs the lane solver in bands that need not
+  // hold the starts' optimal paths (a path may be cut off): each lane must
+  // still be that start's optimum inside the band, as one band per start
+  // finds it, and the stored table must read back what was written.
+  std::mt19937 random(29);
+  for (const auto& [m, n] : std::vector<std::pair<std::size_t, std::size_t>>{{40, 40}, {57, 31}, {90, 80}, {33, 9}}) {
+    for (const bool ties : {false, true}) {
+      const Weights w = random_weights(m, n, ties, random);
+      internal::Banded_value_table table(m, n);
+      for (std::size_t i = 0; i < m; ++i)
+        for (std::size_t j = 0; j < n; ++j) table(i, j) = w(i, j);
+      for (std::size_t i = 0; i < m; ++i)
+        for (std::size_t j = 0; j < n; ++j) BOOST_TEST(table(i, j) == w(i, j));
+      // A row read across more than one wrap, as the widest search bands do.
+      std::vector<double> row(3 * n);
+      table.fill(m / 2, n / 2, n / 2 + 3 * n - 1, row.data(), [](double v) { return v; });
+      for (std::size_t k = 0; k < 3 * n; ++k) BOOST_TEST(row[k] == w(m / 2, (n / 2 + k) % n));
+
+      const internal::Callable_row_costs<Weights> rows{w, n};
+      internal::Band_solver<internal::Callable_row_costs<Weights>> band(m, n, rows);
+      internal::Lane_band_solver<internal::Callable_row_costs<Weights>> lanes(m, n, rows);
+      constexpr std::size_t lane_count = internal::Lane_band_solver<internal::Callable_row_costs<Weights>>::lanes;
+      for (const std::size_t radius : {std::size_t{1}, std::size_t{3}, std::size_t{9}}) {
+        // A band of this radius around the lowest optimal path of start s0,
+        // shifted so that starts below s0 stay non-negative.
+        const std::size_t s0 = n + radius + n / 3;
+        internal::Column_path centre, lower(m + 1), upper(m + 1), path;
+        band.solve(s0, nullptr, nullptr, centre);
+        for (std::size_t i = 0; i <= m; ++i) {
+          lower[i] = centre[i] - static_cast<std::uint32_t>(radius);
+          upper[i] = centre[i] + static_cast<std::uint32_t>(radius);
+        }
+        for (std::size_t first = s0 - radius; first <= s0 + radius; first += lane_count) {
+          const std::size_t count = std::min(lane_count, s0 + radius + 1 - first);
+          double cost[lane_count];
+          lanes.solve(first, count, lower, upper, cost);
+          for (std::size_t l = 0; l < count; ++l) {
+            const double expected = band.solve(first + l, &lower, &upper, path);
+            BOOST_TEST((cost[l] == expected || std::abs(cost[l] - expected) <= 1e-9),
+                       m << "x" << n << " radius " << radius << " start " << first + l);
+          }
+        }
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(multiresolution_is_legal_close_and_exact_below_its_base) {
   const std::vector<std::pair<std::string, std::string>> pairs = {
       {"icon_cow", "icon_deer"}, {"icon_chicken", "icon_rooster"}, {"icon_bison", "icon_cow"},
-      {"country_italy_110m", "icon_cow"}};
+      {"country_italy_110m", "icon_cow"}, {"glyph_sans_E", "glyph_sans_F"}};
   for (const auto& [a, b] : pairs) {
     const auto source = load<Epick>(a);
     const auto target = load<Epick>(b);
@@ -259,6 +307,10 @@ BOOST_AUTO_TEST_CASE(multiresolution_is_legal_close_and_exact_below_its_base) {
   Correspondence_options bad;
   bad.solver = Correspondence_solver::multiresolution;
   bad.multiresolution_radius = 0;
+  BOOST_CHECK_THROW(compute_vertex_correspondence(load<Epick>("icon_cow"), load<Epick>("icon_deer"), bad),
+                    Invalid_argument_error);
+  bad.multiresolution_radius = 8;
+  bad.multiresolution_candidates = 0;
   BOOST_CHECK_THROW(compute_vertex_correspondence(load<Epick>("icon_cow"), load<Epick>("icon_deer"), bad),
                     Invalid_argument_error);
 }

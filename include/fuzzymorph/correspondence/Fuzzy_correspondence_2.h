@@ -57,9 +57,11 @@ struct Correspondence_options {
   Correspondence_solver solver = Correspondence_solver::divide_and_conquer;
   /// multiresolution: the exact solver runs once the larger outline has at
   /// most this many vertices; each finer level searches this many columns
-  /// around the projected path and start.
+  /// around the projected path and start; the coarsest level hands up the
+  /// best start of this many equal ranges of start columns.
   std::size_t multiresolution_base = 1500;
-  std::size_t multiresolution_radius = 16;
+  std::size_t multiresolution_radius = 32;
+  std::size_t multiresolution_candidates = 8;
   /// The exact solvers refuse work of more than this many cells: m n over
   /// all starts (Russia and Canada at 1:10m are 4.6e8: half a minute for the
   /// divide and conquer, growing as m n log n), m (m - n + 1) through a known
@@ -150,12 +152,12 @@ public:
   /// the start whose P1 vertex has the smallest input index.
   Vertex_correspondence solve(const Correspondence_options& options) const {
     return solve(options.hint, options.solver, options.multiresolution_base, options.multiresolution_radius,
-                 options.max_exact_pairs);
+                 options.max_exact_pairs, options.multiresolution_candidates);
   }
 
   Vertex_correspondence solve(const std::optional<Vertex_pair>& hint, Correspondence_solver solver,
-                              std::size_t multiresolution_base = 1500,
-                              std::size_t multiresolution_radius = 16, double max_exact_pairs = 1e9) const {
+                              std::size_t multiresolution_base = 1500, std::size_t multiresolution_radius = 32,
+                              double max_exact_pairs = 1e9, std::size_t multiresolution_candidates = 8) const {
     const std::size_t m = matrix_.rows(), n = matrix_.columns();
     // Cells an exact search touches: the band of one start with a hint, all
     // pairs without (the multi-resolution solver does not search them).
@@ -184,15 +186,16 @@ public:
       internal::Dijkstra_solver dijkstra(m, n, cost);
       for (std::size_t s : starts) keep_better(best, dijkstra.shortest_path(s), m);
     } else if (solver == Correspondence_solver::multiresolution && !hint) {
-      if (multiresolution_base < 16 || multiresolution_radius < 1)
-        throw Invalid_argument_error("multiresolution: the base must be at least 16 vertices and the radius at least 1");
+      if (multiresolution_base < 16 || multiresolution_radius < 1 || multiresolution_candidates < 1)
+        throw Invalid_argument_error(
+            "multiresolution: the base must be at least 16 vertices, the radius and the candidates at least 1");
       const auto plain = [](const CGAL::Polygon_2<K>& polygon) {
         internal::Plain_points points;
         for (const auto& p : polygon) points.push_back(internal::Plain_points::Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y())));
         return points;
       };
       best = internal::multiresolution_path(plain(larger().polygon), plain(smaller().polygon), matrix_, weights_,
-                                            multiresolution_base, multiresolution_radius);
+                                            multiresolution_base, multiresolution_radius, multiresolution_candidates);
     } else if (solver == Correspondence_solver::divide_and_conquer && !hint) {
       // Without a hint the rows are not shifted: the matrix gives whole rows.
       internal::all_starts_divide_and_conquer_rows(

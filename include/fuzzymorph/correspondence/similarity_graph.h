@@ -37,11 +37,12 @@ class Similarity_matrix {
 public:
   static constexpr std::size_t dense_limit = std::size_t{1} << 24;  // 16 M pairs, 128 MiB
 
+  /// The values are cached when there are at most `cache_limit` pairs.
   Similarity_matrix(std::vector<Vertex_triangle> rows, std::vector<Vertex_triangle> columns,
-                    const Similarity_weights& w)
+                    const Similarity_weights& w, std::size_t cache_limit = dense_limit)
       : rows_(std::move(rows)), columns_(std::move(columns)), weights_(w) {
     const std::size_t m = rows_.size(), n = columns_.size();
-    if (m * n <= dense_limit) {
+    if (m * n <= cache_limit) {
       values_ = internal::Banded_value_table(m, n);
       for (std::size_t i = 0; i < m; ++i)
         for (std::size_t j = 0; j < n; ++j) values_(i, j) = triangle_similarity(rows_[i], columns_[j], weights_);

@@ -32,14 +32,16 @@ public:
   /// j mod N, as in the extended graph) into out[0..].
   template <class Op>
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out, Op op) const {
-    const std::size_t skewed = skewed_column(i, from < n_ ? from : from < 2 * n_ ? from - n_ : from % n_);
+    std::size_t skewed = skewed_column(i, from < n_ ? from : from < 2 * n_ ? from - n_ : from % n_);
     const double* tile = values_.data() + (i / tile_rows) * tile_rows * n_ + i % tile_rows;
-    const std::size_t count = to - from + 1, before_wrap = std::min(count, n_ - skewed);
-    // At most one wrap, from skewed column N - 1 to 0: two plain loops.
-    const double* cell = tile + skewed * tile_rows;
-    for (std::size_t k = 0; k < before_wrap; ++k, cell += tile_rows) *out++ = op(*cell);
-    cell = tile;
-    for (std::size_t k = before_wrap; k < count; ++k, cell += tile_rows) *out++ = op(*cell);
+    // Plain loops between wraps from skewed column N - 1 to 0 (a band of the
+    // divide and conquer wraps at most once; wider bands may wrap more).
+    for (std::size_t remaining = to - from + 1; remaining > 0; skewed = 0) {
+      const std::size_t run = std::min(remaining, n_ - skewed);
+      const double* cell = tile + skewed * tile_rows;
+      for (std::size_t k = 0; k < run; ++k, cell += tile_rows) *out++ = op(*cell);
+      remaining -= run;
+    }
   }
 
 private:

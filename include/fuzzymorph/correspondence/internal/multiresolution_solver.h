@@ -4,15 +4,21 @@
 //
 // Each level drops every other vertex of both outlines (and recomputes the
 // vertex triangles of what remains), down to at most `base` vertices on the
-// larger side, where the exact divide and conquer runs. Going back up, the
+// larger side, where the exact divide and conquer runs over all starts. The
+// costs of different starts differ by a few percent only and have several
+// basins, and the coarse optimum is often in another basin than the fine
+// one; so the coarsest level hands up several candidates, the best start of
+// each of `candidates` equal ranges of start columns. Going back up, each
 // coarse path is projected (fine column = twice the coarse one, odd rows
 // halfway), repaired into a legal complete path, and the fine optimum is
 // searched among the starts within `radius` columns of the projected start
-// and the paths within `radius` columns of the projected path. The coarse
-// level's best few starts (8) are all refined, so that a near tie between
-// two far-apart starts at the coarse level does not decide alone. A level
-// costs 8 (2 radius + 1)^2 M cells, so the whole is near-linear in M for a
-// fixed radius. The result is a legal complete path, never better than the exact
+// and the paths within `radius` columns of the projected path. At the finest
+// level every candidate then walks: the band moves to the path found and is
+// searched again while that helps. Only the coarsest level's weights are
+// cached; finer levels compute the weights of their bands once per search.
+// A search costs about (2 radius + 1) M weights and (2 radius + 1)^2 M cell
+// updates, 16 starts at a time, so the whole is near-linear in M for a fixed
+// radius. The result is a legal complete path, never better than the exact
 // optimum; tests and benchmarks report the gap.
 #ifndef FUZZYMORPH_CORRESPONDENCE_INTERNAL_MULTIRESOLUTION_SOLVER_H
 #define FUZZYMORPH_CORRESPONDENCE_INTERNAL_MULTIRESOLUTION_SOLVER_H
@@ -44,6 +50,34 @@ inline Plain_points every_other(const Plain_points& p) {
   return out;
 }
 
+/// The weights of a band [lower[i], upper[i]] (absolute columns), read once
+/// from the matrix; a row-cost source for the band solvers.
+class Band_weights {
+public:
+  Band_weights(const Similarity_matrix& matrix, const Column_path& lower, const Column_path& upper)
+      : matrix_(matrix), lower_(lower), offset_(lower.size() + 1) {
+    for (std::size_t i = 0; i < lower.size(); ++i) offset_[i + 1] = offset_[i] + (upper[i] - lower[i] + 1);
+    values_.resize(offset_.back());
+    // Row M repeats row 0 and is never read (its weights are 0).
+    for (std::size_t i = 0; i + 1 < lower.size(); ++i) matrix.fill(i, lower[i], upper[i], values_.data() + offset_[i]);
+  }
+  void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
+    const double* row = values_.data() + offset_[i] + (from - lower_[i]);
+    std::copy(row, row + (to - from + 1), out);
+  }
+  double at(std::size_t i, std::size_t j) const { return matrix_.at(i, j); }
+
+private:
+  const Similarity_matrix& matrix_;
+  const Column_path& lower_;
+  std::vector<std::size_t> offset_;
+  std::vector<double> values_;
+};
+
+inline Cyclic_path search_around(const Column_path& estimate, std::size_t m, std::size_t n,
+                                 const Similarity_matrix& matrix, std::size_t radius, std::size_t start_radius);
+inline Cyclic_path walk(Cyclic_path best, const Similarity_matrix& matrix, std::size_t radius, int max_steps);
+
 /// Refines the coarse path `rough` into a path of the finer level (see the
 /// file comment).
 inline Cyclic_path refine(const Cyclic_path& rough, std::size_t mc, std::size_t nc, std::size_t m, std::size_t n,
@@ -73,21 +107,31 @@ inline Cyclic_path refine(const Cyclic_path& rough, std::size_t mc, std::size_t 
     const std::size_t high = std::min<std::size_t>(estimate[i - 1] + 1, start0 + std::min(i, n));
     estimate[i] = static_cast<std::uint32_t>(std::clamp(target, low, high));
   }
+  return search_around(estimate, m, n, matrix, radius, radius);
+}
+
+/// Every start within `radius` of estimate[0] and every path within `radius`
+/// of `estimate` (absolute columns, estimate[0] >= radius, a legal path).
+inline Cyclic_path search_around(const Column_path& estimate, std::size_t m, std::size_t n,
+                                 const Similarity_matrix& matrix, std::size_t radius, std::size_t start_radius) {
+  const std::size_t start0 = estimate[0];
   Column_path lower(m + 1), upper(m + 1), path;
   for (std::size_t i = 0; i <= m; ++i) {
     lower[i] = static_cast<std::uint32_t>(estimate[i] - radius);
     upper[i] = static_cast<std::uint32_t>(estimate[i] + radius);
   }
-  // Every start within the radius, a batch of lanes per pass (each lane's
-  // optimum inside the band is what one band per start would find); then
-  // the path of the best one.
-  Lane_band_solver<Similarity_matrix> lanes(m, n, matrix);
-  constexpr std::size_t lane_count = Lane_band_solver<Similarity_matrix>::lanes;
+  // The band's weights once (coarse levels compute each one from the vertex
+  // triangles); then every start within the radius, a batch of lanes per
+  // pass (each lane's optimum inside the band is what one band per start
+  // would find), and the path of the best one.
+  const Band_weights weights(matrix, lower, upper);
+  Lane_band_solver<Band_weights> lanes(m, n, weights);
+  constexpr std::size_t lane_count = Lane_band_solver<Band_weights>::lanes;
   double cost[lane_count];
   double best_cost = std::numeric_limits<double>::infinity();
   std::size_t best_start = start0;
-  for (std::size_t first = start0 - radius; first <= start0 + radius; first += lane_count) {
-    const std::size_t count = std::min(lane_count, start0 + radius + 1 - first);
+  for (std::size_t first = start0 - start_radius; first <= start0 + start_radius; first += lane_count) {
+    const std::size_t count = std::min(lane_count, start0 + start_radius + 1 - first);
     lanes.solve(first, count, lower, upper, cost);
     for (std::size_t l = 0; l < count; ++l)
       if (cost[l] < best_cost) {
@@ -95,43 +139,84 @@ inline Cyclic_path refine(const Cyclic_path& rough, std::size_t mc, std::size_t 
         best_start = first + l;
       }
   }
-  Band_solver<Similarity_matrix> band(m, n, matrix);
+  Band_solver<Band_weights> band(m, n, weights);
   const double c = band.solve(best_start, &lower, &upper, path);
   return to_cyclic_path(best_start % n, c, path, n);
 }
 
-/// The `keep` best paths found (distinct starts, best first) for `rows` (more
-/// points) against `columns`; `matrix` holds this level's weights.
+/// Candidates for refinement at the coarsest level: the best start of each
+/// of `windows` equal ranges of start columns, best first. The costs of
+/// different starts differ by a few percent only, and the coarse optimum
+/// often lies in another basin than the fine one; spread candidates find it.
+inline std::vector<Cyclic_path> coarsest_candidates(const Similarity_matrix& matrix, std::size_t windows) {
+  const std::size_t m = matrix.rows(), n = matrix.columns();
+  windows = std::max<std::size_t>(1, std::min(windows, n));
+  std::vector<Cyclic_path> best(windows);
+  all_starts_divide_and_conquer_rows(m, n, matrix, [&](std::size_t s, double c, auto& path) {
+    Cyclic_path& slot = best[s * windows / n];
+    if (c < slot.cost) slot = to_cyclic_path(s, c, path.columns(), n);
+  });
+  std::sort(best.begin(), best.end(), [](const Cyclic_path& a, const Cyclic_path& b) { return a.cost < b.cost; });
+  return best;
+}
+
+/// The candidates' paths for `rows` (more points) against `columns`,
+/// `matrix` holding this level's weights. Each finer level refines every
+/// candidate of the coarser one: keeping only the better ones on the way up
+/// lost the right basin on the shared large pairs.
 inline std::vector<Cyclic_path> multiresolution_paths(const Plain_points& rows, const Plain_points& columns,
                                                       const Similarity_matrix& matrix, const Similarity_weights& w,
-                                                      std::size_t base, std::size_t radius, std::size_t keep) {
+                                                      std::size_t base, std::size_t radius, std::size_t windows) {
   const std::size_t m = rows.size(), n = columns.size();
-  std::vector<Cyclic_path> result;
-  const auto by_cost = [](const Cyclic_path& a, const Cyclic_path& b) { return a.cost < b.cost; };
-  if (m <= base || n < 6) {
-    all_starts_divide_and_conquer_rows(m, n, matrix, [&](std::size_t s, double c, auto& path) {
-      if (result.size() < keep || c < result.back().cost) {
-        result.push_back(to_cyclic_path(s, c, path.columns(), n));
-        std::sort(result.begin(), result.end(), by_cost);
-        if (result.size() > keep) result.pop_back();
-      }
-    });
-    return result;
-  }
+  if (m <= base || n < 6) return coarsest_candidates(matrix, windows);
   const Plain_points coarse_rows = every_other(rows), coarse_columns = every_other(columns);
-  const Similarity_matrix coarse(vertex_triangles(coarse_rows), vertex_triangles(coarse_columns), w);
-  for (const Cyclic_path& rough :
-       multiresolution_paths(coarse_rows, coarse_columns, coarse, w, base, radius, keep))
+  // Only the coarsest level is searched whole; the others are read in
+  // narrow bands, so their weights are computed when read, not cached.
+  const bool coarsest = coarse_rows.size() <= base || coarse_columns.size() < 6;
+  const Similarity_matrix coarse(vertex_triangles(coarse_rows), vertex_triangles(coarse_columns), w,
+                                 coarsest ? Similarity_matrix::dense_limit : 0);
+  std::vector<Cyclic_path> result;
+  for (const Cyclic_path& rough : multiresolution_paths(coarse_rows, coarse_columns, coarse, w, base, radius, windows))
     result.push_back(refine(rough, coarse_rows.size(), coarse_columns.size(), m, n, matrix, radius));
-  std::sort(result.begin(), result.end(), by_cost);
   return result;
 }
 
-/// The best of them.
+/// Moves the band to the path found and searches again, while that helps:
+/// a path can leave its first band by up to `radius` columns per step.
+inline Cyclic_path walk(Cyclic_path best, const Similarity_matrix& matrix, std::size_t radius, int max_steps) {
+  constexpr std::size_t walk_start_radius = 7;
+  const std::size_t m = matrix.rows(), n = matrix.columns(), shift = n + radius;
+  for (int k = 0; k < max_steps; ++k) {
+    Column_path estimate(m + 1);
+    estimate[0] = static_cast<std::uint32_t>(best.start + shift);
+    for (std::size_t i = 1; i < m; ++i) {
+      std::size_t c = best.column[i] + shift;
+      while (c < estimate[i - 1]) c += n;
+      estimate[i] = static_cast<std::uint32_t>(c);
+    }
+    estimate[m] = static_cast<std::uint32_t>(best.start + n + shift);
+    // The start moves little once the path is in its basin: a few starts
+    // around it (one batch of lanes) suffice, the path keeps its radius.
+    Cyclic_path next = search_around(estimate, m, n, matrix, radius, std::min<std::size_t>(walk_start_radius, radius));
+    if (!(next.cost < best.cost)) break;
+    best = std::move(next);
+  }
+  return best;
+}
+
+/// The best of them, each walked at the finest level first.
 inline Cyclic_path multiresolution_path(const Plain_points& rows, const Plain_points& columns,
                                         const Similarity_matrix& matrix, const Similarity_weights& w,
-                                        std::size_t base, std::size_t radius, std::size_t keep = 1) {
-  return multiresolution_paths(rows, columns, matrix, w, base, radius, keep).front();
+                                        std::size_t base, std::size_t radius, std::size_t candidates) {
+  // Walks end when a step finds nothing better; the bound only stops a
+  // pathological zigzag of equal costs.
+  constexpr int max_walk_steps = 64;
+  Cyclic_path overall;
+  for (const Cyclic_path& candidate : multiresolution_paths(rows, columns, matrix, w, base, radius, candidates)) {
+    const Cyclic_path best = walk(candidate, matrix, radius, max_walk_steps);
+    if (best.cost < overall.cost) overall = best;
+  }
+  return overall;
 }
 
 }  // namespace internal
