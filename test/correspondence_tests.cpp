@@ -303,6 +303,10 @@ BOOST_AUTO_TEST_CASE(multiresolution_is_legal_close_and_exact_below_its_base) {
     BOOST_TEST_MESSAGE(a << " to " << b << ": multiresolution sim_p gap " << gap * 100 << " %");
     BOOST_TEST(gap <= 0.03, a << " to " << b << " gap " << gap);
     BOOST_TEST(polygon_similarity(source, target, approximate.pairs) == approximate.similarity, tt::tolerance(1e-12));
+    // A band wider than the outlines leaves nothing out: exact again.
+    options.multiresolution_radius = 2 * std::max(source.size(), target.size());
+    const Vertex_correspondence covered = compute_vertex_correspondence(source, target, options);
+    BOOST_TEST(same_cost(covered.cost, exact.cost), a << " to " << b << ": " << covered.cost << " vs " << exact.cost);
   }
   Correspondence_options bad;
   bad.solver = Correspondence_solver::multiresolution;

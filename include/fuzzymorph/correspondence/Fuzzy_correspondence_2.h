@@ -61,7 +61,7 @@ struct Correspondence_options {
   /// best start of this many equal ranges of start columns.
   std::size_t multiresolution_base = 1500;
   std::size_t multiresolution_radius = 32;
-  std::size_t multiresolution_candidates = 8;
+  std::size_t multiresolution_candidates = 16;
   /// The exact solvers refuse work of more than this many cells: m n over
   /// all starts (Russia and Canada at 1:10m are 4.6e8: half a minute for the
   /// divide and conquer, growing as m n log n), m (m - n + 1) through a known
@@ -157,7 +157,7 @@ public:
 
   Vertex_correspondence solve(const std::optional<Vertex_pair>& hint, Correspondence_solver solver,
                               std::size_t multiresolution_base = 1500, std::size_t multiresolution_radius = 32,
-                              double max_exact_pairs = 1e9, std::size_t multiresolution_candidates = 8) const {
+                              double max_exact_pairs = 1e9, std::size_t multiresolution_candidates = 16) const {
     const std::size_t m = matrix_.rows(), n = matrix_.columns();
     // Cells an exact search touches: the band of one start with a hint, all
     // pairs without (the multi-resolution solver does not search them).

@@ -11,14 +11,15 @@
 // each of `candidates` equal ranges of start columns. Going back up, each
 // coarse path is projected (fine column = twice the coarse one, odd rows
 // halfway), repaired into a legal complete path, and the fine optimum is
-// searched among the starts within `radius` columns of the projected start
+// searched among the starts within a few columns (7) of the projected start
 // and the paths within `radius` columns of the projected path. At the finest
 // level every candidate then walks: the band moves to the path found and is
 // searched again while that helps. Only the coarsest level's weights are
 // cached; finer levels compute the weights of their bands once per search.
-// A search costs about (2 radius + 1) M weights and (2 radius + 1)^2 M cell
-// updates, 16 starts at a time, so the whole is near-linear in M for a fixed
-// radius. The result is a legal complete path, never better than the exact
+// A search costs about (2 radius + 1) M weights and 16 (2 radius + 1) M cell
+// updates (the 15 starts go in one pass of 16 lanes), so the whole is
+// near-linear in M for a fixed radius. Once the radius spans the outline
+// every start and path is searched, and the result is exact. The result is a legal complete path, never better than the exact
 // optimum; tests and benchmarks report the gap.
 #ifndef FUZZYMORPH_CORRESPONDENCE_INTERNAL_MULTIRESOLUTION_SOLVER_H
 #define FUZZYMORPH_CORRESPONDENCE_INTERNAL_MULTIRESOLUTION_SOLVER_H
@@ -51,15 +52,19 @@ inline Plain_points every_other(const Plain_points& p) {
 }
 
 /// The weights of a band [lower[i], upper[i]] (absolute columns), read once
-/// from the matrix; a row-cost source for the band solvers.
+/// from the matrix per search; a row-cost source for the band solvers. Its
+/// storage is kept from one search to the next.
 class Band_weights {
 public:
-  Band_weights(const Similarity_matrix& matrix, const Column_path& lower, const Column_path& upper)
-      : matrix_(matrix), lower_(lower), offset_(lower.size() + 1) {
+  explicit Band_weights(const Similarity_matrix& matrix) : matrix_(matrix) {}
+  void assign(const Column_path& lower, const Column_path& upper) {
+    lower_ = lower;
+    offset_.resize(lower.size() + 1);
+    offset_[0] = 0;
     for (std::size_t i = 0; i < lower.size(); ++i) offset_[i + 1] = offset_[i] + (upper[i] - lower[i] + 1);
     values_.resize(offset_.back());
     // Row M repeats row 0 and is never read (its weights are 0).
-    for (std::size_t i = 0; i + 1 < lower.size(); ++i) matrix.fill(i, lower[i], upper[i], values_.data() + offset_[i]);
+    for (std::size_t i = 0; i + 1 < lower.size(); ++i) matrix_.fill(i, lower[i], upper[i], values_.data() + offset_[i]);
   }
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
     const double* row = values_.data() + offset_[i] + (from - lower_[i]);
@@ -69,19 +74,72 @@ public:
 
 private:
   const Similarity_matrix& matrix_;
-  const Column_path& lower_;
+  Column_path lower_;
   std::vector<std::size_t> offset_;
   std::vector<double> values_;
 };
 
-inline Cyclic_path search_around(const Column_path& estimate, std::size_t m, std::size_t n,
-                                 const Similarity_matrix& matrix, std::size_t radius, std::size_t start_radius);
-inline Cyclic_path walk(Cyclic_path best, const Similarity_matrix& matrix, std::size_t radius, int max_steps);
+/// The search of one level: the best start within `start_radius` columns of
+/// estimate[0] and its best path within `radius` columns of `estimate`
+/// (absolute columns, estimate[0] >= radius, a legal path). The band's
+/// weights are read once; the starts go a batch of lanes per pass (each
+/// lane's optimum inside the band is what one band per start would find);
+/// then the path of the best one. Buffers are kept across searches.
+class Band_search {
+public:
+  explicit Band_search(const Similarity_matrix& matrix)
+      : m_(matrix.rows()), n_(matrix.columns()), weights_(matrix), lanes_(m_, n_, weights_), band_(m_, n_, weights_),
+        lower_(m_ + 1), upper_(m_ + 1) {}
+
+  std::size_t rows() const noexcept { return m_; }
+  std::size_t columns() const noexcept { return n_; }
+
+  Cyclic_path run(const Column_path& estimate, std::size_t radius, std::size_t start_radius) {
+    const std::size_t start0 = estimate[0];
+    for (std::size_t i = 0; i <= m_; ++i) {
+      lower_[i] = static_cast<std::uint32_t>(estimate[i] - radius);
+      upper_[i] = static_cast<std::uint32_t>(estimate[i] + radius);
+    }
+    weights_.assign(lower_, upper_);
+    constexpr std::size_t lane_count = Lane_band_solver<Band_weights>::lanes;
+    double cost[lane_count];
+    double best_cost = std::numeric_limits<double>::infinity();
+    std::size_t best_start = start0;
+    for (std::size_t first = start0 - start_radius; first <= start0 + start_radius; first += lane_count) {
+      const std::size_t count = std::min(lane_count, start0 + start_radius + 1 - first);
+      lanes_.solve(first, count, lower_, upper_, cost);
+      for (std::size_t l = 0; l < count; ++l)
+        if (cost[l] < best_cost) {
+          best_cost = cost[l];
+          best_start = first + l;
+        }
+    }
+    const double c = band_.solve(best_start, &lower_, &upper_, path_);
+    return to_cyclic_path(best_start % n_, c, path_, n_);
+  }
+
+private:
+  std::size_t m_, n_;
+  Band_weights weights_;
+  Lane_band_solver<Band_weights> lanes_;
+  Band_solver<Band_weights> band_;
+  Column_path lower_, upper_, path_;
+};
+
+/// Starts searched around a projected or walked path: a few (one batch of
+/// lanes), since the projection of a coarse start lands within a couple of
+/// columns of the fine one and walks correct the rest; all of them once the
+/// radius spans the whole outline, where the search is then exact.
+inline std::size_t start_radius_for(std::size_t radius, std::size_t n) {
+  constexpr std::size_t few = 7;
+  return radius >= n ? radius : std::min(radius, few);
+}
 
 /// Refines the coarse path `rough` into a path of the finer level (see the
 /// file comment).
-inline Cyclic_path refine(const Cyclic_path& rough, std::size_t mc, std::size_t nc, std::size_t m, std::size_t n,
-                          const Similarity_matrix& matrix, std::size_t radius) {
+inline Cyclic_path refine(const Cyclic_path& rough, std::size_t mc, std::size_t nc, Band_search& search,
+                          std::size_t radius) {
+  const std::size_t m = search.rows(), n = search.columns();
   // Project: coarse vertex c of the columns is fine vertex 2c; unwrap the
   // coarse columns first so the projection is monotone.
   std::vector<std::size_t> unwrapped(mc + 1);
@@ -107,41 +165,7 @@ inline Cyclic_path refine(const Cyclic_path& rough, std::size_t mc, std::size_t 
     const std::size_t high = std::min<std::size_t>(estimate[i - 1] + 1, start0 + std::min(i, n));
     estimate[i] = static_cast<std::uint32_t>(std::clamp(target, low, high));
   }
-  return search_around(estimate, m, n, matrix, radius, radius);
-}
-
-/// Every start within `radius` of estimate[0] and every path within `radius`
-/// of `estimate` (absolute columns, estimate[0] >= radius, a legal path).
-inline Cyclic_path search_around(const Column_path& estimate, std::size_t m, std::size_t n,
-                                 const Similarity_matrix& matrix, std::size_t radius, std::size_t start_radius) {
-  const std::size_t start0 = estimate[0];
-  Column_path lower(m + 1), upper(m + 1), path;
-  for (std::size_t i = 0; i <= m; ++i) {
-    lower[i] = static_cast<std::uint32_t>(estimate[i] - radius);
-    upper[i] = static_cast<std::uint32_t>(estimate[i] + radius);
-  }
-  // The band's weights once (coarse levels compute each one from the vertex
-  // triangles); then every start within the radius, a batch of lanes per
-  // pass (each lane's optimum inside the band is what one band per start
-  // would find), and the path of the best one.
-  const Band_weights weights(matrix, lower, upper);
-  Lane_band_solver<Band_weights> lanes(m, n, weights);
-  constexpr std::size_t lane_count = Lane_band_solver<Band_weights>::lanes;
-  double cost[lane_count];
-  double best_cost = std::numeric_limits<double>::infinity();
-  std::size_t best_start = start0;
-  for (std::size_t first = start0 - start_radius; first <= start0 + start_radius; first += lane_count) {
-    const std::size_t count = std::min(lane_count, start0 + start_radius + 1 - first);
-    lanes.solve(first, count, lower, upper, cost);
-    for (std::size_t l = 0; l < count; ++l)
-      if (cost[l] < best_cost) {
-        best_cost = cost[l];
-        best_start = first + l;
-      }
-  }
-  Band_solver<Band_weights> band(m, n, weights);
-  const double c = band.solve(best_start, &lower, &upper, path);
-  return to_cyclic_path(best_start % n, c, path, n);
+  return search.run(estimate, radius, start_radius_for(radius, n));
 }
 
 /// Candidates for refinement at the coarsest level: the best start of each
@@ -176,16 +200,16 @@ inline std::vector<Cyclic_path> multiresolution_paths(const Plain_points& rows, 
   const Similarity_matrix coarse(vertex_triangles(coarse_rows), vertex_triangles(coarse_columns), w,
                                  coarsest ? Similarity_matrix::dense_limit : 0);
   std::vector<Cyclic_path> result;
+  Band_search search(matrix);
   for (const Cyclic_path& rough : multiresolution_paths(coarse_rows, coarse_columns, coarse, w, base, radius, windows))
-    result.push_back(refine(rough, coarse_rows.size(), coarse_columns.size(), m, n, matrix, radius));
+    result.push_back(refine(rough, coarse_rows.size(), coarse_columns.size(), search, radius));
   return result;
 }
 
 /// Moves the band to the path found and searches again, while that helps:
 /// a path can leave its first band by up to `radius` columns per step.
-inline Cyclic_path walk(Cyclic_path best, const Similarity_matrix& matrix, std::size_t radius, int max_steps) {
-  constexpr std::size_t walk_start_radius = 7;
-  const std::size_t m = matrix.rows(), n = matrix.columns(), shift = n + radius;
+inline Cyclic_path walk(Cyclic_path best, Band_search& search, std::size_t radius, int max_steps) {
+  const std::size_t m = search.rows(), n = search.columns(), shift = n + radius;
   for (int k = 0; k < max_steps; ++k) {
     Column_path estimate(m + 1);
     estimate[0] = static_cast<std::uint32_t>(best.start + shift);
@@ -195,9 +219,7 @@ inline Cyclic_path walk(Cyclic_path best, const Similarity_matrix& matrix, std::
       estimate[i] = static_cast<std::uint32_t>(c);
     }
     estimate[m] = static_cast<std::uint32_t>(best.start + n + shift);
-    // The start moves little once the path is in its basin: a few starts
-    // around it (one batch of lanes) suffice, the path keeps its radius.
-    Cyclic_path next = search_around(estimate, m, n, matrix, radius, std::min<std::size_t>(walk_start_radius, radius));
+    Cyclic_path next = search.run(estimate, radius, start_radius_for(radius, n));
     if (!(next.cost < best.cost)) break;
     best = std::move(next);
   }
@@ -212,8 +234,9 @@ inline Cyclic_path multiresolution_path(const Plain_points& rows, const Plain_po
   // pathological zigzag of equal costs.
   constexpr int max_walk_steps = 64;
   Cyclic_path overall;
+  Band_search search(matrix);
   for (const Cyclic_path& candidate : multiresolution_paths(rows, columns, matrix, w, base, radius, candidates)) {
-    const Cyclic_path best = walk(candidate, matrix, radius, max_walk_steps);
+    const Cyclic_path best = walk(candidate, search, radius, max_walk_steps);
     if (best.cost < overall.cost) overall = best;
   }
   return overall;
