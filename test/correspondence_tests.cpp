@@ -231,6 +231,46 @@ BOOST_AUTO_TEST_CASE(divide_and_conquer_matches_one_band_per_start) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(row_kernels_agree_with_the_recurrence_bit_for_bit) {
+  // Every kernel the run-time choice may pick, against the recurrence
+  // written out: same values, same tie bits (ties from values in {0, 1, 2}).
+  std::mt19937 random(31);
+  std::uniform_int_distribution<int> level(0, 2);
+  std::vector<internal::Band_row_kernel> band_kernels = {internal::band_row_portable};
+  std::vector<internal::Lane_row_kernel<16>> lane_kernels = {internal::lane_row_portable<16>};
+#if defined(FUZZYMORPH_HAS_AVX2_KERNELS)
+  if (internal::has_avx2()) {
+    band_kernels.push_back(internal::band_row_avx2);
+    lane_kernels.push_back(internal::lane_row_avx2<16>);
+  }
+#endif
+  BOOST_TEST_MESSAGE(band_kernels.size() << " band kernels checked");
+  for (const std::size_t width : {1u, 2u, 3u, 5u, 63u, 64u, 65u, 130u}) {
+    std::vector<double> previous(width + 1), weights(width), out(width);
+    for (double& v : previous) v = level(random);
+    for (double& v : weights) v = 0.5 * level(random);
+    for (const auto kernel : band_kernels) {
+      std::vector<std::uint64_t> bits((width + 63) / 64, ~std::uint64_t{0});
+      kernel(previous.data(), previous.data() + 1, weights.data(), out.data(), bits.data(), width);
+      for (std::size_t t = 0; t < width; ++t) {
+        const double north_east = previous[t], east = previous[t + 1];
+        BOOST_TEST(out[t] == std::min(north_east, east) + weights[t], "width " << width << " cell " << t);
+        BOOST_TEST(((bits[t / 64] >> (t % 64)) & 1u) == (north_east <= east ? 1u : 0u), "width " << width << " cell " << t);
+      }
+    }
+    std::vector<double> lanes_previous((width + 1) * 16), lanes_out(width * 16);
+    for (double& v : lanes_previous) v = level(random);
+    for (const auto kernel : lane_kernels) {
+      kernel(lanes_previous.data() + 16, weights.data(), lanes_out.data(), width);
+      for (std::size_t t = 0; t < width; ++t)
+        for (std::size_t l = 0; l < 16; ++l)
+          BOOST_TEST(lanes_out[t * 16 + l] ==
+                         std::min(lanes_previous[t * 16 + l], lanes_previous[(t + 1) * 16 + l]) + weights[t],
+                     "width " << width << " cell " << t << " lane " << l);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(lanes_match_one_band_per_start_in_any_band) {
   // The multi-resolution search runs the lane solver in bands that need not
   // hold the starts' optimal paths (a path may be cut off): each lane must

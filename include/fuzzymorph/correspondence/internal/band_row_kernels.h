@@ -34,6 +34,19 @@ using Band_row_kernel = void (*)(const double* north_east, const double* east, c
 template <std::size_t Lanes>
 using Lane_row_kernel = void (*)(const double* east, const double* weights, double* out, std::size_t width);
 
+/// Cells t..end-1 one at a time (the tail of a vector loop): their bits go
+/// to `word`, bit t - base.
+inline std::uint64_t band_cells_one_by_one(const double* north_east, const double* east, const double* weights,
+                                           double* out, std::size_t t, std::size_t end, std::size_t base,
+                                           std::uint64_t word) {
+  for (; t < end; ++t) {
+    const bool take_north_east = north_east[t] <= east[t];
+    out[t] = (take_north_east ? north_east[t] : east[t]) + weights[t];
+    word |= static_cast<std::uint64_t>(take_north_east) << (t - base);
+  }
+  return word;
+}
+
 inline void band_row_portable(const double* north_east, const double* east, const double* weights, double* out,
                               std::uint64_t* bits, std::size_t width) {
   // Bits gather in a register, 64 cells at a time: a read-modify-write of
@@ -51,12 +64,7 @@ inline void band_row_portable(const double* north_east, const double* east, cons
       word |= static_cast<std::uint64_t>(_mm_movemask_pd(_mm_cmple_pd(a, b))) << (t - base);
     }
 #endif
-    for (; t < end; ++t) {
-      const bool take_north_east = north_east[t] <= east[t];
-      out[t] = (take_north_east ? north_east[t] : east[t]) + weights[t];
-      word |= static_cast<std::uint64_t>(take_north_east) << (t - base);
-    }
-    bits[base >> 6] = word;
+    bits[base >> 6] = band_cells_one_by_one(north_east, east, weights, out, t, end, base, word);
   }
 }
 
@@ -87,12 +95,7 @@ __attribute__((target("avx2"))) inline void band_row_avx2(const double* north_ea
       _mm256_storeu_pd(out + t, _mm256_add_pd(_mm256_min_pd(a, b), _mm256_loadu_pd(weights + t)));
       word |= static_cast<std::uint64_t>(_mm256_movemask_pd(_mm256_cmp_pd(a, b, _CMP_LE_OQ))) << (t - base);
     }
-    for (; t < end; ++t) {
-      const bool take_north_east = north_east[t] <= east[t];
-      out[t] = (take_north_east ? north_east[t] : east[t]) + weights[t];
-      word |= static_cast<std::uint64_t>(take_north_east) << (t - base);
-    }
-    bits[base >> 6] = word;
+    bits[base >> 6] = band_cells_one_by_one(north_east, east, weights, out, t, end, base, word);
   }
 }
 

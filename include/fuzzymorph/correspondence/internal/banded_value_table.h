@@ -20,7 +20,7 @@ class Banded_value_table {
 public:
   Banded_value_table() = default;
   Banded_value_table(std::size_t m, std::size_t n)
-      : m_(m), n_(n), shift_(m), values_((m + tile_rows - 1) / tile_rows * tile_rows * n) {
+      : n_(n), shift_(m), values_((m + tile_rows - 1) / tile_rows * tile_rows * n) {
     for (std::size_t i = 0; i < m; ++i) shift_[i] = (i * n / m) % n;
   }
 
@@ -54,7 +54,7 @@ private:
     return (i / tile_rows) * tile_rows * n_ + skewed_column(i, j) * tile_rows + i % tile_rows;
   }
 
-  std::size_t m_ = 0, n_ = 0;
+  std::size_t n_ = 0;
   std::vector<std::size_t> shift_;
   std::vector<double> values_;
 };
