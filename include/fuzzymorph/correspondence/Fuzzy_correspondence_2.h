@@ -63,8 +63,8 @@ struct Correspondence_options {
   std::size_t multiresolution_radius = 32;
   std::size_t multiresolution_candidates = 16;
   /// The exact solvers refuse work of more than this many cells: m n over
-  /// all starts (Russia and Canada at 1:10m are 4.6e8: half a minute for the
-  /// divide and conquer, growing as m n log n), m (m - n + 1) through a known
+  /// all starts (Russia and Canada at 1:10m are 4.6e8: 8 s for the divide
+  /// and conquer, growing as m n log n), m (m - n + 1) through a known
   /// pair. A fast, clear failure is better than an hour of work; the
   /// multi-resolution solver without a known pair has no such limit.
   double max_exact_pairs = 1e9;

@@ -8,8 +8,12 @@
 // starts, and it can be searched for inside that band only, recursively:
 //
 //   P(0) by the full parallelogram;  P(N) = P(0) shifted by N columns;
-//   solve(lo, hi): mid = (lo + hi) / 2, P(mid) inside [P(lo), P(hi)], then
-//   solve(lo, mid) and solve(mid, hi).
+//   solve(lo, hi): mid about (lo + hi) / 2, P(mid) inside [P(lo), P(hi)],
+//   then solve(lo, mid) and solve(mid, hi);
+//   below 17 starts between lo and hi: all of them in one lane pass.
+//
+// The middle is rounded to a multiple of 17 from lo, so that the leaves
+// come out with 16 starts each, every lane used.
 //
 // Each level of the recursion touches about M (N + 2^level) cells, so the
 // whole costs O(M N log N) instead of the O(M N (M - N + 1)) of one
@@ -30,7 +34,6 @@
 #include <limits>
 #include <utility>
 #include <vector>
-
 
 namespace fuzzymorph {
 namespace internal {

@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -221,7 +222,11 @@ inline Cyclic_path walk(Cyclic_path best, Band_search& search, std::size_t radiu
     estimate[m] = static_cast<std::uint32_t>(best.start + n + shift);
     Cyclic_path next = search.run(estimate, radius, start_radius_for(radius, n));
     if (!(next.cost < best.cost)) break;
+    // Stop once a step gains less than a millionth: on smooth outlines the
+    // band can creep on for many steps, each worth nothing.
+    const bool small_gain = std::isfinite(best.cost) && best.cost - next.cost < 1e-6 * best.cost;
     best = std::move(next);
+    if (small_gain) break;
   }
   return best;
 }
@@ -230,9 +235,9 @@ inline Cyclic_path walk(Cyclic_path best, Band_search& search, std::size_t radiu
 inline Cyclic_path multiresolution_path(const Plain_points& rows, const Plain_points& columns,
                                         const Similarity_matrix& matrix, const Similarity_weights& w,
                                         std::size_t base, std::size_t radius, std::size_t candidates) {
-  // Walks end when a step finds nothing better; the bound only stops a
-  // pathological zigzag of equal costs.
-  constexpr int max_walk_steps = 64;
+  // Walks end when a step gains (almost) nothing; on the shared large pairs
+  // that takes 1 to 5 steps.
+  constexpr int max_walk_steps = 16;
   Cyclic_path overall;
   Band_search search(matrix);
   for (const Cyclic_path& candidate : multiresolution_paths(rows, columns, matrix, w, base, radius, candidates)) {
