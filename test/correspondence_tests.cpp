@@ -310,6 +310,9 @@ BOOST_AUTO_TEST_CASE(lanes_match_one_band_per_start_in_any_band) {
           lanes.solve(first, count, lower, upper, cost);
           for (std::size_t l = 0; l < count; ++l) {
             const double expected = band.solve(first + l, &lower, &upper, path);
+            // The centre start's own optimal path is in its band: never a
+            // comparison of two infinities.
+            if (first + l == s0) BOOST_TEST(std::isfinite(expected));
             BOOST_TEST((cost[l] == expected || std::abs(cost[l] - expected) <= 1e-9),
                        m << "x" << n << " radius " << radius << " start " << first + l);
           }

@@ -66,19 +66,14 @@ public:
     if (is_dense()) {
       values_.fill(i, from, to, out, [](double s) { return 1.0 - s; });
     } else {
-      // Plain loops between wraps, which the compiler vectorizes: computing
-      // sim_t per cell dominates here.
-      const std::size_t n = columns_.size();
+      // Computing sim_t per cell dominates here; plain loops over the runs
+      // between wraps let the compiler vectorize it.
       const Vertex_triangle row = rows_[i];
       const Similarity_weights w = weights_;
-      std::size_t c = from % n;
-      for (std::size_t remaining = to - from + 1; remaining > 0; c = 0) {
-        const std::size_t run = std::min(remaining, n - c);
+      internal::for_each_wrapped_run(from, to, columns_.size(), [&](std::size_t c, std::size_t run, std::size_t at) {
         const Vertex_triangle* column = columns_.data() + c;
-        for (std::size_t k = 0; k < run; ++k) out[k] = 1.0 - triangle_similarity(row, column[k], w);
-        out += run;
-        remaining -= run;
-      }
+        for (std::size_t k = 0; k < run; ++k) out[at + k] = 1.0 - triangle_similarity(row, column[k], w);
+      });
     }
   }
 

@@ -9,7 +9,8 @@
 #ifndef FUZZYMORPH_CORRESPONDENCE_INTERNAL_BANDED_VALUE_TABLE_H
 #define FUZZYMORPH_CORRESPONDENCE_INTERNAL_BANDED_VALUE_TABLE_H
 
-#include <algorithm>
+#include <fuzzymorph/correspondence/internal/cyclic_path.h>
+
 #include <cstddef>
 #include <vector>
 
@@ -32,16 +33,14 @@ public:
   /// j mod N, as in the extended graph) into out[0..].
   template <class Op>
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out, Op op) const {
-    std::size_t skewed = skewed_column(i, from < n_ ? from : from < 2 * n_ ? from - n_ : from % n_);
+    // Skewed columns run on as the columns do, and wrap where they wrap:
+    // the runs of the skewed columns are those of from - shift.
+    const std::size_t shift = shift_[i];
     const double* tile = values_.data() + (i / tile_rows) * tile_rows * n_ + i % tile_rows;
-    // Plain loops between wraps from skewed column N - 1 to 0 (a band of the
-    // divide and conquer wraps at most once; wider bands may wrap more).
-    for (std::size_t remaining = to - from + 1; remaining > 0; skewed = 0) {
-      const std::size_t run = std::min(remaining, n_ - skewed);
+    for_each_wrapped_run(from + n_ - shift, to + n_ - shift, n_, [&](std::size_t skewed, std::size_t run, std::size_t at) {
       const double* cell = tile + skewed * tile_rows;
-      for (std::size_t k = 0; k < run; ++k, cell += tile_rows) *out++ = op(*cell);
-      remaining -= run;
-    }
+      for (std::size_t k = 0; k < run; ++k, cell += tile_rows) out[at + k] = op(*cell);
+    });
   }
 
 private:

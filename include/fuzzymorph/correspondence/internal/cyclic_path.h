@@ -2,6 +2,7 @@
 #ifndef FUZZYMORPH_CORRESPONDENCE_INTERNAL_CYCLIC_PATH_H
 #define FUZZYMORPH_CORRESPONDENCE_INTERNAL_CYCLIC_PATH_H
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -18,6 +19,27 @@ struct Cyclic_path {
   std::vector<std::size_t> column;
   double cost = std::numeric_limits<double>::infinity();
 };
+
+/// Absolute column j (0, 1, ..., past N as the path wraps) as a vertex of
+/// P1; bands rarely pass 2N, so no division in the common case.
+inline std::size_t wrapped_column(std::size_t j, std::size_t n) {
+  return j < n ? j : j < 2 * n ? j - n : j % n;
+}
+
+/// The absolute columns from..to as runs of consecutive vertices of P1:
+/// visit(first vertex, run length, offset of the run from `from`), split
+/// wherever the columns wrap past vertex N - 1. Callers loop plainly over a
+/// run, which the compiler vectorizes.
+template <class Visit>
+void for_each_wrapped_run(std::size_t from, std::size_t to, std::size_t n, Visit&& visit) {
+  std::size_t offset = 0;
+  for (std::size_t c = wrapped_column(from, n), remaining = to - from + 1; remaining > 0; c = 0) {
+    const std::size_t run = std::min(remaining, n - c);
+    visit(c, run, offset);
+    offset += run;
+    remaining -= run;
+  }
+}
 
 }  // namespace internal
 }  // namespace fuzzymorph

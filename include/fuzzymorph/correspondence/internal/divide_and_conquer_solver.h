@@ -99,7 +99,7 @@ public:
       current_[0] = infinity;
       std::swap(previous_, current_);
     }
-    const double total = previous_[1] + costs_.at(0, start < n_ ? start : start % n_);
+    const double total = previous_[1] + costs_.at(0, wrapped_column(start, n_));
 
     path.resize(m_ + 1);
     std::size_t j = start + n_;
@@ -127,8 +127,9 @@ struct Callable_row_costs {
   const Cost& cost;
   std::size_t n;
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
-    std::size_t c = from < n ? from : from < 2 * n ? from - n : from % n;
-    for (std::size_t j = from; j <= to; ++j, c = c + 1 == n ? 0 : c + 1) *out++ = cost(i, c);
+    for_each_wrapped_run(from, to, n, [&](std::size_t c, std::size_t run, std::size_t at) {
+      for (std::size_t k = 0; k < run; ++k) out[at + k] = cost(i, c + k);
+    });
   }
   double at(std::size_t i, std::size_t j) const { return cost(i, j); }
 };
@@ -187,7 +188,7 @@ public:
     }
     for (std::size_t l = 0; l < count; ++l) {
       const std::size_t s = first + l;
-      cost[l] = previous_[(s + n_ - lo_[m_] + 1) * lanes + l] + costs_.at(0, s < n_ ? s : s % n_);
+      cost[l] = previous_[(s + n_ - lo_[m_] + 1) * lanes + l] + costs_.at(0, wrapped_column(s, n_));
     }
   }
 

@@ -54,12 +54,12 @@ inline Plain_points every_other(const Plain_points& p) {
 
 /// The weights of a band [lower[i], upper[i]] (absolute columns), read once
 /// from the matrix per search; a row-cost source for the band solvers. Its
-/// storage is kept from one search to the next.
+/// storage is kept from one search to the next; `lower` must outlive it.
 class Band_weights {
 public:
   explicit Band_weights(const Similarity_matrix& matrix) : matrix_(matrix) {}
   void assign(const Column_path& lower, const Column_path& upper) {
-    lower_ = lower;
+    lower_ = &lower;
     offset_.resize(lower.size() + 1);
     offset_[0] = 0;
     for (std::size_t i = 0; i < lower.size(); ++i) offset_[i + 1] = offset_[i] + (upper[i] - lower[i] + 1);
@@ -68,14 +68,14 @@ public:
     for (std::size_t i = 0; i + 1 < lower.size(); ++i) matrix_.fill(i, lower[i], upper[i], values_.data() + offset_[i]);
   }
   void fill(std::size_t i, std::size_t from, std::size_t to, double* out) const {
-    const double* row = values_.data() + offset_[i] + (from - lower_[i]);
+    const double* row = values_.data() + offset_[i] + (from - (*lower_)[i]);
     std::copy(row, row + (to - from + 1), out);
   }
   double at(std::size_t i, std::size_t j) const { return matrix_.at(i, j); }
 
 private:
   const Similarity_matrix& matrix_;
-  Column_path lower_;
+  const Column_path* lower_ = nullptr;
   std::vector<std::size_t> offset_;
   std::vector<double> values_;
 };
