@@ -688,24 +688,27 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(linear_on_a_translation_moves_every_vertex_by_t_ti
 BOOST_AUTO_TEST_CASE_TEMPLATE(intrinsic_on_a_rigid_motion_stays_rigid, K, Kernels) {
   const Ring e = load_ring("glyph_sans_E");
   const Ring moved = similarity_transform(e, 1.0, 130.0, 2500.0, 900.0);
-  Morph_options options = Morph_options::paper();
-  options.method = Interpolation_method::intrinsic;
-  const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
-  const std::vector<Point> source = points_of(e);
-  const double area = shoelace_area(source);
-  for (int k = 1; k < 10; ++k) {
-    const double t = k / 10.0;
-    const std::vector<Point> frame = points_of(morpher.polygon_at(t));
-    BOOST_REQUIRE_EQUAL(frame.size(), source.size());
-    for (std::size_t v = 0; v < frame.size(); ++v)
-      for (std::size_t w = v + 1; w < frame.size(); ++w)  // every distance, not just the edges
-        BOOST_TEST(std::hypot(frame[v][0] - frame[w][0], frame[v][1] - frame[w][1]) ==
-                       std::hypot(source[v][0] - source[w][0], source[v][1] - source[w][1]),
-                   tt::tolerance(1e-9));
-    BOOST_TEST(shoelace_area(frame) == area, tt::tolerance(1e-9));
-    const double turned = std::atan2(frame[1][1] - frame[0][1], frame[1][0] - frame[0][0]) -
-                          std::atan2(source[1][1] - source[0][1], source[1][0] - source[0][0]);
-    BOOST_TEST(std::remainder(turned * 180 / M_PI, 360.0) == 130.0 * t, tt::tolerance(1e-9));
+  for (const Intrinsic_closure closure : {Intrinsic_closure::lengths, Intrinsic_closure::lengths_and_angles}) {
+    Morph_options options = Morph_options::paper();
+    options.method = Interpolation_method::intrinsic;
+    options.intrinsic_closure = closure;
+    const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), options);
+    const std::vector<Point> source = points_of(e);
+    const double area = shoelace_area(source);
+    for (int k = 1; k < 10; ++k) {
+      const double t = k / 10.0;
+      const std::vector<Point> frame = points_of(morpher.polygon_at(t));
+      BOOST_REQUIRE_EQUAL(frame.size(), source.size());
+      for (std::size_t v = 0; v < frame.size(); ++v)
+        for (std::size_t w = v + 1; w < frame.size(); ++w)  // every distance, not just the edges
+          BOOST_TEST(std::hypot(frame[v][0] - frame[w][0], frame[v][1] - frame[w][1]) ==
+                         std::hypot(source[v][0] - source[w][0], source[v][1] - source[w][1]),
+                     tt::tolerance(1e-9));
+      BOOST_TEST(shoelace_area(frame) == area, tt::tolerance(1e-9));
+      const double turned = std::atan2(frame[1][1] - frame[0][1], frame[1][0] - frame[0][0]) -
+                            std::atan2(source[1][1] - source[0][1], source[1][0] - source[0][0]);
+      BOOST_TEST(std::remainder(turned * 180 / M_PI, 360.0) == 130.0 * t, tt::tolerance(1e-9));
+    }
   }
 }
 
@@ -734,6 +737,84 @@ BOOST_AUTO_TEST_CASE(intrinsic_blends_lengths_and_angles_and_closes) {
   }
   BOOST_CHECK_THROW(intrinsic_in_between(a, square, 0.5), Invalid_argument_error);
   BOOST_CHECK_THROW(linear_in_between(a, square, 0.5), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE(the_lengths_and_angles_closure_shares_the_correction) {
+  // The triangles above do not close by themselves. Closed by lengths and
+  // angles, the frame keeps the blend's total turn (a simple outline in the
+  // same orientation), both kinds of quantity take part, and the lengths
+  // move less than when they carry the whole correction.
+  const std::vector<Point> a = {{0, 0}, {4, 0}, {0, 3}}, b = {{0, 0}, {1, 0}, {0.5, 5}};
+  const internal::Intrinsic_outline oa(a), ob(b);
+  for (const double t : {0.2, 0.5, 0.8}) {
+    const auto shared = intrinsic_in_between(a, b, t, Intrinsic_closure::lengths_and_angles);
+    const auto published = intrinsic_in_between(a, b, t, Intrinsic_closure::lengths);
+    const internal::Intrinsic_outline o(shared), p(published);
+    double total_turn = 0, length_change = 0, turning_change = 0, published_length_change = 0;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double length = (1 - t) * oa.length[k] + t * ob.length[k];
+      const double turning = (1 - t) * oa.turning[k] + t * ob.turning[k];
+      total_turn += o.turning[k];
+      length_change += std::abs(o.length[k] - length);
+      turning_change += std::abs(o.turning[k] - turning);
+      published_length_change += std::abs(p.length[k] - length);
+    }
+    BOOST_TEST(total_turn == 2 * M_PI, tt::tolerance(1e-12));
+    BOOST_TEST(shoelace_area(shared) > 0);
+    BOOST_TEST(turning_change > 1e-3, t);
+    BOOST_TEST(length_change > 1e-3, t);
+    BOOST_TEST(length_change < published_length_change, t);
+    // The mean of the points is placed as in the published method.
+    BOOST_TEST(o.mean[0] == p.mean[0], tt::tolerance(1e-12));
+    BOOST_TEST(o.mean[1] == p.mean[1], tt::tolerance(1e-12));
+  }
+  BOOST_TEST((intrinsic_in_between(a, b, 0.0, Intrinsic_closure::lengths_and_angles) == a));
+  BOOST_TEST((intrinsic_in_between(a, b, 1.0, Intrinsic_closure::lengths_and_angles) == b));
+  // A blend that closes by itself needs no correction either way.
+  const std::vector<Point> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  const std::vector<Point> rectangle = {{10, 0}, {18, 0}, {18, 1}, {10, 1}};
+  const auto half = intrinsic_in_between(square, rectangle, 0.5, Intrinsic_closure::lengths_and_angles);
+  const auto half_published = intrinsic_in_between(square, rectangle, 0.5);
+  for (std::size_t k = 0; k < 4; ++k)
+    for (int c = 0; c < 2; ++c) BOOST_TEST(half[k][c] == half_published[k][c], tt::tolerance(1e-9));
+}
+
+// The reference case for the closure: with the physical correspondence, the
+// published intrinsic blend of the bison into the cow folds short edges
+// over in most frames; sharing the correction with the angles keeps every
+// frame valid, and the edge lengths nearer their blends, on every pair of
+// icons and glyphs tried.
+BOOST_AUTO_TEST_CASE(sharing_the_closure_with_the_angles_keeps_short_edges_from_folding) {
+  std::vector<double> ts;
+  for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
+  const auto frames_of = [&](const Polygon_morpher_2<Epick>& morpher) {
+    std::vector<std::vector<Point>> frames;
+    for (double t : ts) frames.push_back(morpher.vertices_at(t));
+    return frames;
+  };
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"icon_bison", "icon_cow"}, {"icon_cow", "icon_deer"},     {"icon_chicken", "icon_rooster"},
+      {"glyph_sans_E", "glyph_sans_F"}, {"glyph_sans_V", "glyph_sans_W"}, {"glyph_sans_E", "glyph_serif_E"}};
+  for (const auto& [from, to] : pairs) {
+    const auto source = load<Epick>(from);
+    const auto target = load<Epick>(to);
+    Morph_options options = Morph_options::paper();
+    options.correspondence_method = Correspondence_method::physical;
+    options.method = Interpolation_method::intrinsic;
+    const Polygon_morpher_2<Epick> published(source, target, options);
+    options.intrinsic_closure = Intrinsic_closure::lengths_and_angles;
+    const Polygon_morpher_2<Epick> shared(source, target, options);
+    const std::size_t published_invalid = check_frames(published, ts).invalid_count();
+    const std::size_t shared_invalid = check_frames(shared, ts).invalid_count();
+    BOOST_TEST(shared_invalid <= published_invalid, from << " to " << to);
+    if (from == "icon_bison") {
+      BOOST_TEST(published_invalid >= 5u);
+      BOOST_TEST(shared_invalid == 0u);
+    }
+    const Morph_quality p = morph_quality(frames_of(published), ts), q = morph_quality(frames_of(shared), ts);
+    BOOST_TEST(q.edge_length_distortion < p.edge_length_distortion, from << " to " << to);
+    BOOST_TEST(q.angle_distortion_degrees < 10.0, from << " to " << to);  // the angles took only a share
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_fitted_transformation_recovers_an_affine_or_similar_copy) {

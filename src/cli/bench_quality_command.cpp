@@ -84,7 +84,9 @@ std::vector<Method> library_methods() {
           {"default, similarity fit",
            default_with([](Morph_options& o) { o.transformation = Transformation_rule::least_squares_similarity; })},
           {"default, intrinsic area as published", default_with([](Morph_options& o) { o.blend_intrinsic_area = false; })},
-          {"default, converging collapse", default_with([](Morph_options& o) { o.collapse = Collapse_rule::converge; })}};
+          {"default, converging collapse", default_with([](Morph_options& o) { o.collapse = Collapse_rule::converge; })},
+          {"default, intrinsic closed by lengths",
+           default_with([](Morph_options& o) { o.intrinsic_closure = Intrinsic_closure::lengths; })}};
 }
 
 struct Result {

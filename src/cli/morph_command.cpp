@@ -43,6 +43,7 @@ struct Morph_command_options : Correspondence_arguments {
   std::optional<std::string> method;
   std::optional<std::string> correspondence;
   std::optional<std::string> transformation;
+  std::optional<std::string> intrinsic_closure;
   bool paper = false;
   bool no_fallback = false;
   bool strict = false;
@@ -132,6 +133,8 @@ nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph
       {"correspondence", morpher.correspondence_method() == Correspondence_method::physical ? "physical" : "fuzzy"},
       {"transformation", transformation_name(morpher.options().transformation)},
       {"fallback", fallback_names(morpher.options().fallback)},
+      {"intrinsic_closure",
+       morpher.options().intrinsic_closure == Intrinsic_closure::lengths ? "lengths" : "lengths-and-angles"},
   };
 }
 
@@ -189,6 +192,9 @@ void run_morph(const Morph_command_options& options) {
     settings.correspondence_method = *options.correspondence == "physical" ? Correspondence_method::physical
                                      : *options.correspondence == "fuzzy"  ? Correspondence_method::fuzzy
                                                                            : Correspondence_method::automatic;
+  if (options.intrinsic_closure)
+    settings.intrinsic_closure = *options.intrinsic_closure == "lengths" ? Intrinsic_closure::lengths
+                                                                         : Intrinsic_closure::lengths_and_angles;
   if (options.no_fallback) settings.fallback.clear();
 
   if (!curved) {
@@ -285,6 +291,10 @@ Command_action add_morph_command(CLI::App& app) {
                       "lengths and turning angles blended, Sederberg et al. 1993), fuzzy-intrinsic (the fuzzy\n"
                       "frame, the shapes inside it blended intrinsically); all take the same correspondence")
       ->check(CLI::IsMember({"fuzzy", "linear", "intrinsic", "fuzzy-intrinsic"}));
+  command->add_option("--intrinsic-closure", options->intrinsic_closure,
+                      "what intrinsic frames correct to close: lengths-and-angles (default: each as much as it\n"
+                      "changes between the outlines) or lengths (Sederberg et al. 1993 as published; --paper)")
+      ->check(CLI::IsMember({"lengths", "lengths-and-angles"}));
   command->add_option("--correspondence", options->correspondence,
                       "auto (default: physical up to 5e8 cells of search, fuzzy beyond), fuzzy (the paper:\n"
                       "maximal sim_p) or physical (least stretching and bending work, Sederberg and Greenwood 1992)")

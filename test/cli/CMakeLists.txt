@@ -122,6 +122,15 @@ cli_test(morph_method_intrinsic EXIT 0 ARGS morph ${E} ${F} --frames 3 --method 
 cli_test(morph_correspondence_physical EXIT 0 ARGS morph ${E} ${F} --explain --correspondence physical --method linear
   STDOUT "\"correspondence\": \"physical\".*\"method\": \"linear\"")
 cli_test(morph_bad_method EXIT 2 ARGS morph ${E} ${F} --t 0.5 --method spline STDERR "spline")
+cli_test(morph_intrinsic_closure_default EXIT 0 ARGS morph ${E} ${F} --explain
+  STDOUT "\"intrinsic_closure\": \"lengths-and-angles\"")
+cli_test(morph_intrinsic_closure_paper EXIT 0 ARGS morph ${E} ${F} --explain --paper
+  STDOUT "\"intrinsic_closure\": \"lengths\"")
+cli_test(morph_intrinsic_closure_given EXIT 0 ARGS morph ${E} ${F} --explain --paper --intrinsic-closure lengths-and-angles
+  STDOUT "\"intrinsic_closure\": \"lengths-and-angles\"")
+cli_test(morph_intrinsic_closure_frames EXIT 0 ARGS morph ${E} ${F} --frames 3 --method intrinsic --intrinsic-closure lengths
+  STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")
+cli_test(morph_bad_intrinsic_closure EXIT 2 ARGS morph ${E} ${F} --t 0.5 --intrinsic-closure angles STDERR "angles")
 cli_test(morph_bad_correspondence EXIT 2 ARGS morph ${E} ${F} --t 0.5 --correspondence elastic STDERR "elastic")
 cli_test(morph_invalid_frames_are_reported EXIT 0 ARGS morph ${triangle} ${turned} --hint 0:0 --paper --method linear --frames 3
   STDOUT "^POLYGON" STDERR "warning: 1 of 3 frames are not valid outlines; the first at t = 0.5: the ring has 1 distinct vertices.*--strict makes this an error")

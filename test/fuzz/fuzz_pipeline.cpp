@@ -9,7 +9,8 @@
 // 2^-1024 to 2^1016); then an optional method byte (absent or bit 0 clear: the
 // paper's method, as before it existed; bit 0 set: the default morph, with
 // bits 1-2 the in-betweens, 3-4 the transformation rule, 5 the physical
-// correspondence, 6 no fallback). Small integers make valid outlines common, and every
+// correspondence, 6 no fallback, 7 intrinsic frames closed by lengths only, as
+// published). Small integers make valid outlines common, and every
 // number type holds them exactly, so whatever goes wrong is the algorithm's;
 // a power of two keeps them exact at any scale, so the scales show where the
 // arithmetic stops (an outline beyond it must be refused, not morphed into
@@ -166,6 +167,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.transformation = static_cast<Transformation_rule>(((method >> 3) & 3) % 3);
     if (method & 32) options.correspondence_method = Correspondence_method::physical;
     if (method & 64) options.fallback.clear();
+    if (method & 128) options.intrinsic_closure = Intrinsic_closure::lengths;
   }
 
   const Outline_check source_check = check_outline(*source), target_check = check_outline(*target);

@@ -130,6 +130,11 @@ struct Morph_options {
   /// lengths and angles but not area, and a uniform scale keeps a valid frame
   /// valid. false: Sederberg et al. as published.
   bool blend_intrinsic_area = true;
+  /// What intrinsic and fuzzy-intrinsic frames correct to close
+  /// (`intrinsic_in_between`). The default shares the correction between
+  /// lengths and angles: with lengths only, as published, short edges fold
+  /// over and 4 more of the shared pairs have invalid frames (doc/quality.md).
+  Intrinsic_closure intrinsic_closure = Intrinsic_closure::lengths_and_angles;
 
   /// Zhang 1996 as printed: the fuzzy correspondence, T through the control
   /// triple of largest smooth_t, collapsed vertices converging, every frame
@@ -141,6 +146,7 @@ struct Morph_options {
     o.collapse = Collapse_rule::converge;
     o.fallback.clear();
     o.blend_intrinsic_area = false;
+    o.intrinsic_closure = Intrinsic_closure::lengths;
     return o;
   }
 };
@@ -291,7 +297,7 @@ private:
   std::vector<Point> in_between(Interpolation_method method, double t) const {
     if (method == Interpolation_method::linear) return linear_in_between(source_points_, target_points_, t);
     if (method == Interpolation_method::intrinsic)
-      return with_blended_area(intrinsic_in_between(source_points_, target_points_, t), t);
+      return with_blended_area(intrinsic_in_between(source_points_, target_points_, t, options_.intrinsic_closure), t);
     const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
     const std::array<double, 2> image = map_(pivot_[0], pivot_[1]);
     const Point moved_pivot{(1 - t) * pivot_[0] + t * image[0], (1 - t) * pivot_[1] + t * image[1]};
@@ -300,7 +306,7 @@ private:
       return Point{moved_pivot[0] + m[0][0] * dx + m[0][1] * dy, moved_pivot[1] + m[1][0] * dx + m[1][1] * dy};
     };
     if (method == Interpolation_method::fuzzy_intrinsic) {
-      std::vector<Point> out = intrinsic_in_between(source_points_, aligned_target_points_, t);
+      std::vector<Point> out = intrinsic_in_between(source_points_, aligned_target_points_, t, options_.intrinsic_closure);
       for (Point& x : out) x = carry(x);
       return with_blended_area(std::move(out), t);
     }

@@ -75,4 +75,5 @@ if [ "$(installed_version)" != "0.4.2" ]; then
   fi
 fi
 
+mkdir -p "$(dirname "$output")"
 NODE_PATH="$prefix/node_modules" node "$script_dir/flubber_frames.js" "$pairs" "$output" ${js_options[@]+"${js_options[@]}"}
