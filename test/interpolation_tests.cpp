@@ -1001,6 +1001,30 @@ BOOST_AUTO_TEST_CASE(the_default_morph_keeps_frames_valid_where_the_paper_folds)
   BOOST_TEST(replaced >= 1u);  // the fallback did something here
 }
 
+// The automatic correspondence falls back too: the physical morph of M into
+// N has invalid frames that no fallback in-between repairs, the fuzzy one
+// none, so the default takes the fuzzy one; E into F keeps the physical one.
+BOOST_AUTO_TEST_CASE(the_automatic_correspondence_prefers_the_morph_with_valid_frames) {
+  std::vector<double> ts;
+  for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
+  const auto m = load<Epick>("glyph_sans_M");
+  const auto n = load<Epick>("glyph_sans_N");
+  Morph_options physical;
+  physical.correspondence_method = Correspondence_method::physical;
+  const Polygon_morpher_2<Epick> forced(m, n, physical);
+  BOOST_TEST(check_frames(forced, ts).invalid_count() >= 1u);
+  const Polygon_morpher_2<Epick> automatic(m, n);
+  BOOST_TEST((automatic.correspondence_method() == Correspondence_method::fuzzy));
+  BOOST_TEST((automatic.options().correspondence_method == Correspondence_method::automatic));
+  BOOST_TEST(check_frames(automatic, ts).all_valid());
+  const Polygon_morpher_2<Epick> e_to_f(load<Epick>("glyph_sans_E"), load<Epick>("glyph_sans_F"));
+  BOOST_TEST((e_to_f.correspondence_method() == Correspondence_method::physical));
+  // Without a fallback nothing is checked, and the sizes alone decide.
+  Morph_options unchecked;
+  unchecked.fallback.clear();
+  BOOST_TEST((Polygon_morpher_2<Epick>(m, n, unchecked).correspondence_method() == Correspondence_method::physical));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // morph_quality: each measure against a case where its value is known.

@@ -11,6 +11,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -167,6 +169,32 @@ void frames_20k_default(::benchmark::State& state) {
 BENCHMARK(frames_20k_default)->Name("frames/100_of_20000_vertices/default_checked")->Unit(::benchmark::kMillisecond)
     ->Iterations(1);
 
+// 9 intrinsic frames (t = 0.1 .. 0.9) between two 20,000-vertex outlines,
+// k to k, closed as published and by lengths and angles (the default's first
+// fallback).
+std::vector<std::array<double, 2>> counter_clockwise_points(const CGAL::Polygon_2<Kernel>& polygon) {
+  std::vector<std::array<double, 2>> points;
+  for (const auto& p : polygon) points.push_back({p.x(), p.y()});
+  if (polygon.is_clockwise_oriented()) std::reverse(points.begin(), points.end());
+  return points;
+}
+
+void intrinsic_frames_20k(::benchmark::State& state, Intrinsic_closure closure) {
+  static const auto source = counter_clockwise_points(resampled("country_canada_10m", 20000));
+  static const auto target = counter_clockwise_points(resampled("country_italy_10m", 20000));
+  for (auto _ : state) {
+    std::size_t points = 0;
+    for (int k = 1; k < 10; ++k) points += intrinsic_in_between(source, target, k / 10.0, closure).size();
+    ::benchmark::DoNotOptimize(points);
+  }
+}
+BENCHMARK_CAPTURE(intrinsic_frames_20k, lengths, Intrinsic_closure::lengths)
+    ->Name("frames/9_intrinsic_of_20000_vertices/lengths")
+    ->Unit(::benchmark::kMillisecond);
+BENCHMARK_CAPTURE(intrinsic_frames_20k, lengths_and_angles, Intrinsic_closure::lengths_and_angles)
+    ->Name("frames/9_intrinsic_of_20000_vertices/lengths_and_angles")
+    ->Unit(::benchmark::kMillisecond);
+
 class Recording_reporter : public ::benchmark::ConsoleReporter {
 public:
   void ReportRuns(const std::vector<Run>& runs) override {
@@ -196,6 +224,11 @@ int main(int argc, char** argv) {
         "dijkstra_one_start/random/2000x1500/iterations:3", 1500, "divide_and_conquer/random/2000x1500", 30000);
   ratio("one band per start / divide and conquer (random)", "one_band_per_start/random/2000x1500/iterations:1", 1,
         "divide_and_conquer/random/2000x1500", 1);
+  if (s.count("frames/9_intrinsic_of_20000_vertices/lengths") &&
+      s.count("frames/9_intrinsic_of_20000_vertices/lengths_and_angles"))
+    std::printf("%-60s %10.2f\n", "intrinsic frame closed by lengths and angles / as published",
+                s.at("frames/9_intrinsic_of_20000_vertices/lengths_and_angles") /
+                    s.at("frames/9_intrinsic_of_20000_vertices/lengths"));
   for (const char* kernel : {"Simple_cartesian<double>", "Epeck", "Simple_cartesian<Exact_rational>"}) {
     const std::string name = std::string("kernel/morph_400x300/") + kernel;
     if (s.count(name) && s.count("kernel/morph_400x300/Epick"))

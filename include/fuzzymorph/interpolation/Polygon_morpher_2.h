@@ -91,7 +91,9 @@ enum class Correspondence_method {
   fuzzy,     ///< the paper's: maximal sim_p
   physical,  ///< least stretching and bending work (Sederberg and Greenwood 1992)
   /// physical where its search stays within `automatic_physical_max_cells`
-  /// (a few seconds), fuzzy beyond (default; doc/quality.md says why)
+  /// (a few seconds), fuzzy beyond; and fuzzy where the physical morph has
+  /// frames at t = 0.1, ..., 0.9 that are not valid outlines, fallback
+  /// included, and the fuzzy morph has fewer (default; doc/quality.md says why)
   automatic
 };
 
@@ -183,6 +185,25 @@ public:
     else
       control_.rule = Control_triple_rule::none;
     prepare();
+    // Automatic: where the physical correspondence's morph has frames that
+    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
+    if (physical_ && options.correspondence_method == Correspondence_method::automatic && !options.fallback.empty()) {
+      const std::size_t invalid = invalid_sample_frames();
+      if (invalid > 0) {
+        Morph_options fuzzy = options;
+        fuzzy.correspondence_method = Correspondence_method::fuzzy;
+        std::optional<Polygon_morpher_2> other;
+        try {
+          other.emplace(source, target, fuzzy);
+        } catch (const Error&) {
+          // The physical morph stands; the fuzzy one was only a candidate.
+        }
+        if (other && other->invalid_sample_frames() < invalid) {
+          *this = std::move(*other);
+          options_.correspondence_method = Correspondence_method::automatic;
+        }
+      }
+    }
   }
 
   /// With the caller's correspondence (`pairs` in input indices, as
@@ -256,13 +277,7 @@ public:
     check_t(t);
     if (t == 0.0) return source_points_;
     if (t == 1.0) return target_points_;
-    std::vector<Point> out = in_between(options_.method, t);
-    if (options_.fallback.empty() || is_valid_frame(out)) return out;
-    for (const Interpolation_method method : options_.fallback) {
-      std::vector<Point> candidate = in_between(method, t);
-      if (is_valid_frame(candidate)) return candidate;
-    }
-    return out;  // no method gives a valid frame here
+    return checked_in_between(t).first;
   }
 
   /// The in-between polygon at t in [0, 1]: exactly the source at 0 and the
@@ -292,6 +307,27 @@ private:
   struct Local {
     double u1, v1, u2, v2;
   };
+
+  /// The frame at t in (0, 1), replaced by the first valid fallback where it
+  /// is not a valid outline; second: whether the frame returned is valid
+  /// (true, unchecked, without a fallback).
+  std::pair<std::vector<Point>, bool> checked_in_between(double t) const {
+    std::vector<Point> out = in_between(options_.method, t);
+    if (options_.fallback.empty() || is_valid_frame(out)) return {std::move(out), true};
+    for (const Interpolation_method method : options_.fallback) {
+      std::vector<Point> candidate = in_between(method, t);
+      if (is_valid_frame(candidate)) return {std::move(candidate), true};
+    }
+    return {std::move(out), false};  // no method gives a valid frame here
+  }
+
+  /// How many of the frames at t = 0.1, ..., 0.9 are not valid outlines,
+  /// fallback included.
+  std::size_t invalid_sample_frames() const {
+    std::size_t invalid = 0;
+    for (int k = 1; k < 10; ++k) invalid += checked_in_between(k / 10.0).second ? 0 : 1;
+    return invalid;
+  }
 
   /// The frame at t in (0, 1) by `method`.
   std::vector<Point> in_between(Interpolation_method method, double t) const {
