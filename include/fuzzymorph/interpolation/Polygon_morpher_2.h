@@ -135,7 +135,7 @@ struct Morph_options {
   /// What intrinsic and fuzzy-intrinsic frames correct to close
   /// (`intrinsic_in_between`). The default shares the correction between
   /// lengths and angles: with lengths only, as published, short edges fold
-  /// over and 4 more of the shared pairs have invalid frames (doc/quality.md).
+  /// over and more of the shared pairs have invalid frames (doc/quality.md).
   Intrinsic_closure intrinsic_closure = Intrinsic_closure::lengths_and_angles;
 
   /// Zhang 1996 as printed: the fuzzy correspondence, T through the control

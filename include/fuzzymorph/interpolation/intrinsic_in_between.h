@@ -199,7 +199,7 @@ class Lengths_and_angles_closure {
 public:
   explicit Lengths_and_angles_closure(const Intrinsic_blend& blend)
       : blend_(blend), n_(blend.length.size()), length_(blend.length), turning_(blend.turning), direction_(n_),
-        p_(n_ + 1), next_length_(n_), next_turning_(n_), trial_length_(n_), trial_turning_(n_) {
+        unit_(n_), p_(n_ + 1), next_length_(n_), next_turning_(n_), trial_length_(n_), trial_turning_(n_) {
     double mean_length = 0, mean_length_change = 0, mean_turning_change = 0;
     for (std::size_t s = 0; s < n_; ++s) {
       mean_length += blend.length[s] / static_cast<double>(n_);
@@ -281,7 +281,8 @@ public:
   }
 
 private:
-  /// Walks the outline (directions and points P_0 = 0 .. P_n) and returns the
+  /// Walks the outline (directions, their unit vectors, and points
+  /// P_0 = 0 .. P_n: the state `row` reads) and returns the
   /// residuals: the gap P_n - P_0 and the total turn's departure from the
   /// blend's.
   std::array<double, 3> evaluate(const std::vector<double>& lengths, const std::vector<double>& turns) {
@@ -290,7 +291,8 @@ private:
     p_[0] = {0, 0};
     double turn_residual = 0;
     for (std::size_t s = 0; s < n_; ++s) {
-      p_[s + 1] = {p_[s][0] + lengths[s] * std::cos(direction_[s]), p_[s][1] + lengths[s] * std::sin(direction_[s])};
+      unit_[s] = {std::cos(direction_[s]), std::sin(direction_[s])};
+      p_[s + 1] = {p_[s][0] + lengths[s] * unit_[s][0], p_[s][1] + lengths[s] * unit_[s][1]};
       if (s > 0) turn_residual += turns[s] - blend_.turning[s];
     }
     return {p_[n_][0], p_[n_][1], turn_residual};
@@ -305,7 +307,7 @@ private:
   /// (`is_length`) or the turn at position s: dP_n/dL_s = u_s,
   /// dP_n/dtheta_s = (P_n - P_s)^perp, d(total turn)/dtheta_s = 1.
   std::array<double, 3> row(std::size_t s, bool is_length) const {
-    if (is_length) return {std::cos(direction_[s]), std::sin(direction_[s]), 0.0};
+    if (is_length) return {unit_[s][0], unit_[s][1], 0.0};
     return {-(p_[n_][1] - p_[s][1]), p_[n_][0] - p_[s][0], 1.0};
   }
 
@@ -338,7 +340,7 @@ private:
   double perimeter_ = 0;
   std::vector<double> length_variance_, turning_variance_;
   std::vector<double> length_, turning_, direction_;
-  std::vector<std::array<double, 2>> p_;
+  std::vector<std::array<double, 2>> unit_, p_;
   std::vector<double> next_length_, next_turning_, trial_length_, trial_turning_;
 };
 
