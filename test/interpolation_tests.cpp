@@ -1001,6 +1001,60 @@ BOOST_AUTO_TEST_CASE(the_default_morph_keeps_frames_valid_where_the_paper_folds)
   BOOST_TEST(replaced >= 1u);  // the fallback did something here
 }
 
+// A fallback frame is put where the frame it replaces was: the intrinsic
+// frame, turned and shifted onto it (least squares), so the vertex paths do
+// not jump to where the intrinsic method places its frames.
+BOOST_AUTO_TEST_CASE(a_fallback_frame_is_placed_rigidly_onto_the_frame_it_replaces) {
+  const auto distance = [](const Point& a, const Point& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); };
+  const auto cow = load<Epick>("icon_cow");
+  const auto deer = load<Epick>("icon_deer");
+  Morph_options options;
+  options.correspondence_method = Correspondence_method::physical;
+  options.fallback = {Interpolation_method::intrinsic};
+  const Polygon_morpher_2<Epick> placed(cow, deer, options);
+  options.fallback.clear();
+  const Polygon_morpher_2<Epick> unchecked(cow, deer, options);
+  options.method = Interpolation_method::intrinsic;
+  const Polygon_morpher_2<Epick> intrinsic(cow, deer, options);
+  std::size_t compared = 0;
+  for (int k = 1; k < 10; ++k) {
+    const double t = k / 10.0;
+    const std::vector<Point> own = unchecked.vertices_at(t), other = intrinsic.vertices_at(t);
+    if (check_outline(to_polygon<Epick>(own)).is_valid() || !check_outline(to_polygon<Epick>(other)).is_valid())
+      continue;
+    ++compared;
+    const std::vector<Point> frame = placed.vertices_at(t);
+    BOOST_REQUIRE_EQUAL(frame.size(), other.size());
+    const std::size_t n = frame.size();
+    // Rigid: every distance between consecutive vertices and across the
+    // outline is the intrinsic frame's.
+    double size = 0;
+    for (std::size_t i = 0; i < n; ++i) size = std::max(size, distance(other[i], other[0]));
+    for (std::size_t i = 0; i < n; ++i) {
+      BOOST_TEST(std::abs(distance(frame[i], frame[(i + 1) % n]) - distance(other[i], other[(i + 1) % n])) <=
+                 1e-9 * size);
+      BOOST_TEST(std::abs(distance(frame[i], frame[(i + n / 2) % n]) - distance(other[i], other[(i + n / 2) % n])) <=
+                 1e-9 * size);
+    }
+    // Onto the replaced frame: the same vertex centroid, and the turn that
+    // fits best (no cross moment left between the two).
+    Point c_frame{0, 0}, c_own{0, 0};
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 2; ++a) c_frame[a] += frame[i][a] / static_cast<double>(n), c_own[a] += own[i][a] / static_cast<double>(n);
+    BOOST_TEST(distance(c_frame, c_own) <= 1e-9 * size);
+    double dot = 0, cross = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double fx = frame[i][0] - c_own[0], fy = frame[i][1] - c_own[1];
+      const double ox = own[i][0] - c_own[0], oy = own[i][1] - c_own[1];
+      dot += fx * ox + fy * oy;
+      cross += fx * oy - fy * ox;
+    }
+    BOOST_TEST(dot > 0);
+    BOOST_TEST(std::abs(cross) <= 1e-9 * dot);
+  }
+  BOOST_TEST(compared >= 1u);  // the intrinsic fallback replaced frames here
+}
+
 // The automatic correspondence falls back too: the physical morph of M into
 // N has invalid frames that no fallback in-between repairs, the fuzzy one
 // none, so the default takes the fuzzy one; E into F keeps the physical one.

@@ -289,15 +289,24 @@ std::string csv_report(const std::vector<Result>& results) {
 }
 
 /// One pair: a row of small SVG frames per method, all on one scale; invalid
-/// frames in red.
+/// frames in red. The scale is that of the two outlines (the first and last
+/// frames), with room around them: a frame that blows up is cut at its cell's
+/// edge instead of shrinking every other frame of the pair to a dot.
 std::string html_pair(const std::string& pair, const std::vector<const Result*>& rows) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (const Result* r : rows)
-    for (const Points& f : r->strip)
-      for (const auto& p : f)
+  for (const Result* r : rows) {
+    if (r->strip.empty()) continue;
+    for (const Points* f : {&r->strip.front(), &r->strip.back()})
+      for (const auto& p : *f)
         x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
-  const double cell = 96, margin = 4;
-  const double scale = std::isfinite(x0) ? (cell - 2 * margin) / std::max({x1 - x0, y1 - y0, 1e-300}) : 1.0;
+  }
+  const double cell = 96, margin = 4, room = 0.2;  // room: a fifth of the outlines' extent on each side
+  const double extent = std::isfinite(x0) ? std::max({x1 - x0, y1 - y0, 1e-300}) : 1.0;
+  const double scale = (cell - 2 * margin) / ((1 + 2 * room) * extent);
+  if (std::isfinite(x0)) {  // the outlines centred in the cell
+    x0 -= ((1 + 2 * room) * extent - (x1 - x0)) / 2;
+    y0 -= ((1 + 2 * room) * extent - (y1 - y0)) / 2;
+  }
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
   out << "<section><h2>" << html_escape(pair) << "</h2>\n<table>\n";
@@ -308,7 +317,7 @@ std::string html_pair(const std::string& pair, const std::vector<const Result*>&
       continue;
     }
     for (std::size_t k = 0; k < r->strip.size(); ++k) {
-      out << "<td><svg width=\"" << cell << "\" height=\"" << cell << "\"><polygon class=\""
+      out << "<td><svg width=\"" << cell << "\" height=\"" << cell << "\" overflow=\"hidden\"><polygon class=\""
           << (r->strip_valid[k] ? "valid" : "invalid") << "\" points=\"";
       for (const auto& p : r->strip[k])
         out << margin + (p[0] - x0) * scale << ',' << cell - margin - (p[1] - y0) * scale << ' ';
@@ -328,7 +337,7 @@ std::string html_report(const std::vector<std::string>& pairs, const std::vector
       "<style>body{font-family:sans-serif} td{padding:0} th{text-align:left;padding-right:8px;font-weight:normal}"
       " polygon.valid{fill:#cde;stroke:#246;stroke-width:0.7} polygon.invalid{fill:#fcc;stroke:#c00;stroke-width:1}"
       " .numbers{font-size:12px;padding-left:8px} .failed{color:#c00} pre{font-size:12px}</style></head><body>\n"
-      "<h1>fuzzymorph quality benchmark</h1>\n<p>Frames in red are not valid outlines (decided exactly).</p>\n<pre>" +
+      "<h1>fuzzymorph quality benchmark</h1>\n<p>Frames in red are not valid outlines (decided exactly). Each pair is drawn on the scale of its two outlines; a frame that outgrows them is cut at its cell's edge.</p>\n<pre>" +
       html_escape(summary) + "</pre>\n";
   for (const std::string& pair : pairs) {
     std::vector<const Result*> rows;

@@ -316,9 +316,37 @@ private:
     if (options_.fallback.empty() || is_valid_frame(out)) return {std::move(out), true};
     for (const Interpolation_method method : options_.fallback) {
       std::vector<Point> candidate = in_between(method, t);
-      if (is_valid_frame(candidate)) return {std::move(candidate), true};
+      if (!is_valid_frame(candidate)) continue;
+      // Placed where the frame it replaces is, so the vertex paths do not
+      // jump to where the other method puts its frames; checked again, as
+      // rounding can make a frame that nearly touches itself cross.
+      std::vector<Point> placed = fitted_onto(candidate, out);
+      return {is_valid_frame(placed) ? std::move(placed) : std::move(candidate), true};
     }
     return {std::move(out), false};  // no method gives a valid frame here
+  }
+
+  /// `moving` turned and shifted onto `fixed`, in least squares over the
+  /// corresponding points (the same count).
+  static std::vector<Point> fitted_onto(std::vector<Point> moving, const std::vector<Point>& fixed) {
+    const double n = static_cast<double>(moving.size());
+    Point cm{0, 0}, cf{0, 0};
+    for (std::size_t k = 0; k < moving.size(); ++k)
+      for (int i = 0; i < 2; ++i) cm[i] += moving[k][i] / n, cf[i] += fixed[k][i] / n;
+    double dot = 0, cross = 0;
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      const double mx = moving[k][0] - cm[0], my = moving[k][1] - cm[1];
+      const double fx = fixed[k][0] - cf[0], fy = fixed[k][1] - cf[1];
+      dot += mx * fx + my * fy;
+      cross += mx * fy - my * fx;
+    }
+    const double norm = std::hypot(dot, cross);
+    const double c = norm > 0 ? dot / norm : 1, s = norm > 0 ? cross / norm : 0;
+    for (Point& p : moving) {
+      const double x = p[0] - cm[0], y = p[1] - cm[1];
+      p = {cf[0] + c * x - s * y, cf[1] + s * x + c * y};
+    }
+    return moving;
   }
 
   /// How many of the frames at t = 0.1, ..., 0.9 are not valid outlines,
