@@ -986,15 +986,21 @@ BOOST_AUTO_TEST_CASE(the_default_morph_keeps_frames_valid_where_the_paper_folds)
   BOOST_TEST((fine.correspondence_method() == Correspondence_method::physical));
   BOOST_TEST((fine.control_triple().rule == Control_triple_rule::none));
   BOOST_TEST(check_frames(fine, ts).all_valid());
-  // The fallback only replaces frames that are not valid outlines.
-  Morph_options plain;
+  // The fallback only replaces frames that are not valid outlines (one
+  // correspondence for both: without a fallback the automatic choice has no
+  // validity to go by).
+  Morph_options checked;
+  checked.correspondence_method = Correspondence_method::physical;
+  const Polygon_morpher_2<Epick> repaired(cow, deer, checked);
+  BOOST_TEST(check_frames(repaired, ts).all_valid());
+  Morph_options plain = checked;
   plain.fallback.clear();
   const Polygon_morpher_2<Epick> unchecked(cow, deer, plain);
   std::size_t replaced = 0;
   for (const double t : ts) {
     const CGAL::Polygon_2<Epick> own = unchecked.polygon_at(t);
     if (check_outline(own).is_valid())
-      BOOST_TEST((points_of(own) == points_of(fine.polygon_at(t))), t);
+      BOOST_TEST((points_of(own) == points_of(repaired.polygon_at(t))), t);
     else
       ++replaced;
   }
@@ -1079,6 +1085,36 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_prefers_the_morph_with_valid_f
   BOOST_TEST((Polygon_morpher_2<Epick>(m, n, unchecked).correspondence_method() == Correspondence_method::physical));
 }
 
+// The least-work start does not see where the outlines are: it turns the
+// morph of Colorado into Wyoming (two rectangles) by about 98 degrees, the
+// square into the triangle by 113 and the bison into the cow by 91. The
+// automatic correspondence also searches through vertices at the same place
+// of both outlines and turns far less, with no more invalid frames; a copy
+// turned on purpose keeps its turn.
+BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_in_one_frame) {
+  std::vector<double> ts;
+  for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
+  const std::pair<const char*, const char*> pairs[] = {
+      {"state_colorado", "state_wyoming"}, {"prim_square", "prim_triangle"}, {"icon_bison", "icon_cow"}};
+  for (const auto& [from, to] : pairs) {
+    Morph_options least_work;
+    least_work.anchor_by_position = false;
+    const Polygon_morpher_2<Epick> spinning(load<Epick>(from), load<Epick>(to), least_work);
+    const Polygon_morpher_2<Epick> automatic(load<Epick>(from), load<Epick>(to));
+    BOOST_TEST(std::abs(spinning.decomposition().theta) > 60, from);
+    BOOST_TEST(std::abs(automatic.decomposition().theta) < 35, from);
+    BOOST_TEST((automatic.correspondence_method() == Correspondence_method::physical), from);
+    BOOST_TEST(check_frames(automatic, ts).invalid_count() <= check_frames(spinning, ts).invalid_count(), from);
+    std::vector<std::vector<Point>> turning, still;
+    for (double t : ts) turning.push_back(spinning.vertices_at(t)), still.push_back(automatic.vertices_at(t));
+    BOOST_TEST(morph_quality(still, ts).turn_degrees < morph_quality(turning, ts).turn_degrees, from);
+  }
+  const Ring cow = load_ring("icon_cow");
+  const Polygon_morpher_2<Epick> turned(to_polygon<Epick>(cow),
+                                        to_polygon<Epick>(similarity_transform(cow, 1.5, 90, 200, 50)));
+  BOOST_TEST(turned.decomposition().theta == 90.0, tt::tolerance(1e-6));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // morph_quality: each measure against a case where its value is known.
@@ -1105,6 +1141,7 @@ BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shri
   BOOST_TEST(still.edge_length_distortion < 1e-12);
   BOOST_TEST(still.angle_distortion_degrees < 1e-9);
   BOOST_TEST(still.path_roughness < 1e-12);
+  BOOST_TEST(still.turn_degrees < 1e-9);
 
   const Polygon_morpher_2<Epick> half_turn(to_polygon<Epick>(e),
                                            to_polygon<Epick>(similarity_transform(e, 1, 180, 0, 0)), options);
@@ -1113,6 +1150,7 @@ BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shri
   BOOST_TEST(shrunk.area_deviation == 1.0, tt::tolerance(1e-9));
   BOOST_TEST(shrunk.edge_length_distortion == 1.0, tt::tolerance(1e-9));
   BOOST_TEST(shrunk.path_roughness < 1e-12);  // straight paths at even speed
+  BOOST_TEST(shrunk.turn_degrees < 1e-9);        // linear frames are the blend
 
   // The fuzzy morph of the half turn is rigid: no area or length change, but
   // its vertex paths are arcs.
@@ -1124,6 +1162,10 @@ BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shri
   BOOST_TEST(rigid.edge_length_distortion < 1e-9);
   BOOST_TEST(rigid.angle_distortion_degrees < 1e-7);
   BOOST_TEST(rigid.path_roughness > 0.01);
+  // At t = 0.4 the blend is the E at a fifth of its size, unturned, and the
+  // frame the E turned by 72 degrees; at 0.6 both are turned on (the blend by
+  // 180, the frame by 108); at 0.5 the blend is a point and has no turn.
+  BOOST_TEST(rigid.turn_degrees == 72.0, tt::tolerance(1e-6));
 }
 
 BOOST_AUTO_TEST_CASE(bad_frames_are_rejected) {

@@ -86,7 +86,9 @@ std::vector<Method> library_methods() {
           {"default, intrinsic area as published", default_with([](Morph_options& o) { o.blend_intrinsic_area = false; })},
           {"default, converging collapse", default_with([](Morph_options& o) { o.collapse = Collapse_rule::converge; })},
           {"default, intrinsic closed by lengths",
-           default_with([](Morph_options& o) { o.intrinsic_closure = Intrinsic_closure::lengths; })}};
+           default_with([](Morph_options& o) { o.intrinsic_closure = Intrinsic_closure::lengths; })},
+          {"default, least work over all starts",
+           default_with([](Morph_options& o) { o.anchor_by_position = false; })}};
 }
 
 struct Result {
@@ -222,12 +224,12 @@ std::string markdown_report(const std::vector<std::string>& methods, const std::
   out << "### Summary over " << pair_count << " pairs, " << frames << " frames each\n\n"
       << "| method | pairs run | pairs with every frame valid | invalid frames | median area deviation | "
          "median least area ratio | median edge-length distortion | median angle distortion (deg) | "
-         "median path roughness | total time (s) |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|\n";
+         "median path roughness | median turn (deg) | total time (s) |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& method : methods) {
     std::size_t run = 0, clean = 0, invalid = 0;
     double seconds = 0;
-    std::vector<double> area, ratio, edge, angle, rough;
+    std::vector<double> area, ratio, edge, angle, rough, turn;
     for (const Result& r : results) {
       if (r.method != method || r.error) continue;
       ++run;
@@ -239,27 +241,29 @@ std::string markdown_report(const std::vector<std::string>& methods, const std::
       edge.push_back(r.quality.edge_length_distortion);
       angle.push_back(r.quality.angle_distortion_degrees);
       rough.push_back(r.quality.path_roughness);
+      turn.push_back(r.quality.turn_degrees);
     }
     out << "| " << method << " | " << run << " | " << clean << " | " << invalid << " | " << number(median(area))
         << " | " << number(median(ratio)) << " | " << number(median(edge)) << " | " << number(median(angle), 3)
-        << " | " << number(median(rough)) << " | " << number(seconds, 3) << " |\n";
+        << " | " << number(median(rough)) << " | " << number(median(turn), 3) << " | " << number(seconds, 3)
+        << " |\n";
   }
   out << "\n### Per pair\n\n"
       << "| pair | method | invalid frames | area deviation | least area ratio | edge-length distortion | "
-         "angle distortion (deg) | path roughness | time (ms) |\n"
-      << "|---|---|---|---|---|---|---|---|---|\n";
+         "angle distortion (deg) | path roughness | turn (deg) | time (ms) |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Result& r : results) {
     out << "| " << r.pair << " | " << r.method << " | ";
     if (r.error) {
       std::string reason = *r.error;
       std::replace(reason.begin(), reason.end(), '|', '/');
-      out << "failed: " << reason << " | | | | | | |\n";
+      out << "failed: " << reason << " | | | | | | | |\n";
       continue;
     }
     out << r.invalid << " of " << r.frames << " | " << number(r.quality.area_deviation) << " | "
         << number(r.quality.least_area_ratio) << " | " << number(r.quality.edge_length_distortion) << " | "
         << number(r.quality.angle_distortion_degrees, 3) << " | " << number(r.quality.path_roughness) << " | "
-        << number(r.seconds * 1e3, 3) << " |\n";
+        << number(r.quality.turn_degrees, 3) << " | " << number(r.seconds * 1e3, 3) << " |\n";
   }
   return out.str();
 }
@@ -273,17 +277,18 @@ std::string csv_quote(const std::string& text) {
 std::string csv_report(const std::vector<Result>& results) {
   std::ostringstream out;
   out << "pair_id,method,status,frames,points,invalid_frames,area_deviation,least_area_ratio,"
-         "edge_length_distortion,angle_distortion_degrees,path_roughness,seconds,error\n";
+         "edge_length_distortion,angle_distortion_degrees,path_roughness,turn_degrees,seconds,error\n";
   out << std::setprecision(9);
   for (const Result& r : results) {
     out << csv_quote(r.pair) << ',' << csv_quote(r.method) << ',';
     if (r.error) {
-      out << "failed,,,,,,,,,," << csv_quote(*r.error) << '\n';
+      out << "failed,,,,,,,,,,," << csv_quote(*r.error) << '\n';
       continue;
     }
     out << "ok," << r.frames << ',' << r.points << ',' << r.invalid << ',' << r.quality.area_deviation << ','
         << r.quality.least_area_ratio << ',' << r.quality.edge_length_distortion << ','
-        << r.quality.angle_distortion_degrees << ',' << r.quality.path_roughness << ',' << r.seconds << ",\n";
+        << r.quality.angle_distortion_degrees << ',' << r.quality.path_roughness << ','
+        << r.quality.turn_degrees << ',' << r.seconds << ",\n";
   }
   return out.str();
 }
@@ -410,7 +415,7 @@ Command_action add_bench_quality_command(CLI::App& app) {
       "Run every method (fuzzy, physical correspondence; fuzzy, linear, intrinsic in-betweens) on every\n"
       "pair of PAIRS.tsv and report, per pair and method: invalid frames (decided exactly), area\n"
       "deviation from the blend of the end areas, least area ratio, edge-length and turning-angle\n"
-      "distortion against their blends, path roughness and time; then medians per method.");
+      "distortion against their blends, path roughness, turn and time; then medians per method.");
   command->add_option("pairs", options->pairs_path, "pairs file (pair_id, source_file, target_file, note)")
       ->capture_default_str();
   command->add_option("--frames", options->frames, "frames per morph, t = k / (N - 1)")->capture_default_str();

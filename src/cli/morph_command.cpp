@@ -296,9 +296,10 @@ Command_action add_morph_command(CLI::App& app) {
                       "changes between the outlines) or lengths (Sederberg et al. 1993 as published; --paper)")
       ->check(CLI::IsMember({"lengths", "lengths-and-angles"}));
   command->add_option("--correspondence", options->correspondence,
-                      "auto (default: physical up to 5e8 cells of search, fuzzy beyond or where its morph has\n"
+                      "auto (default: physical up to 5e8 cells of search, also through vertices at the same place\n"
+                      "of both outlines where that turns the morph less; fuzzy beyond, or where its morph has\n"
                       "fewer invalid frames), fuzzy (the paper: maximal sim_p) or physical (least stretching and\n"
-                      "bending work, Sederberg and Greenwood 1992)")
+                      "bending work over all starts, Sederberg and Greenwood 1992)")
       ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
   command->add_option("--transformation", options->transformation,
                       "T: affine (default: least squares over every pair), similarity (least squares,\n"

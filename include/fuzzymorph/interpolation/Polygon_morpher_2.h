@@ -50,6 +50,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -93,13 +94,70 @@ enum class Correspondence_method {
   /// physical where its search stays within `automatic_physical_max_cells`
   /// (a few seconds), fuzzy beyond; and fuzzy where the physical morph has
   /// frames at t = 0.1, ..., 0.9 that are not valid outlines, fallback
-  /// included, and the fuzzy morph has fewer (default; doc/quality.md says why)
+  /// included, and the fuzzy morph has fewer (default; doc/quality.md says
+  /// why). The physical search is also run through pairs of vertices that lie
+  /// at the same place of both outlines (`internal::positional_anchors`), and
+  /// the least-work one of those is taken where its morph has fewer invalid
+  /// sample frames, or as many, turns less, and costs at most
+  /// `automatic_anchor_work_ratio` times the least work over all starts.
   automatic
 };
 
 /// `Correspondence_method::automatic` uses the physical correspondence up to
 /// this many cells of dynamic programming (M (M - N + 1) per start, N starts).
 constexpr double automatic_physical_max_cells = 5e8;
+
+/// How much more work than the least over all starts a correspondence
+/// through a positional anchor may cost and still be preferred for turning
+/// less. The stretching and bending work does not see where the outlines
+/// are: where they are alike up to a turn (two rectangles, a Z and an S) or
+/// unlike, the least-work start can turn the morph by 90 to 180 degrees.
+/// With a copy turned on purpose, the anchored search costs far more than
+/// the least work and the turn stays.
+constexpr double automatic_anchor_work_ratio = 1.5;
+
+namespace internal {
+
+/// Up to 8 pairs (input indices) of the outlines' vertices at the same
+/// place: the source vertices farthest in 8 directions, each with the target
+/// vertex nearest to it, both outlines moved to their area centroid and
+/// scaled to unit area (not turned).
+template <class K>
+std::vector<Vertex_pair> positional_anchors(const Normalized_outline<K>& source, const Normalized_outline<K>& target) {
+  using Point = std::array<double, 2>;
+  const auto placed = [](const Normalized_outline<K>& outline) {
+    std::vector<Point> p;
+    p.reserve(outline.size());
+    for (const auto& q : outline.polygon) p.push_back({CGAL::to_double(q.x()), CGAL::to_double(q.y())});
+    const Point c = area_centroid(p);
+    const double s = std::sqrt(std::abs(signed_area(p)));
+    if (!(s > 0)) return std::vector<Point>{};
+    for (Point& q : p) q = {(q[0] - c[0]) / s, (q[1] - c[1]) / s};
+    return p;
+  };
+  const std::vector<Point> a = placed(source), b = placed(target);
+  std::vector<Vertex_pair> anchors;
+  if (a.empty() || b.empty()) return anchors;
+  const double directions[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+  for (const auto& d : directions) {
+    std::size_t i = 0, j = 0;
+    for (std::size_t k = 1; k < a.size(); ++k)
+      if (a[k][0] * d[0] + a[k][1] * d[1] > a[i][0] * d[0] + a[i][1] * d[1]) i = k;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const double gap = std::hypot(b[k][0] - a[i][0], b[k][1] - a[i][1]);
+      if (gap < nearest) nearest = gap, j = k;
+    }
+    const Vertex_pair pair{source.input_index[i], target.input_index[j]};
+    if (std::find_if(anchors.begin(), anchors.end(), [&](const Vertex_pair& p) {
+          return p.source == pair.source && p.target == pair.target;
+        }) == anchors.end())
+      anchors.push_back(pair);
+  }
+  return anchors;
+}
+
+}  // namespace internal
 
 /// Where the affine transformation T comes from.
 enum class Transformation_rule {
@@ -114,6 +172,10 @@ enum class Transformation_rule {
 struct Morph_options {
   Correspondence_options correspondence{};
   Correspondence_method correspondence_method = Correspondence_method::automatic;
+  /// With `Correspondence_method::automatic`: also search through vertices
+  /// at the same place of both outlines, for a morph that turns less (see
+  /// `automatic_anchor_work_ratio`). false: the least work over all starts.
+  bool anchor_by_position = true;
   /// Used by `Correspondence_method::physical`.
   Physical_work_weights physical_work{};
   Interpolation_method method = Interpolation_method::fuzzy;
@@ -185,9 +247,37 @@ public:
     else
       control_.rule = Control_triple_rule::none;
     prepare();
+    const bool automatic = options.correspondence_method == Correspondence_method::automatic;
+    // Automatic: a correspondence through a positional anchor, where it turns
+    // the morph less at a bounded cost in work, or has fewer invalid frames.
+    if (physical_ && automatic && options.anchor_by_position && !options.fallback.empty() &&
+        !options.correspondence.hint) {
+      std::optional<Polygon_morpher_2> anchored;
+      for (const Vertex_pair& anchor : internal::positional_anchors(source_, target_)) {
+        Morph_options through = options;
+        through.correspondence_method = Correspondence_method::physical;
+        through.correspondence.hint = anchor;
+        try {
+          Polygon_morpher_2 candidate(source, target, through);
+          if (!anchored || candidate.correspondence_.cost < anchored->correspondence_.cost)
+            anchored.emplace(std::move(candidate));
+        } catch (const Error&) {
+          // Only a candidate: the morph over all starts stands.
+        }
+      }
+      if (anchored) {
+        const std::size_t own = invalid_sample_frames(), theirs = anchored->invalid_sample_frames();
+        const bool turns_less = std::abs(anchored->decomposition_.theta) < std::abs(decomposition_.theta) &&
+                                anchored->correspondence_.cost <= automatic_anchor_work_ratio * correspondence_.cost;
+        if (theirs < own || (theirs == own && turns_less)) {
+          *this = std::move(*anchored);
+          options_ = options;
+        }
+      }
+    }
     // Automatic: where the physical correspondence's morph has frames that
     // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
-    if (physical_ && options.correspondence_method == Correspondence_method::automatic && !options.fallback.empty()) {
+    if (physical_ && automatic && !options.fallback.empty()) {
       const std::size_t invalid = invalid_sample_frames();
       if (invalid > 0) {
         Morph_options fuzzy = options;

@@ -20,7 +20,13 @@
 // - path roughness: max over points and inner frames of the second difference
 //   |X(t_{i+1}) - 2 X(t_i) + X(t_{i-1})| divided by the outlines' size (the
 //   larger bounding-box diagonal of the end frames); 0 for straight paths at
-//   uniform speed.
+//   uniform speed;
+// - turn: max over t of the angle of the rotation that best takes the straight
+//   blend of the end frames, (1 - t) X0 + t X1, onto the in-between (least
+//   squares about their centroids), in degrees; 0 for linear in-betweens.
+//   Between outlines drawn in one frame (maps, glyphs) it is how far the
+//   in-betweens spin; between a shape and a copy turned on purpose it is that
+//   turn, as it should be.
 //
 // Validity is not measured here: `check_frames` decides it exactly.
 #ifndef FUZZYMORPH_QUALITY_MORPH_QUALITY_H
@@ -46,6 +52,7 @@ struct Morph_quality {
   double edge_length_distortion = 0;
   double angle_distortion_degrees = 0;
   double path_roughness = 0;
+  double turn_degrees = 0;
 };
 
 namespace internal {
@@ -92,6 +99,26 @@ inline Morph_quality morph_quality(const std::vector<std::vector<std::array<doub
     }
     q.edge_length_distortion = std::max(q.edge_length_distortion, total > 0 ? deviation / total : 0.0);
     q.angle_distortion_degrees = std::max(q.angle_distortion_degrees, angles / static_cast<double>(n) * degrees);
+    {
+      std::array<double, 2> cb{0, 0}, cf{0, 0};
+      for (std::size_t k = 0; k < n; ++k)
+        for (int c = 0; c < 2; ++c) {
+          cb[c] += ((1 - t) * first[k][c] + t * last[k][c]) / static_cast<double>(n);
+          cf[c] += frame[k][c] / static_cast<double>(n);
+        }
+      double dot = 0, cross = 0, spread = 0;
+      for (std::size_t k = 0; k < n; ++k) {
+        const double bx = (1 - t) * first[k][0] + t * last[k][0] - cb[0], by = (1 - t) * first[k][1] + t * last[k][1] - cb[1];
+        const double fx = frame[k][0] - cf[0], fy = frame[k][1] - cf[1];
+        dot += bx * fx + by * fy;
+        cross += bx * fy - by * fx;
+        spread = std::max(spread, std::hypot(bx, by));
+      }
+      // A blend collapsed to a point (up to rounding) has no orientation to
+      // turn from.
+      if (spread > 1e-9 * size && std::hypot(dot, cross) > 0)
+        q.turn_degrees = std::max(q.turn_degrees, std::abs(std::atan2(cross, dot)) * degrees);
+    }
     for (std::size_t k = 0; k < n; ++k) {
       const auto &a = frames[f - 1][k], &b = frame[k], &c = frames[f + 1][k];
       // Uneven steps in t: the second difference of the path sampled at ts,
