@@ -297,9 +297,9 @@ Command_action add_morph_command(CLI::App& app) {
       ->check(CLI::IsMember({"lengths", "lengths-and-angles"}));
   command->add_option("--correspondence", options->correspondence,
                       "auto (default: physical up to 5e8 cells of search, also through vertices at the same place\n"
-                      "of both outlines where that turns the morph less; fuzzy beyond, or where its morph has\n"
-                      "fewer invalid frames), fuzzy (the paper: maximal sim_p) or physical (least stretching and\n"
-                      "bending work over all starts, Sederberg and Greenwood 1992)")
+                      "of both outlines where that turns the morph at least 20 degrees less; fuzzy beyond, or\n"
+                      "where its morph has fewer invalid frames), fuzzy (the paper: maximal sim_p) or physical\n"
+                      "(least stretching and bending work over all starts, Sederberg and Greenwood 1992)")
       ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
   command->add_option("--transformation", options->transformation,
                       "T: affine (default: least squares over every pair), similarity (least squares,\n"

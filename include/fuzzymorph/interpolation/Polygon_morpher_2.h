@@ -98,7 +98,8 @@ enum class Correspondence_method {
   /// why). The physical search is also run through pairs of vertices that lie
   /// at the same place of both outlines (`internal::positional_anchors`), and
   /// the least-work one of those is taken where its morph has fewer invalid
-  /// sample frames, or as many, turns less, and costs at most
+  /// sample frames, or as many, turns at least
+  /// `automatic_anchor_least_turn_saved` degrees less, and costs at most
   /// `automatic_anchor_work_ratio` times the least work over all starts.
   automatic
 };
@@ -115,6 +116,14 @@ constexpr double automatic_physical_max_cells = 5e8;
 /// With a copy turned on purpose, the anchored search costs far more than
 /// the least work and the turn stays.
 constexpr double automatic_anchor_work_ratio = 1.5;
+
+/// How many degrees less than the least-work morph's T an anchored morph's T
+/// must turn to be preferred for it. Correspondences of nearly equal work
+/// differ in their fitted turn by a few degrees, and such a difference is no
+/// reason to give up the least work (on the shared pairs, L into T turns 73
+/// instead of 78 degrees through an anchor, with five times the area
+/// deviation).
+constexpr double automatic_anchor_least_turn_saved = 20.0;
 
 namespace internal {
 
@@ -267,7 +276,8 @@ public:
       }
       if (anchored) {
         const std::size_t own = invalid_sample_frames(), theirs = anchored->invalid_sample_frames();
-        const bool turns_less = std::abs(anchored->decomposition_.theta) < std::abs(decomposition_.theta) &&
+        const bool turns_less = std::abs(anchored->decomposition_.theta) <=
+                                    std::abs(decomposition_.theta) - automatic_anchor_least_turn_saved &&
                                 anchored->correspondence_.cost <= automatic_anchor_work_ratio * correspondence_.cost;
         if (theirs < own || (theirs == own && turns_less)) {
           *this = std::move(*anchored);
