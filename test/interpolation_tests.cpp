@@ -1046,7 +1046,10 @@ BOOST_AUTO_TEST_CASE(a_fallback_frame_is_placed_rigidly_onto_the_frame_it_replac
     // fits best (no cross moment left between the two).
     Point c_frame{0, 0}, c_own{0, 0};
     for (std::size_t i = 0; i < n; ++i)
-      for (int a = 0; a < 2; ++a) c_frame[a] += frame[i][a] / static_cast<double>(n), c_own[a] += own[i][a] / static_cast<double>(n);
+      for (int a = 0; a < 2; ++a) {
+        c_frame[a] += frame[i][a] / static_cast<double>(n);
+        c_own[a] += own[i][a] / static_cast<double>(n);
+      }
     BOOST_TEST(distance(c_frame, c_own) <= 1e-9 * size);
     double dot = 0, cross = 0;
     for (std::size_t i = 0; i < n; ++i) {

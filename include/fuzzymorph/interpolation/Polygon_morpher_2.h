@@ -95,12 +95,13 @@ enum class Correspondence_method {
   /// (a few seconds), fuzzy beyond; and fuzzy where the physical morph has
   /// frames at t = 0.1, ..., 0.9 that are not valid outlines, fallback
   /// included, and the fuzzy morph has fewer (default; doc/quality.md says
-  /// why). The physical search is also run through pairs of vertices that lie
-  /// at the same place of both outlines (`internal::positional_anchors`), and
-  /// the least-work one of those is taken where its morph has fewer invalid
-  /// sample frames, or as many, turns at least
-  /// `automatic_anchor_least_turn_saved` degrees less, and costs at most
-  /// `automatic_anchor_work_ratio` times the least work over all starts.
+  /// why). Within the physical search's size, the search (and that of the
+  /// fuzzy candidate) is also run through pairs of vertices at the same
+  /// place of both outlines (`internal::positional_anchors`): of the morphs
+  /// with the fewest invalid sample frames, the one that turns least among
+  /// those costing at most `automatic_anchor_work_ratio` times the least is
+  /// taken where it turns at least `automatic_anchor_least_turn_saved`
+  /// degrees less than the least-cost one.
   automatic
 };
 
@@ -257,34 +258,9 @@ public:
       control_.rule = Control_triple_rule::none;
     prepare();
     const bool automatic = options.correspondence_method == Correspondence_method::automatic;
-    // Automatic: a correspondence through a positional anchor, where it turns
-    // the morph less at a bounded cost in work, or has fewer invalid frames.
-    if (physical_ && automatic && options.anchor_by_position && !options.fallback.empty() &&
-        !options.correspondence.hint) {
-      std::optional<Polygon_morpher_2> anchored;
-      for (const Vertex_pair& anchor : internal::positional_anchors(source_, target_)) {
-        Morph_options through = options;
-        through.correspondence_method = Correspondence_method::physical;
-        through.correspondence.hint = anchor;
-        try {
-          Polygon_morpher_2 candidate(source, target, through);
-          if (!anchored || candidate.correspondence_.cost < anchored->correspondence_.cost)
-            anchored.emplace(std::move(candidate));
-        } catch (const Error&) {
-          // Only a candidate: the morph over all starts stands.
-        }
-      }
-      if (anchored) {
-        const std::size_t own = invalid_sample_frames(), theirs = anchored->invalid_sample_frames();
-        const bool turns_less = std::abs(anchored->decomposition_.theta) <=
-                                    std::abs(decomposition_.theta) - automatic_anchor_least_turn_saved &&
-                                anchored->correspondence_.cost <= automatic_anchor_work_ratio * correspondence_.cost;
-        if (theirs < own || (theirs == own && turns_less)) {
-          *this = std::move(*anchored);
-          options_ = options;
-        }
-      }
-    }
+    // Only within the physical search's size: beyond it each anchor would be
+    // a fuzzy search of one start over outlines of many thousand vertices.
+    if (automatic && physical_) take_anchored_if_better(source, target);
     // Automatic: where the physical correspondence's morph has frames that
     // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
     if (physical_ && automatic && !options.fallback.empty()) {
@@ -298,6 +274,7 @@ public:
         } catch (const Error&) {
           // The physical morph stands; the fuzzy one was only a candidate.
         }
+        if (other) other->take_anchored_if_better(source, target);
         if (other && other->invalid_sample_frames() < invalid) {
           *this = std::move(*other);
           options_.correspondence_method = Correspondence_method::automatic;
@@ -404,6 +381,59 @@ public:
   std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const { return internal::sample_frames(*this, count); }
 
 private:
+  /// The automatic correspondence's positional anchors. Of this morph and
+  /// the morphs through each anchor (the same correspondence method), those
+  /// with the fewest invalid sample frames are kept; of these, the one of
+  /// least cost is the reference, and the one that turns least among those
+  /// costing at most `automatic_anchor_work_ratio` times the reference is
+  /// taken where it turns at least `automatic_anchor_least_turn_saved`
+  /// degrees less than the reference.
+  void take_anchored_if_better(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target) {
+    if (!options_.anchor_by_position || options_.fallback.empty() || options_.correspondence.hint) return;
+    const Morph_options kept = options_;
+    std::vector<Polygon_morpher_2> candidates;
+    for (const Vertex_pair& anchor : internal::positional_anchors(source_, target_)) {
+      Morph_options through = kept;
+      through.correspondence_method = physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
+      through.correspondence.hint = anchor;
+      try {
+        candidates.emplace_back(source, target, through);
+      } catch (const Error&) {
+        // Only a candidate: the morph over all starts stands.
+      }
+    }
+    if (candidates.empty()) return;
+    const std::size_t own = invalid_sample_frames();
+    std::size_t fewest = own;
+    std::vector<std::size_t> invalid;
+    for (const Polygon_morpher_2& c : candidates) {
+      invalid.push_back(c.invalid_sample_frames());
+      fewest = std::min(fewest, invalid.back());
+    }
+    // Index candidates.size() stands for this morph.
+    const auto cost = [&](std::size_t k) {
+      return k == candidates.size() ? correspondence_.cost : candidates[k].correspondence_.cost;
+    };
+    const auto turn = [&](std::size_t k) {
+      return std::abs(k == candidates.size() ? decomposition_.theta : candidates[k].decomposition_.theta);
+    };
+    std::vector<std::size_t> kept_indices;
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+      if (invalid[k] == fewest) kept_indices.push_back(k);
+    if (own == fewest) kept_indices.push_back(candidates.size());
+    std::size_t reference = kept_indices.front();
+    for (std::size_t k : kept_indices)
+      if (cost(k) < cost(reference)) reference = k;
+    std::size_t least_turn = reference;
+    for (std::size_t k : kept_indices)
+      if (cost(k) <= automatic_anchor_work_ratio * cost(reference) && turn(k) < turn(least_turn)) least_turn = k;
+    const std::size_t chosen =
+        turn(least_turn) <= turn(reference) - automatic_anchor_least_turn_saved ? least_turn : reference;
+    if (chosen == candidates.size()) return;
+    *this = std::move(candidates[chosen]);
+    options_ = kept;
+  }
+
   struct Local {
     double u1, v1, u2, v2;
   };

@@ -108,7 +108,8 @@ inline Morph_quality morph_quality(const std::vector<std::vector<std::array<doub
         }
       double dot = 0, cross = 0, spread = 0;
       for (std::size_t k = 0; k < n; ++k) {
-        const double bx = (1 - t) * first[k][0] + t * last[k][0] - cb[0], by = (1 - t) * first[k][1] + t * last[k][1] - cb[1];
+        const double bx = (1 - t) * first[k][0] + t * last[k][0] - cb[0];
+        const double by = (1 - t) * first[k][1] + t * last[k][1] - cb[1];
         const double fx = frame[k][0] - cf[0], fy = frame[k][1] - cf[1];
         dot += bx * fx + by * fy;
         cross += bx * fy - by * fx;
