@@ -1111,6 +1111,12 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_i
     std::vector<std::vector<Point>> turning, still;
     for (double t : ts) turning.push_back(spinning.vertices_at(t)), still.push_back(automatic.vertices_at(t));
     BOOST_TEST(morph_quality(still, ts).turn_degrees < morph_quality(turning, ts).turn_degrees, from);
+    // Whatever pair the search went through, frame 0 is the source from its
+    // first vertex on.
+    const auto source = load<Epick>(from);
+    const auto first = automatic.polygon_at(0.0);
+    BOOST_TEST_REQUIRE(first.size() == source.size(), from);
+    BOOST_TEST((first[0] == source[0]), from);
   }
   const Ring cow = load_ring("icon_cow");
   const Polygon_morpher_2<Epick> turned(to_polygon<Epick>(cow),

@@ -233,6 +233,25 @@ public:
   /// Correspondence, control triple and transformation computed here.
   Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                     const Morph_options& options = {})
+      : Polygon_morpher_2(source, target, options, false) {}
+
+  /// With the caller's correspondence (`pairs` in input indices, as
+  /// `compute_vertex_correspondence` returns them); `control`, if given,
+  /// holds three indices into `pairs` for the control triple.
+  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
+                    const std::vector<Vertex_pair>& pairs,
+                    const std::optional<std::array<std::size_t, 3>>& control = std::nullopt,
+                    const Morph_options& options = {})
+      : options_(options), source_(normalize_outline(source)), target_(normalize_outline(target)) {
+    init_with_pairs(pairs, control);
+  }
+
+private:
+  /// `from_source_start`: the pairs are turned to begin at the first pair on
+  /// the source's vertex 0, so that frame 0 lists the source from its first
+  /// vertex whatever pair the search went through (the positional anchors).
+  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target, const Morph_options& options,
+                    bool from_source_start)
       : options_(options) {
     // The automatic choice needs the sizes; the fuzzy worker normalizes itself.
     if (options.correspondence_method != Correspondence_method::fuzzy) {
@@ -252,6 +271,7 @@ public:
       target_ = problem.target();
       correspondence_ = problem.solve(options.correspondence);
     }
+    if (from_source_start) start_at_source_vertex_zero();
     if (options.transformation == Transformation_rule::control_triple)
       control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
     else
@@ -283,25 +303,19 @@ public:
     }
   }
 
-  /// With the caller's correspondence (`pairs` in input indices, as
-  /// `compute_vertex_correspondence` returns them); `control`, if given,
-  /// holds three indices into `pairs` for the control triple.
-  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
-                    const std::vector<Vertex_pair>& pairs,
-                    const std::optional<std::array<std::size_t, 3>>& control = std::nullopt,
-                    const Morph_options& options = {})
-      : options_(options), source_(normalize_outline(source)), target_(normalize_outline(target)) {
+  /// The body of the constructor with the caller's correspondence.
+  void init_with_pairs(const std::vector<Vertex_pair>& pairs, const std::optional<std::array<std::size_t, 3>>& control) {
     if (pairs.size() < 3) throw Invalid_argument_error("a correspondence needs at least 3 pairs");
     correspondence_.pairs = pairs;
     correspondence_.start = pairs.front();
     correspondence_.source_vertices = source_.size();
     correspondence_.target_vertices = target_.size();
     const internal::Pair_frames<K> frames =
-        internal::pair_frames(source_, target_, pairs, options.smoothness);
+        internal::pair_frames(source_, target_, pairs, options_.smoothness);
     double cost = 0;
     for (const Vertex_pair& p : pairs)
       cost += 1 - triangle_similarity(vertex_triangle_of(source_, p.source),
-                                      vertex_triangle_of(target_, p.target), options.correspondence.weights);
+                                      vertex_triangle_of(target_, p.target), options_.correspondence.weights);
     correspondence_.cost = cost;
     correspondence_.similarity = 1 - cost / static_cast<double>(pairs.size());
     if (control) {
@@ -314,14 +328,29 @@ public:
             "the given control triple is degenerate: its source or target points are collinear (or so nearly "
             "that double rounding makes them so), or their orientations differ");
       control_ = internal::make_control_triple(frames, pairs, *control, Control_triple_rule::given);
-    } else if (options.transformation == Transformation_rule::control_triple) {
-      control_ = choose_control_triple(source_, target_, pairs, options.smoothness);
+    } else if (options_.transformation == Transformation_rule::control_triple) {
+      control_ = choose_control_triple(source_, target_, pairs, options_.smoothness);
     } else {
       control_.rule = Control_triple_rule::none;
     }
     prepare();
   }
 
+  /// Turns the pairs to begin at the first pair (in cyclic order) on the
+  /// source's normalized vertex 0.
+  void start_at_source_vertex_zero() {
+    auto& pairs = correspondence_.pairs;
+    const std::size_t count = pairs.size();
+    const auto on_zero = [&](std::size_t k) { return source_.normalized_index[pairs[k % count].source] == 0; };
+    for (std::size_t k = 0; k < count; ++k)
+      if (on_zero(k) && !on_zero(k + count - 1)) {
+        std::rotate(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(k), pairs.end());
+        break;
+      }
+    correspondence_.start = pairs.front();
+  }
+
+public:
   const Vertex_correspondence& correspondence() const noexcept { return correspondence_; }
   /// Which correspondence was computed: physical or fuzzy (given pairs: fuzzy).
   Correspondence_method correspondence_method() const noexcept {
@@ -397,7 +426,7 @@ private:
       through.correspondence_method = physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
       through.correspondence.hint = anchor;
       try {
-        candidates.emplace_back(source, target, through);
+        candidates.push_back(Polygon_morpher_2(source, target, through, true));
       } catch (const Error&) {
         // Only a candidate: the morph over all starts stands.
       }
