@@ -122,8 +122,8 @@ constexpr double automatic_anchor_work_ratio = 1.5;
 /// must turn to be preferred for it. Correspondences of nearly equal work
 /// differ in their fitted turn by a few degrees, and such a difference is no
 /// reason to give up the least work (on the shared pairs, L into T turns 73
-/// instead of 78 degrees through an anchor, with five times the area
-/// deviation).
+/// instead of 78 degrees through an anchor, with an area deviation of 0.35
+/// instead of 0.03).
 constexpr double automatic_anchor_least_turn_saved = 20.0;
 
 namespace internal {
@@ -159,10 +159,7 @@ std::vector<Vertex_pair> positional_anchors(const Normalized_outline<K>& source,
       if (gap < nearest) nearest = gap, j = k;
     }
     const Vertex_pair pair{source.input_index[i], target.input_index[j]};
-    if (std::find_if(anchors.begin(), anchors.end(), [&](const Vertex_pair& p) {
-          return p.source == pair.source && p.target == pair.target;
-        }) == anchors.end())
-      anchors.push_back(pair);
+    if (std::find(anchors.begin(), anchors.end(), pair) == anchors.end()) anchors.push_back(pair);
   }
   return anchors;
 }
@@ -246,111 +243,6 @@ public:
     init_with_pairs(pairs, control);
   }
 
-private:
-  /// `from_source_start`: the pairs are turned to begin at the first pair on
-  /// the source's vertex 0, so that frame 0 lists the source from its first
-  /// vertex whatever pair the search went through (the positional anchors).
-  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target, const Morph_options& options,
-                    bool from_source_start)
-      : options_(options) {
-    // The automatic choice needs the sizes; the fuzzy worker normalizes itself.
-    if (options.correspondence_method != Correspondence_method::fuzzy) {
-      source_ = internal::normalize_named(source, "source");
-      target_ = internal::normalize_named(target, "target");
-      const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
-      physical_ = options.correspondence_method == Correspondence_method::physical ||
-                  internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value()) <=
-                      automatic_physical_max_cells;
-    }
-    if (physical_) {
-      correspondence_ =
-          physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
-    } else {
-      const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
-      source_ = problem.source();
-      target_ = problem.target();
-      correspondence_ = problem.solve(options.correspondence);
-    }
-    if (from_source_start) start_at_source_vertex_zero();
-    if (options.transformation == Transformation_rule::control_triple)
-      control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
-    else
-      control_.rule = Control_triple_rule::none;
-    prepare();
-    const bool automatic = options.correspondence_method == Correspondence_method::automatic;
-    // Only within the physical search's size: beyond it each anchor would be
-    // a fuzzy search of one start over outlines of many thousand vertices.
-    if (automatic && physical_) take_anchored_if_better(source, target);
-    // Automatic: where the physical correspondence's morph has frames that
-    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
-    if (physical_ && automatic && !options.fallback.empty()) {
-      const std::size_t invalid = invalid_sample_frames();
-      if (invalid > 0) {
-        Morph_options fuzzy = options;
-        fuzzy.correspondence_method = Correspondence_method::fuzzy;
-        std::optional<Polygon_morpher_2> other;
-        try {
-          other.emplace(source, target, fuzzy);
-        } catch (const Error&) {
-          // The physical morph stands; the fuzzy one was only a candidate.
-        }
-        if (other) other->take_anchored_if_better(source, target);
-        if (other && other->invalid_sample_frames() < invalid) {
-          *this = std::move(*other);
-          options_.correspondence_method = Correspondence_method::automatic;
-        }
-      }
-    }
-  }
-
-  /// The body of the constructor with the caller's correspondence.
-  void init_with_pairs(const std::vector<Vertex_pair>& pairs, const std::optional<std::array<std::size_t, 3>>& control) {
-    if (pairs.size() < 3) throw Invalid_argument_error("a correspondence needs at least 3 pairs");
-    correspondence_.pairs = pairs;
-    correspondence_.start = pairs.front();
-    correspondence_.source_vertices = source_.size();
-    correspondence_.target_vertices = target_.size();
-    const internal::Pair_frames<K> frames =
-        internal::pair_frames(source_, target_, pairs, options_.smoothness);
-    double cost = 0;
-    for (const Vertex_pair& p : pairs)
-      cost += 1 - triangle_similarity(vertex_triangle_of(source_, p.source),
-                                      vertex_triangle_of(target_, p.target), options_.correspondence.weights);
-    correspondence_.cost = cost;
-    correspondence_.similarity = 1 - cost / static_cast<double>(pairs.size());
-    if (control) {
-      for (std::size_t k : *control)
-        if (k >= pairs.size())
-          throw Invalid_argument_error("control triple index " + std::to_string(k) + " is out of range");
-      const auto& c = *control;
-      if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !frames.is_valid(c[0], c[1], c[2]))
-        throw Invalid_argument_error(
-            "the given control triple is degenerate: its source or target points are collinear (or so nearly "
-            "that double rounding makes them so), or their orientations differ");
-      control_ = internal::make_control_triple(frames, pairs, *control, Control_triple_rule::given);
-    } else if (options_.transformation == Transformation_rule::control_triple) {
-      control_ = choose_control_triple(source_, target_, pairs, options_.smoothness);
-    } else {
-      control_.rule = Control_triple_rule::none;
-    }
-    prepare();
-  }
-
-  /// Turns the pairs to begin at the first pair (in cyclic order) on the
-  /// source's normalized vertex 0.
-  void start_at_source_vertex_zero() {
-    auto& pairs = correspondence_.pairs;
-    const std::size_t count = pairs.size();
-    const auto on_zero = [&](std::size_t k) { return source_.normalized_index[pairs[k % count].source] == 0; };
-    for (std::size_t k = 0; k < count; ++k)
-      if (on_zero(k) && !on_zero(k + count - 1)) {
-        std::rotate(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(k), pairs.end());
-        break;
-      }
-    correspondence_.start = pairs.front();
-  }
-
-public:
   const Vertex_correspondence& correspondence() const noexcept { return correspondence_; }
   /// Which correspondence was computed: physical or fuzzy (given pairs: fuzzy).
   Correspondence_method correspondence_method() const noexcept {
@@ -410,15 +302,126 @@ public:
   std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const { return internal::sample_frames(*this, count); }
 
 private:
+  /// `from_source_start`: the pairs are turned to begin at the first pair on
+  /// the source's vertex 0, so that frame 0 lists the source from its first
+  /// vertex whatever pair the search went through (the positional anchors).
+  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target, const Morph_options& options,
+                    bool from_source_start)
+      : options_(options) {
+    // The automatic choice needs the sizes; the fuzzy worker normalizes itself.
+    if (options.correspondence_method != Correspondence_method::fuzzy) {
+      source_ = internal::normalize_named(source, "source");
+      target_ = internal::normalize_named(target, "target");
+      const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
+      physical_ = options.correspondence_method == Correspondence_method::physical ||
+                  internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value()) <=
+                      automatic_physical_max_cells;
+    }
+    if (physical_) {
+      correspondence_ =
+          physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
+    } else {
+      const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
+      source_ = problem.source();
+      target_ = problem.target();
+      correspondence_ = problem.solve(options.correspondence);
+    }
+    if (from_source_start) start_at_source_vertex_zero();
+    if (options.transformation == Transformation_rule::control_triple)
+      control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
+    else
+      control_.rule = Control_triple_rule::none;
+    prepare();
+    const bool automatic = options.correspondence_method == Correspondence_method::automatic;
+    // Only within the physical search's size: beyond it each anchor would be
+    // a fuzzy search of one start over outlines of many thousand vertices.
+    std::optional<std::size_t> invalid_known;
+    if (automatic && physical_) invalid_known = take_anchored_if_better(source, target);
+    // Automatic: where the physical correspondence's morph has frames that
+    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
+    if (physical_ && automatic && !options.fallback.empty()) {
+      const std::size_t invalid = invalid_known ? *invalid_known : invalid_sample_frames();
+      if (invalid > 0) {
+        Morph_options fuzzy = options;
+        fuzzy.correspondence_method = Correspondence_method::fuzzy;
+        std::optional<Polygon_morpher_2> other;
+        try {
+          other.emplace(source, target, fuzzy);
+        } catch (const Error&) {
+          // The physical morph stands; the fuzzy one was only a candidate.
+        }
+        std::optional<std::size_t> other_invalid;
+        if (other) {
+          other_invalid = other->take_anchored_if_better(source, target);
+          if (!other_invalid) other_invalid = other->invalid_sample_frames();
+        }
+        if (other && *other_invalid < invalid) {
+          *this = std::move(*other);
+          options_.correspondence_method = Correspondence_method::automatic;
+        }
+      }
+    }
+  }
+
+  /// The body of the constructor with the caller's correspondence.
+  void init_with_pairs(const std::vector<Vertex_pair>& pairs, const std::optional<std::array<std::size_t, 3>>& control) {
+    if (pairs.size() < 3) throw Invalid_argument_error("a correspondence needs at least 3 pairs");
+    correspondence_.pairs = pairs;
+    correspondence_.start = pairs.front();
+    correspondence_.source_vertices = source_.size();
+    correspondence_.target_vertices = target_.size();
+    const internal::Pair_frames<K> frames =
+        internal::pair_frames(source_, target_, pairs, options_.smoothness);
+    double cost = 0;
+    for (const Vertex_pair& p : pairs)
+      cost += 1 - triangle_similarity(vertex_triangle_of(source_, p.source),
+                                      vertex_triangle_of(target_, p.target), options_.correspondence.weights);
+    correspondence_.cost = cost;
+    correspondence_.similarity = 1 - cost / static_cast<double>(pairs.size());
+    if (control) {
+      for (std::size_t k : *control)
+        if (k >= pairs.size())
+          throw Invalid_argument_error("control triple index " + std::to_string(k) + " is out of range");
+      const auto& c = *control;
+      if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2] || !frames.is_valid(c[0], c[1], c[2]))
+        throw Invalid_argument_error(
+            "the given control triple is degenerate: its source or target points are collinear (or so nearly "
+            "that double rounding makes them so), or their orientations differ");
+      control_ = internal::make_control_triple(frames, pairs, *control, Control_triple_rule::given);
+    } else if (options_.transformation == Transformation_rule::control_triple) {
+      control_ = choose_control_triple(source_, target_, pairs, options_.smoothness);
+    } else {
+      control_.rule = Control_triple_rule::none;
+    }
+    prepare();
+  }
+
+  /// Turns the pairs to begin at the first pair (in cyclic order) on the
+  /// source's normalized vertex 0.
+  void start_at_source_vertex_zero() {
+    auto& pairs = correspondence_.pairs;
+    const std::size_t count = pairs.size();
+    const auto on_zero = [&](std::size_t k) { return source_.normalized_index[pairs[k % count].source] == 0; };
+    for (std::size_t k = 0; k < count; ++k)
+      if (on_zero(k) && !on_zero(k + count - 1)) {
+        std::rotate(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(k), pairs.end());
+        break;
+      }
+    correspondence_.start = pairs.front();
+  }
+
   /// The automatic correspondence's positional anchors. Of this morph and
   /// the morphs through each anchor (the same correspondence method), those
   /// with the fewest invalid sample frames are kept; of these, the one of
   /// least cost is the reference, and the one that turns least among those
   /// costing at most `automatic_anchor_work_ratio` times the reference is
   /// taken where it turns at least `automatic_anchor_least_turn_saved`
-  /// degrees less than the reference.
-  void take_anchored_if_better(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target) {
-    if (!options_.anchor_by_position || options_.fallback.empty() || options_.correspondence.hint) return;
+  /// degrees less than the reference. Returns the invalid sample frames of
+  /// the morph it leaves, where it counted them.
+  std::optional<std::size_t> take_anchored_if_better(const CGAL::Polygon_2<K>& source,
+                                                     const CGAL::Polygon_2<K>& target) {
+    if (!options_.anchor_by_position || options_.fallback.empty() || options_.correspondence.hint)
+      return std::nullopt;
     const Morph_options kept = options_;
     std::vector<Polygon_morpher_2> candidates;
     for (const Vertex_pair& anchor : internal::positional_anchors(source_, target_)) {
@@ -431,7 +434,7 @@ private:
         // Only a candidate: the morph over all starts stands.
       }
     }
-    if (candidates.empty()) return;
+    if (candidates.empty()) return std::nullopt;
     const std::size_t own = invalid_sample_frames();
     std::size_t fewest = own;
     std::vector<std::size_t> invalid;
@@ -458,9 +461,10 @@ private:
       if (cost(k) <= automatic_anchor_work_ratio * cost(reference) && turn(k) < turn(least_turn)) least_turn = k;
     const std::size_t chosen =
         turn(least_turn) <= turn(reference) - automatic_anchor_least_turn_saved ? least_turn : reference;
-    if (chosen == candidates.size()) return;
+    if (chosen == candidates.size()) return own;
     *this = std::move(candidates[chosen]);
     options_ = kept;
+    return invalid[chosen];
   }
 
   struct Local {
@@ -488,22 +492,10 @@ private:
   /// `moving` turned and shifted onto `fixed`, in least squares over the
   /// corresponding points (the same count).
   static std::vector<Point> fitted_onto(std::vector<Point> moving, const std::vector<Point>& fixed) {
-    const double n = static_cast<double>(moving.size());
-    Point cm{0, 0}, cf{0, 0};
-    for (std::size_t k = 0; k < moving.size(); ++k)
-      for (int i = 0; i < 2; ++i) cm[i] += moving[k][i] / n, cf[i] += fixed[k][i] / n;
-    double dot = 0, cross = 0;
-    for (std::size_t k = 0; k < moving.size(); ++k) {
-      const double mx = moving[k][0] - cm[0], my = moving[k][1] - cm[1];
-      const double fx = fixed[k][0] - cf[0], fy = fixed[k][1] - cf[1];
-      dot += mx * fx + my * fy;
-      cross += mx * fy - my * fx;
-    }
-    const double norm = std::hypot(dot, cross);
-    const double c = norm > 0 ? dot / norm : 1, s = norm > 0 ? cross / norm : 0;
+    const internal::Rigid_fit fit = internal::best_rigid_fit(moving, fixed);
     for (Point& p : moving) {
-      const double x = p[0] - cm[0], y = p[1] - cm[1];
-      p = {cf[0] + c * x - s * y, cf[1] + s * x + c * y};
+      const double x = p[0] - fit.moving_centroid[0], y = p[1] - fit.moving_centroid[1];
+      p = {fit.fixed_centroid[0] + fit.cos * x - fit.sin * y, fit.fixed_centroid[1] + fit.sin * x + fit.cos * y};
     }
     return moving;
   }

@@ -100,25 +100,13 @@ inline Morph_quality morph_quality(const std::vector<std::vector<std::array<doub
     q.edge_length_distortion = std::max(q.edge_length_distortion, total > 0 ? deviation / total : 0.0);
     q.angle_distortion_degrees = std::max(q.angle_distortion_degrees, angles / static_cast<double>(n) * degrees);
     {
-      std::array<double, 2> cb{0, 0}, cf{0, 0};
+      std::vector<std::array<double, 2>> straight(n);
       for (std::size_t k = 0; k < n; ++k)
-        for (int c = 0; c < 2; ++c) {
-          cb[c] += ((1 - t) * first[k][c] + t * last[k][c]) / static_cast<double>(n);
-          cf[c] += frame[k][c] / static_cast<double>(n);
-        }
-      double dot = 0, cross = 0, spread = 0;
-      for (std::size_t k = 0; k < n; ++k) {
-        const double bx = (1 - t) * first[k][0] + t * last[k][0] - cb[0];
-        const double by = (1 - t) * first[k][1] + t * last[k][1] - cb[1];
-        const double fx = frame[k][0] - cf[0], fy = frame[k][1] - cf[1];
-        dot += bx * fx + by * fy;
-        cross += bx * fy - by * fx;
-        spread = std::max(spread, std::hypot(bx, by));
-      }
+        straight[k] = {(1 - t) * first[k][0] + t * last[k][0], (1 - t) * first[k][1] + t * last[k][1]};
+      const internal::Rigid_fit fit = internal::best_rigid_fit(straight, frame);
       // A blend collapsed to a point (up to rounding) has no orientation to
       // turn from.
-      if (spread > 1e-9 * size && std::hypot(dot, cross) > 0)
-        q.turn_degrees = std::max(q.turn_degrees, std::abs(std::atan2(cross, dot)) * degrees);
+      if (fit.spread > 1e-9 * size) q.turn_degrees = std::max(q.turn_degrees, std::abs(fit.angle) * degrees);
     }
     for (std::size_t k = 0; k < n; ++k) {
       const auto &a = frames[f - 1][k], &b = frame[k], &c = frames[f + 1][k];

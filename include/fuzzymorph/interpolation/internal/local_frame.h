@@ -5,7 +5,9 @@
 #ifndef FUZZYMORPH_INTERPOLATION_INTERNAL_LOCAL_FRAME_H
 #define FUZZYMORPH_INTERPOLATION_INTERNAL_LOCAL_FRAME_H
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -59,6 +61,40 @@ inline Frame_point area_centroid(const std::vector<Frame_point>& polygon) {
     cy += (py + qy) * cross;
   }
   return {o[0] + cx / (3 * area2), o[1] + cy / (3 * area2)};
+}
+
+/// The rotation and shift that best take `moving` onto `fixed` (least
+/// squares over corresponding points, the same count >= 1): x goes to
+/// fixed_centroid + R(angle) (x - moving_centroid). `spread` is the largest
+/// distance of a moving point from its centroid (0: no orientation to fit).
+struct Rigid_fit {
+  Frame_point moving_centroid{0, 0}, fixed_centroid{0, 0};
+  double cos = 1, sin = 0, angle = 0, spread = 0;
+};
+
+inline Rigid_fit best_rigid_fit(const std::vector<Frame_point>& moving, const std::vector<Frame_point>& fixed) {
+  Rigid_fit fit;
+  const double n = static_cast<double>(moving.size());
+  for (std::size_t k = 0; k < moving.size(); ++k)
+    for (int i = 0; i < 2; ++i) {
+      fit.moving_centroid[i] += moving[k][i] / n;
+      fit.fixed_centroid[i] += fixed[k][i] / n;
+    }
+  double dot = 0, cross = 0;
+  for (std::size_t k = 0; k < moving.size(); ++k) {
+    const double mx = moving[k][0] - fit.moving_centroid[0], my = moving[k][1] - fit.moving_centroid[1];
+    const double fx = fixed[k][0] - fit.fixed_centroid[0], fy = fixed[k][1] - fit.fixed_centroid[1];
+    dot += mx * fx + my * fy;
+    cross += mx * fy - my * fx;
+    fit.spread = std::max(fit.spread, std::hypot(mx, my));
+  }
+  const double norm = std::hypot(dot, cross);
+  if (norm > 0) {
+    fit.cos = dot / norm;
+    fit.sin = cross / norm;
+    fit.angle = std::atan2(cross, dot);
+  }
+  return fit;
 }
 
 }  // namespace internal
