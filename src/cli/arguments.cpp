@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <optional>
@@ -50,11 +51,34 @@ Key_point parse_key_point(const std::string& text, const std::string& whole) {
   return Key_point::near({x, y});
 }
 
+std::string shown(const std::string& text) {
+  return text.size() <= 40 ? text : text.substr(0, 37) + "...";
+}
+
 }  // namespace
+
+CLI::Validator whole_number_in(std::size_t low, std::size_t high) {
+  return CLI::Validator(
+      [low, high](std::string& text) -> std::string {
+        const bool digits = !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) {
+          return std::isdigit(c) != 0;
+        });
+        const auto value = digits ? parse_index(text) : std::nullopt;  // nullopt past 2^64 too
+        if (value && *value >= low && *value <= high) return {};
+        return "expected a whole number from " + std::to_string(low) + " to " + std::to_string(high) + ", got '" +
+               shown(text) + "'";
+      },
+      "[" + std::to_string(low) + ", " + std::to_string(high) + "]");
+}
 
 std::vector<Key_point_pair> parse_key_pairs(const std::string& text) {
   // Pairs are separated by ';' or white space.
   std::vector<Key_point_pair> pairs;
+  if (text.find_first_not_of("; \t\n") == std::string::npos)
+    throw Command_error("--keys: no key pairs in '" + shown(text) +
+                            "'; expected pairs A:B separated by ';' or spaces (leave --keys out to choose them "
+                            "automatically)",
+                        exit_usage_error);
   std::size_t begin = 0;
   while (begin < text.size()) {
     const std::size_t end = std::min(text.find_first_of("; \t\n", begin), text.size());
@@ -109,9 +133,11 @@ void Correspondence_arguments::add_to(CLI::App& command) {
   command.add_option("--input-format", input_format,
                      "format of SRC and DST: wkt, geojson, svg, svgpath (default: by extension; needed for -)")
       ->check(CLI::IsMember({"wkt", "geojson", "svg", "svgpath"}));
-  command.add_option("--feature", feature, "GeoJSON: the feature of a FeatureCollection to read (0-based), both files");
-  command.add_option("--source-feature", source_feature, "GeoJSON: the same for SRC only");
-  command.add_option("--target-feature", target_feature, "GeoJSON: the same for DST only");
+  const CLI::Validator feature_index = whole_number_in(0, 1000000000);
+  command.add_option("--feature", feature, "GeoJSON: the feature of a FeatureCollection to read (0-based), both files")
+      ->check(feature_index);
+  command.add_option("--source-feature", source_feature, "GeoJSON: the same for SRC only")->check(feature_index);
+  command.add_option("--target-feature", target_feature, "GeoJSON: the same for DST only")->check(feature_index);
   command.add_option("--hint", hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
   command.add_option("--solver", solver,
                      "correspondence search: dc (all starts by divide and conquer, O(mn log n)), dp (one banded\n"
@@ -124,7 +150,7 @@ void Correspondence_arguments::add_to(CLI::App& command) {
 
 Correspondence_options Correspondence_arguments::options() const {
   Correspondence_options result;
-  if (!hint.empty()) result.hint = parse_vertex_pair(hint, "--hint");
+  if (hint) result.hint = parse_vertex_pair(*hint, "--hint");
   if (!weights.empty()) result.weights = parse_similarity_weights(weights);
   result.solver = solver == "dijkstra"   ? Correspondence_solver::dijkstra
                   : solver == "dp"       ? Correspondence_solver::dynamic_programming
@@ -133,7 +159,28 @@ Correspondence_options Correspondence_arguments::options() const {
   return result;
 }
 
+void Correspondence_arguments::check_feature_options() const {
+  const auto is_geojson = [&](const std::string& path) {
+    try {
+      return (input_format.empty() ? outline_format_of(path) : outline_format_named(input_format)) ==
+             Outline_format::geojson;
+    } catch (const Error&) {
+      return true;  // an unknown extension is reported when the file is read
+    }
+  };
+  const auto refuse = [](const std::string& option, const std::string& files) {
+    throw Command_error(option + " selects a feature of a GeoJSON FeatureCollection, and " + files +
+                            "; leave it out",
+                        exit_usage_error);
+  };
+  if (source_feature && !is_geojson(source_path)) refuse("--source-feature", "SRC is not GeoJSON");
+  if (target_feature && !is_geojson(target_path)) refuse("--target-feature", "DST is not GeoJSON");
+  if (feature && !is_geojson(source_path) && !is_geojson(target_path))
+    refuse("--feature", "neither SRC nor DST is GeoJSON");
+}
+
 std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_arguments::read_outlines() const {
+  check_feature_options();
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
   return {read_outline(source_path, input_format, source_feature ? source_feature : feature),
@@ -141,6 +188,7 @@ std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_argum
 }
 
 std::pair<Outline_input, Outline_input> Correspondence_arguments::read_outline_inputs() const {
+  check_feature_options();
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
   return {read_outline_input(source_path, input_format, source_feature ? source_feature : feature),
@@ -200,17 +248,19 @@ CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string&
 
 void run_reporting_files(const std::function<void()>& compute, const std::string& source_path,
                          const std::string& target_path) {
+  // The library starts a message about one outline with its role.
+  const auto with_file = [&](const std::string& message) {
+    const auto name = [](const std::string& path) { return path == "-" ? std::string("standard input") : path; };
+    if (message.rfind("source: ", 0) == 0) return name(source_path) + ": " + message.substr(8);
+    if (message.rfind("target: ", 0) == 0) return name(target_path) + ": " + message.substr(8);
+    return message;
+  };
   try {
     compute();
   } catch (const Invalid_outline_error& e) {
-    const std::string message = e.what();
-    const bool is_source = message.rfind("source: ", 0) == 0;
-    const bool is_target = message.rfind("target: ", 0) == 0;
-    const std::string& path = is_source ? source_path : target_path;
-    const std::string reason = is_source || is_target ? message.substr(8) : message;
-    throw Command_error(path + ": " + reason, exit_input_error);
+    throw Command_error(with_file(e.what()), exit_input_error);
   } catch (const Invalid_argument_error& e) {
-    throw Command_error(e.what(), exit_usage_error);
+    throw Command_error(with_file(e.what()), exit_usage_error);
   }
 }
 

@@ -31,7 +31,7 @@ struct Outline_input;
 struct Correspondence_arguments {
   std::string source_path;
   std::string target_path;
-  std::string hint;
+  std::optional<std::string> hint;     ///< given, even empty (which is an error)
   std::string solver = "dc";
   std::string weights;
   std::string input_format;            ///< empty: by extension
@@ -43,6 +43,8 @@ struct Correspondence_arguments {
   void add_to(CLI::App& command);
   /// Parses them into library options (a Command_error on bad values).
   Correspondence_options options() const;
+  /// A usage error when a feature option names a file that is not GeoJSON.
+  void check_feature_options() const;
   /// Reads SRC and DST (either may be "-", standard input) as polygons.
   std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> read_outlines() const;
   /// The same, keeping curves (SVG inputs with curve commands).
@@ -65,11 +67,15 @@ struct Outline_input {
 Outline_input read_outline_input(const std::string& path, const std::string& format = "",
                                  std::optional<std::size_t> feature = std::nullopt);
 
+/// A CLI11 check: the text is a whole number (decimal digits only, so "-1"
+/// never wraps around) in [low, high]; the message says so in a sentence.
+CLI::Validator whole_number_in(std::size_t low, std::size_t high);
+
 /// "I:J" -> the pair (I, J); `option` names the flag in messages.
 Vertex_pair parse_vertex_pair(const std::string& text, const std::string& option);
 
 /// "A:B;A:B;..." (each side a joint index K or a point X,Y) -> key pairs
-/// for curved morphs; an empty text gives none.
+/// for curved morphs; a text with no pair (empty, ";;;") is a usage error.
 std::vector<Key_point_pair> parse_key_pairs(const std::string& text);
 
 /// "W1,W2" -> sim_t weights (checked).

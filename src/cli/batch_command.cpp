@@ -8,6 +8,7 @@
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/interpolation/check_frames.h>
 
 #include <CLI/CLI.hpp>
 
@@ -37,14 +38,19 @@ struct Batch_options {
   std::size_t frames = 11;
   std::string format = "wkt";
   std::size_t max_vertices = 25000;
+  bool strict = false;
 };
 
-using Batch_pair = Pairs_file_entry;
+struct Batch_pair : Pairs_file_entry {
+  std::string output;  ///< the file it writes
+};
 
 struct Batch_result {
   enum Status { ok, failed, skipped } status = failed;
   std::string message;
   std::size_t source_vertices = 0, target_vertices = 0;
+  std::size_t invalid_frames = 0;
+  bool failed_by_strict = false;
   double similarity = 0, seconds = 0;
 };
 
@@ -71,9 +77,26 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
     if (!pair.hint.empty()) settings.correspondence.hint = parse_vertex_pair(pair.hint, "hint");
     std::optional<Polygon_morpher_2<Kernel>> morpher;
     run_reporting_files([&] { morpher.emplace(source, target, settings); }, pair.source, pair.target);
-    const std::string text = render_frames(view_of(*morpher), options.format, frame_times(options.frames));
-    write_output(text, (std::filesystem::path(options.out_dir) / (pair.id + extension_of(options.format))).string());
     result.similarity = morpher->correspondence().similarity;
+    check_frame_budget(options.frames, morpher->correspondence().pairs.size());
+    const std::vector<double> ts = frame_times(options.frames);
+    // As morph does: every frame checked exactly, said per row, and with
+    // --strict a pair with an invalid frame writes nothing.
+    const Frames_check checked = check_frames(*morpher, ts);
+    result.invalid_frames = checked.invalid_count();
+    if (const Frame_check* first = checked.first_invalid()) {
+      std::ostringstream note;
+      note << result.invalid_frames << " of " << ts.size() << " frames are not valid outlines; the first at t = "
+           << first->t << ": " << first->check.reason;
+      result.message = note.str();
+      if (options.strict) {
+        result.message += " (--strict: not written)";
+        result.failed_by_strict = true;
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        return result;
+      }
+    }
+    write_output(render_frames(view_of(*morpher), options.format, ts), pair.output);
     result.status = Batch_result::ok;
   } catch (const Command_error& e) {
     result.message = e.what();
@@ -84,10 +107,48 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
   return result;
 }
 
+/// Where `path` leads (links resolved as far as the path exists), to compare
+/// two paths that may name one file.
+std::filesystem::path resolved(const std::string& path) {
+  std::error_code error;
+  std::filesystem::path result = std::filesystem::weakly_canonical(path, error);
+  return error ? std::filesystem::absolute(path).lexically_normal() : result;
+}
+
+/// Refuses a pairs file where an output would replace an input (a source,
+/// a target or the pairs file itself), before anything is written.
+void check_outputs_are_not_inputs(const std::vector<Batch_pair>& pairs, const std::string& pairs_path) {
+  struct Input {
+    std::filesystem::path path;
+    std::string what;
+  };
+  std::vector<Input> inputs{{resolved(pairs_path), "the pairs file"}};
+  for (const Batch_pair& pair : pairs) {
+    inputs.push_back({resolved(pair.source), "the source_file of line " + std::to_string(pair.line)});
+    inputs.push_back({resolved(pair.target), "the target_file of line " + std::to_string(pair.line)});
+  }
+  for (const Batch_pair& pair : pairs) {
+    const std::filesystem::path output = resolved(pair.output);
+    for (const Input& input : inputs) {
+      std::error_code error;
+      // Equal paths, or two names of one file (a hard link).
+      if (output == input.path || std::filesystem::equivalent(output, input.path, error))
+        throw Command_error(pairs_path + ": line " + std::to_string(pair.line) + ": pair '" + pair.id +
+                                "' would write " + pair.output + ", which is " + input.what +
+                                "; choose another --out or pair_id (nothing was written)",
+                            exit_usage_error);
+    }
+  }
+}
+
 void run_batch(const Batch_options& options) {
-  if (options.jobs == 0) throw Command_error("--jobs: expected at least 1", exit_usage_error);
-  if (options.frames < 2) throw Command_error("--frames: a morph needs at least 2 frames", exit_usage_error);
-  const std::vector<Batch_pair> pairs = read_pairs_file(options.pairs_path);
+  std::vector<Batch_pair> pairs;
+  for (Pairs_file_entry& entry : read_pairs_file(options.pairs_path)) {
+    Batch_pair pair{std::move(entry), {}};
+    pair.output = (std::filesystem::path(options.out_dir) / (pair.id + extension_of(options.format))).string();
+    pairs.push_back(std::move(pair));
+  }
+  check_outputs_are_not_inputs(pairs, options.pairs_path);
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) throw Command_error("cannot create '" + options.out_dir + "': " + error.message(), exit_output_error);
@@ -118,25 +179,36 @@ void run_batch(const Batch_options& options) {
   for (std::thread& t : threads) t.join();
   if (show_progress) std::cerr << '\n';
 
-  std::size_t ok = 0, failed = 0, skipped = 0;
-  std::string table = "| pair | status | vertices | sim_p | seconds | note |\n| --- | --- | --- | --- | --- | --- |\n";
+  std::size_t ok = 0, failed = 0, skipped = 0, with_invalid_frames = 0, failed_by_strict = 0;
+  std::string table =
+      "| pair | status | vertices | sim_p | invalid frames | seconds | note |\n"
+      "| --- | --- | --- | --- | --- | --- | --- |\n";
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Batch_result& r = results[k];
     const char* status = r.status == Batch_result::ok ? "ok" : r.status == Batch_result::skipped ? "skipped" : "failed";
     (r.status == Batch_result::ok ? ok : r.status == Batch_result::skipped ? skipped : failed) += 1;
+    with_invalid_frames += r.invalid_frames > 0 ? 1 : 0;
+    failed_by_strict += r.failed_by_strict ? 1 : 0;
     char row[256];
-    std::snprintf(row, sizeof row, "| %s | %s | %zu to %zu | %.4f | %.2f | ", pairs[k].id.c_str(), status,
-                  r.source_vertices, r.target_vertices, r.similarity, r.seconds);
+    std::snprintf(row, sizeof row, "| %s | %s | %zu to %zu | %.4f | %zu | %.2f | ", pairs[k].id.c_str(), status,
+                  r.source_vertices, r.target_vertices, r.similarity, r.invalid_frames, r.seconds);
     table += row + r.message + " |\n";
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  char totals[160];
-  std::snprintf(totals, sizeof totals, "%zu ok, %zu failed, %zu skipped in %.2f s (%u jobs)\n", ok, failed, skipped,
-                seconds, options.jobs);
+  char totals[200];
+  std::snprintf(totals, sizeof totals, "%zu ok, %zu failed, %zu skipped, %zu with invalid frames in %.2f s (%u jobs)\n",
+                ok, failed, skipped, with_invalid_frames, seconds, options.jobs);
   std::cout << table << totals << std::flush;
-  if (failed > 0)
+  if (failed > failed_by_strict)
     throw Command_error(std::to_string(failed) + " of " + std::to_string(pairs.size()) + " pairs failed (see the table)",
                         exit_input_error);
+  if (failed_by_strict > 0)
+    throw Command_error(std::to_string(failed_by_strict) + " of " + std::to_string(pairs.size()) +
+                            " pairs have frames that are not valid outlines and were not written (--strict)",
+                        exit_invalid_frames);
+  if (with_invalid_frames > 0)
+    std::cerr << "fuzzymorph: warning: " << with_invalid_frames << " of " << pairs.size()
+              << " pairs have frames that are not valid outlines (see the table; --strict makes this an error)\n";
 }
 
 }  // namespace
@@ -146,17 +218,26 @@ Command_action add_batch_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "batch", "Morph every pair of a TSV file (columns pair_id, source_file, target_file, optional hint I:J;\n"
                "paths relative to the file) into DIR/<pair_id>.<ext>, in parallel, and print a summary table.\n"
-               "A pair that fails is reported and does not stop the others; the exit code is then 3.");
+               "A pair that fails is reported and does not stop the others; the exit code is then 3. Each\n"
+               "pair_id must be a plain file name, used once, and no output may be an input: otherwise\n"
+               "nothing is written. Files are replaced atomically (an interruption leaves what was there).");
   command->add_option("PAIRS", options->pairs_path, "the pairs file (TSV with a header line)")->required();
   command->add_option("--out", options->out_dir, "the folder to write")->required();
-  command->add_option("--jobs", options->jobs, "parallel jobs (default: the number of cores)");
-  command->add_option("--frames", options->frames, "frames per morph")->capture_default_str();
+  command->add_option("--jobs", options->jobs, "parallel jobs (default: the number of cores)")
+      ->check(whole_number_in(1, 1024));
+  command->add_option("--frames", options->frames, "frames per morph")
+      ->check(whole_number_in(2, max_frames))
+      ->capture_default_str();
   command->add_option("--format", options->format, "output format")
       ->check(CLI::IsMember(frame_formats))
       ->capture_default_str();
   command->add_option("--max-vertices", options->max_vertices,
                       "skip pairs with more vertices on either side")
+      ->check(whole_number_in(3, 100000000))
       ->capture_default_str();
+  command->add_flag("--strict", options->strict,
+                    "a pair with a frame that is not a valid outline fails and writes nothing (exit 5 when no\n"
+                    "pair failed otherwise); without it such a pair is written and counted in the summary");
   command->footer(exit_codes_help);
   return [options] { run_batch(*options); };
 }

@@ -4,6 +4,7 @@
 // Prints a markdown report; --out also writes it with a CSV and an HTML page
 // of the methods' filmstrips side by side.
 #include "arguments.h"
+#include "atomic_file.h"
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
@@ -354,9 +355,7 @@ std::string html_report(const std::vector<std::string>& pairs, const std::vector
 }
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw Command_error("cannot write '" + path.string() + "'", exit_output_error);
+  write_file_atomically(path.string(), text);
 }
 
 void run_bench_quality(const Bench_options& options) {
@@ -418,7 +417,9 @@ Command_action add_bench_quality_command(CLI::App& app) {
       "distortion against their blends, path roughness, turn and time; then medians per method.");
   command->add_option("pairs", options->pairs_path, "pairs file (pair_id, source_file, target_file, note)")
       ->capture_default_str();
-  command->add_option("--frames", options->frames, "frames per morph, t = k / (N - 1)")->capture_default_str();
+  command->add_option("--frames", options->frames, "frames per morph, t = k / (N - 1)")
+      ->check(whole_number_in(3, 1000))
+      ->capture_default_str();
   command->add_flag("--all", options->all, "also the pairs whose note starts with LARGE");
   command->add_option("--only", options->only, "run only these pair ids (repeatable)");
   command->add_option("--peer", options->peers,

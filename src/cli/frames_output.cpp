@@ -1,13 +1,25 @@
 #include "frames_output.h"
 
+#include "atomic_file.h"
 #include "exit_codes.h"
 
 #include <fuzzymorph/io/write_frames.h>
 
-#include <fstream>
+#include <cstdio>
 #include <iostream>
 
 namespace fuzzymorph::cli {
+
+void check_frame_budget(std::size_t frames, std::size_t vertices_per_frame) {
+  const double total = static_cast<double>(frames) * static_cast<double>(vertices_per_frame);
+  if (frames <= max_frames && total <= max_output_vertices) return;
+  char message[320];
+  std::snprintf(message, sizeof message,
+                "--frames %zu: %zu frames of %zu vertices are %.3g vertices, more than one command writes (%.3g); "
+                "ask for fewer frames, or for parts of the morph with --t",
+                frames, frames, vertices_per_frame, total, max_output_vertices);
+  throw Command_error(message, exit_usage_error);
+}
 
 std::vector<double> frame_times(std::size_t count) {
   std::vector<double> ts;
@@ -43,10 +55,7 @@ void write_output(const std::string& text, const std::string& path) {
     if (!std::cout) throw Command_error("cannot write to standard output", exit_output_error);
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw Command_error("cannot write '" + path + "'", exit_output_error);
+  write_file_atomically(path, text);
 }
 
 std::string html_escape(const std::string& text) {

@@ -31,6 +31,16 @@ Morph_view view_of(const Morpher& morpher) {
           [&morpher](double t) { return morpher.polygon_at(t); }};
 }
 
+/// The most frames one command renders, and the most vertices over all its
+/// frames: past them the output would take gigabytes, so the command refuses
+/// before it starts.
+inline constexpr std::size_t max_frames = 100000;
+inline constexpr double max_output_vertices = 5e7;
+
+/// A Command_error (exit 2) when `frames` frames of `vertices_per_frame`
+/// vertices are more than one command writes.
+void check_frame_budget(std::size_t frames, std::size_t vertices_per_frame);
+
 /// The morph at `ts` in `format`; `lines` adds the correspondence to svg.
 std::string render_frames(const Morph_view& morph, const std::string& format, const std::vector<double>& ts,
                           bool lines = false);
@@ -42,7 +52,8 @@ std::vector<double> frame_times(std::size_t count);
 std::string html_escape(const std::string& text);
 
 /// Writes `text` to `path`, or to standard output when `path` is empty or
-/// "-"; a Command_error (exit 4) when it cannot.
+/// "-"; a file is replaced atomically (write_file_atomically): a failure
+/// leaves what was there. A Command_error (exit 4) when it cannot.
 void write_output(const std::string& text, const std::string& path);
 
 }  // namespace fuzzymorph::cli

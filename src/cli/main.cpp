@@ -1,6 +1,7 @@
 // fuzzymorph: the command-line tool. Subcommands live in their own files;
 // this file parses the command line and maps every failure to an exit code
 // and one line on stderr.
+#include "atomic_file.h"
 #include "commands.h"
 #include "exit_codes.h"
 
@@ -15,6 +16,7 @@
 
 int main(int argc, char** argv) {
   using namespace fuzzymorph::cli;
+  install_interrupt_cleanup();
   CLI::App app("fuzzymorph " FUZZYMORPH_VERSION
                ": morph one 2D outline into another (Zhang 1996, fuzzy warping).",
                "fuzzymorph");

@@ -37,13 +37,14 @@ struct Morph_command_options : Correspondence_arguments {
   std::string output;
   bool lines = false;
   bool explain = false;
-  std::string keys;
+  std::optional<std::string> keys;
   std::optional<double> tolerance;
   std::string pairing = "ordered";
   std::optional<std::string> method;
   std::optional<std::string> correspondence;
   std::optional<std::string> transformation;
   std::optional<std::string> intrinsic_closure;
+  bool pairing_given = false;
   bool paper = false;
   bool no_fallback = false;
   bool strict = false;
@@ -173,7 +174,17 @@ void run_morph(const Morph_command_options& options) {
   const std::vector<double> ts = options.t ? std::vector<double>{*options.t}
                                  : options.frames ? frame_times(*options.frames)
                                                   : std::vector<double>{};
-  const bool curved = inputs.first.is_curved() || inputs.second.is_curved() || !options.keys.empty();
+  const bool has_curves = inputs.first.is_curved() || inputs.second.is_curved();
+  const bool curved = has_curves || options.keys.has_value();
+  // Curve options on two polygons would change nothing: say so.
+  if (!has_curves && options.tolerance)
+    throw Command_error("--tolerance sets how closely curves are flattened, and SRC and DST have no curves; leave it "
+                        "out",
+                        exit_usage_error);
+  if (!curved && options.pairing_given)
+    throw Command_error("--pairing pairs the points of curved outlines, and SRC and DST are polygons (without "
+                        "--keys); leave it out",
+                        exit_usage_error);
   // The library's defaults (the paper's for curves, as Curve_morph_options),
   // or the paper's; then what was given.
   Morph_options settings = options.paper || curved ? Morph_options::paper() : Morph_options{};
@@ -205,6 +216,7 @@ void run_morph(const Morph_command_options& options) {
       write_output(explanation(*morpher, options).dump(2) + "\n", options.output);
       return;
     }
+    check_frame_budget(ts.size(), morpher->correspondence().pairs.size());
     check_rendered_frames(*morpher, ts, options.strict);
     write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
     return;
@@ -220,7 +232,7 @@ void run_morph(const Morph_command_options& options) {
     curve_settings.flattening.tolerance = *options.tolerance;
   }
   curve_settings.pairing = options.pairing == "nearest" ? Point_pairing::nearest : Point_pairing::ordered;
-  const std::vector<Key_point_pair> keys = parse_key_pairs(options.keys);
+  const std::vector<Key_point_pair> keys = options.keys ? parse_key_pairs(*options.keys) : std::vector<Key_point_pair>{};
   std::optional<Curve_morpher_2<Kernel>> morpher;
   run_reporting_files(
       [&] {
@@ -233,6 +245,7 @@ void run_morph(const Morph_command_options& options) {
     write_output(curve_explanation(*morpher, options).dump(2) + "\n", options.output);
     return;
   }
+  check_frame_budget(ts.size(), morpher->point_pairs().size());
   check_rendered_frames(*morpher, ts, options.strict);
   write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
 }
@@ -249,7 +262,8 @@ Command_action add_morph_command(CLI::App& app) {
       "morphed through key points (see --keys); their frames are the outlines flattened within\n"
       "--tolerance.");
   options->add_to(*command);
-  auto* frames = command->add_option("--frames", options->frames, "number of frames N >= 2");
+  auto* frames = command->add_option("--frames", options->frames, "number of frames N")
+                     ->check(whole_number_in(2, max_frames));
   auto* t = command->add_option("--t", options->t, "a single frame at T in [0, 1]");
   frames->excludes(t);
   command->add_option("--matrix-blend", options->blend,
@@ -317,7 +331,10 @@ Command_action add_morph_command(CLI::App& app) {
   command->add_flag("--explain", options->explain,
                     "print the control triple, the transformation and its decomposition as JSON instead");
   command->footer(exit_codes_help);
-  return [options] { run_morph(*options); };
+  return [options, command] {
+    options->pairing_given = command->count("--pairing") > 0;
+    run_morph(*options);
+  };
 }
 
 }  // namespace fuzzymorph::cli

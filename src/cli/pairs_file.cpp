@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <string_view>
 
 namespace fuzzymorph::cli {
 namespace {
@@ -20,14 +22,35 @@ std::vector<std::string> split_tabs(const std::string& line) {
   return fields;
 }
 
+/// Why `id` cannot name an output file, or empty when it can: ids become
+/// file names inside the output folder, so nothing that could leave it.
+std::string pair_id_problem(const std::string& id) {
+  if (id == "." || id == "..") return "is not a file name";
+  if (id.size() > 200) return "is longer than 200 bytes";
+  for (const char c : id) {
+    if (c == '/' || c == '\\') return "contains '" + std::string(1, c) + "' (a pair_id must be a plain file name)";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "contains a control character";
+  }
+  return {};
+}
+
+std::string shown(const std::string& text) {
+  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
+
 }  // namespace
 
 std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw Command_error(path + ": cannot open for reading", exit_input_error);
   std::string line;
   if (!std::getline(in, line)) throw Command_error(path + ": empty file, expected a header line", exit_input_error);
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::string_view start(line);
+  if (start.substr(0, 2) == "\xFF\xFE" || start.substr(0, 2) == "\xFE\xFF" ||
+      (start.size() >= 2 && (start[0] == '\0' || start[1] == '\0')))
+    throw Command_error(path + ": the file is UTF-16 or UTF-32; save it as UTF-8", exit_input_error);
+  if (start.substr(0, 3) == "\xEF\xBB\xBF") line.erase(0, 3);  // a UTF-8 byte order mark is no column name
   const std::vector<std::string> header = split_tabs(line);
   const auto column = [&](const std::string& name) -> long {
     const auto it = std::find(header.begin(), header.end(), name);
@@ -47,9 +70,30 @@ std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
     if (field(id).empty() || field(source).empty() || field(target).empty())
       throw Command_error(path + ": line " + std::to_string(number) + ": missing pair_id, source_file or target_file",
                           exit_input_error);
+    const std::string problem = pair_id_problem(field(id));
+    if (!problem.empty())
+      throw Command_error(path + ": line " + std::to_string(number) + ": pair_id '" + shown(field(id)) + "' " + problem,
+                          exit_input_error);
     pairs.push_back({number, field(id), (base / field(source)).string(), (base / field(target)).string(), field(hint),
                      field(note)});
   }
+  // Two rows with one id would write one file, the second over the first.
+  std::map<std::string, std::vector<std::size_t>> lines_of;
+  for (const Pairs_file_entry& pair : pairs) lines_of[pair.id].push_back(pair.line);
+  std::string duplicates;
+  std::size_t duplicated = 0;
+  for (const auto& [name, lines] : lines_of) {
+    if (lines.size() < 2) continue;
+    if (++duplicated > 5) continue;
+    duplicates += (duplicates.empty() ? "'" : ", '") + shown(name) + "' (lines";
+    for (std::size_t k = 0; k < lines.size(); ++k) duplicates += (k ? ", " : " ") + std::to_string(lines[k]);
+    duplicates += ")";
+  }
+  if (duplicated > 0)
+    throw Command_error(path + ": " + std::to_string(duplicated) + " pair_id" + (duplicated > 1 ? "s" : "") +
+                            " used more than once: " + duplicates + (duplicated > 5 ? " and more" : "") +
+                            "; each pair_id names one output file",
+                        exit_input_error);
   return pairs;
 }
 

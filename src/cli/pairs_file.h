@@ -15,8 +15,11 @@ struct Pairs_file_entry {
   std::string id, source, target, hint, note;
 };
 
-/// The entries of `path` (blank lines and lines starting with # skipped); a
-/// Command_error (exit 3) naming the line when a required field is missing.
+/// The entries of `path` (blank lines and lines starting with # skipped, a
+/// UTF-8 byte order mark allowed); a Command_error (exit 3) naming the line
+/// when a required field is missing or a pair_id is not a plain file name
+/// (no '/', '\\', control characters, "." or ".."), and naming the lines
+/// when a pair_id is used twice: ids name output files.
 std::vector<Pairs_file_entry> read_pairs_file(const std::string& path);
 
 }  // namespace fuzzymorph::cli

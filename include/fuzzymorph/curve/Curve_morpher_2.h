@@ -37,6 +37,7 @@
 #include <fuzzymorph/curve/flatten_curve.h>
 #include <fuzzymorph/curve/internal/point_pairing.h>
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/polygon/check_outline.h>
@@ -202,7 +203,8 @@ private:
   };
 
   static void check_t(double t) {
-    if (!(t >= 0.0 && t <= 1.0)) throw Invalid_argument_error("t must lie in [0, 1], got " + std::to_string(t));
+    if (!(t >= 0.0 && t <= 1.0))
+      throw Invalid_argument_error("t must lie in [0, 1], got " + internal::format_number(t));
   }
 
   static bool location_less(const Curve_location& a, const Curve_location& b) {
@@ -213,9 +215,20 @@ private:
   /// and turns it counter-clockwise. Given keys end up in `keys`, in the
   /// order given.
   Side prepare_side(const Curved_outline_2& outline, const std::vector<Key_point>& given, const char* which) const {
+    // Errors about one outline start with its role ("source: "), as the
+    // polygon morpher's do, so a caller can name the file.
+    const std::string role = std::string(which) + ": ";
     if (outline.size() == 0)
-      throw Invalid_outline_error(Outline_defect::too_few_vertices, std::string("the ") + which + " outline is empty");
-    const Flattened_curve flat = flatten_curve(outline, options_.flattening);
+      throw Invalid_outline_error(Outline_defect::too_few_vertices, role + "the outline is empty");
+    const Flattened_curve flat = [&] {
+      try {
+        return flatten_curve(outline, options_.flattening);
+      } catch (const Invalid_outline_error& e) {
+        throw Invalid_outline_error(e.defect(), role + e.what());
+      } catch (const Invalid_argument_error& e) {
+        throw Invalid_argument_error(role + e.what());
+      }
+    }();
     Side side;
     side.points = flat.points;
     side.locations = flat.locations;
@@ -252,8 +265,8 @@ private:
     CGAL::Polygon_2<K> polygon = as_polygon(side.points);
     const Outline_check check = check_outline(polygon);
     if (!check.is_valid())
-      throw Invalid_outline_error(check.defect, std::string("the ") + which + " outline, flattened within " +
-                                                    std::to_string(side.tolerance) + ": " + check.reason);
+      throw Invalid_outline_error(check.defect, role + "the outline, flattened within " +
+                                                    internal::format_number(side.tolerance, 6) + ": " + check.reason);
     // Not polygon.orientation(): flattened points may repeat (a polygon's
     // repeated vertex, a curve through one point twice), see outline_orientation.
     if (internal::outline_orientation(polygon) == CGAL::CLOCKWISE) {
