@@ -7,6 +7,7 @@
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/curve/choose_key_points.h>
 #include <fuzzymorph/curve/flatten_curve.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/io/read_svg_path_curve.h>
 #include <fuzzymorph/polygon/check_outline.h>
 
@@ -178,6 +179,75 @@ BOOST_AUTO_TEST_CASE(bad_tolerances_and_runaway_flattening_are_errors) {
   Curved_outline_2 nan = c;
   nan.segments[1] = Curve_segment::cubic({0, 100}, {std::nan(""), 100}, {-100, 55}, {-100, 0});
   BOOST_CHECK_THROW(flatten_curve(nan), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE(coordinates_beyond_1e100_are_out_of_range_before_flattening) {
+  // A cubic near 1e300 squared its coordinates to infinity, no piece was ever
+  // flat, and flattening asked for a larger tolerance (at its default of
+  // 2e297). Now the cause is named, by check_outline's rule for polygons.
+  const Svg_curve huge = read_svg_path_curve("M0 0 C1e300 0 1e300 1e300 0 1e300 Z");
+  BOOST_CHECK_EXCEPTION(flatten_curve(huge.outline), Invalid_outline_error, [](const Invalid_outline_error& e) {
+    return e.defect() == Outline_defect::out_of_range &&
+           std::string(e.what()) ==
+               "segment 0 has a point (1e+300, 0) with a coordinate beyond 1e100 in magnitude, too large to morph "
+               "in double; scale the outline";
+  });
+  BOOST_CHECK_EXCEPTION(Curve_morpher_2<Epick>(huge.outline, bezier_circle()), Invalid_outline_error,
+                        [](const Invalid_outline_error& e) {
+                          return e.defect() == Outline_defect::out_of_range &&
+                                 std::string(e.what()).rfind("source: segment 0 has a point (1e+300, 0)", 0) == 0;
+                        });
+  // An arc whose ellipse reaches beyond, with end points inside.
+  Curved_outline_2 wide = hexagon();
+  Elliptical_arc a;
+  a.center = {0, -1e101};
+  a.rx = a.ry = 1e101;
+  a.start_angle = M_PI / 2;
+  a.sweep_angle = 0.5;
+  wide.segments[0] = Curve_segment::elliptical_arc(wide.segments[0].start(), a, wide.segments[0].end());
+  BOOST_CHECK_EXCEPTION(flatten_curve(wide), Invalid_outline_error, [](const Invalid_outline_error& e) {
+    return e.defect() == Outline_defect::out_of_range &&
+           std::string(e.what()).find("segment 0 is an arc of centre (0, -1e+101) and radii (1e+101, 1e+101)") == 0;
+  });
+  // At the limit itself the curve flattens.
+  const Svg_curve limit = read_svg_path_curve("M0 0 C1e100 0 1e100 1e100 0 1e100 Z");
+  BOOST_TEST(flatten_curve(limit.outline).points.size() > 2u);
+}
+
+BOOST_AUTO_TEST_CASE(messages_print_numbers_in_their_shortest_form) {
+  // std::to_string printed "-0.000000" and hundreds of digits.
+  Flattening_options small;
+  small.tolerance = -1e-9;
+  BOOST_CHECK_EXCEPTION(flatten_curve(bezier_circle(), small), Invalid_argument_error,
+                        [](const Invalid_argument_error& e) {
+                          return std::string(e.what()) == "the flattening tolerance must be a positive number, got -1e-09";
+                        });
+  Flattening_options large;
+  large.relative_tolerance = -1e300;
+  BOOST_CHECK_EXCEPTION(flatten_curve(bezier_circle(), large), Invalid_argument_error,
+                        [](const Invalid_argument_error& e) {
+                          return std::string(e.what()) ==
+                                 "the relative flattening tolerance must be a positive number, got -1e+300";
+                        });
+  Flattening_options tiny;
+  tiny.tolerance = 1e-7;
+  tiny.max_points = 1000;
+  BOOST_CHECK_EXCEPTION(flatten_curve(bezier_circle(), tiny), Invalid_argument_error,
+                        [](const Invalid_argument_error& e) {
+                          return std::string(e.what()) ==
+                                 "flattening needs more than 1000 points at tolerance 1e-07; use a larger tolerance";
+                        });
+  BOOST_CHECK_EXCEPTION(Curve_morpher_2<Epick>(bezier_circle(), hexagon()).polygon_at(-1),
+                        Invalid_argument_error, [](const Invalid_argument_error& e) {
+                          return std::string(e.what()) == "t must lie in [0, 1], got -1";
+                        });
+  BOOST_TEST(internal::format_number(0.1 + 0.2) == "0.30000000000000004");
+  BOOST_TEST(internal::format_number(1.0 / 3, 6) == "0.333333");
+  BOOST_TEST(internal::format_number(2e297) == "2e+297");
+  BOOST_TEST(internal::format_number(-0.0) == "-0");
+  BOOST_TEST(internal::format_number(std::numeric_limits<double>::quiet_NaN()) == "nan");
+  BOOST_TEST(internal::format_number(-std::numeric_limits<double>::infinity()) == "-inf");
+  BOOST_TEST(internal::format_point(1.0 / 3, 1e-300, 12) == "(0.333333333333, 1e-300)");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

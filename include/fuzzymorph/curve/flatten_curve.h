@@ -16,12 +16,15 @@
 //
 // The tolerance is absolute (`Flattening_options::tolerance`) or, by
 // default, `relative_tolerance` times the diagonal of the box around all
-// control points (and arc ellipses).
+// control points (and arc ellipses). Coordinates must be finite and at most
+// `max_outline_coordinate` (1e100) in magnitude, the rule of check_outline.
 #ifndef FUZZYMORPH_CURVE_FLATTEN_CURVE_H
 #define FUZZYMORPH_CURVE_FLATTEN_CURVE_H
 
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
+#include <fuzzymorph/polygon/check_outline.h>
 
 #include <algorithm>
 #include <array>
@@ -123,33 +126,70 @@ inline double flattening_tolerance(const Curved_outline_2& outline, const Flatte
   if (options.tolerance != 0) {
     if (!(options.tolerance > 0) || !std::isfinite(options.tolerance))
       throw Invalid_argument_error("the flattening tolerance must be a positive number, got " +
-                                   std::to_string(options.tolerance));
+                                   internal::format_number(options.tolerance));
     return options.tolerance;
   }
   if (!(options.relative_tolerance > 0) || !std::isfinite(options.relative_tolerance))
     throw Invalid_argument_error("the relative flattening tolerance must be a positive number, got " +
-                                 std::to_string(options.relative_tolerance));
+                                 internal::format_number(options.relative_tolerance));
   const double size = outline_size(outline);
   if (!(size > 0) || !std::isfinite(size))
     throw Invalid_argument_error("the outline has no extent to measure a flattening tolerance against");
   return options.relative_tolerance * size;
 }
 
+namespace internal {
+
+/// Rejects, as `check_outline` does for polygons (`out_of_range`), a control
+/// point, arc centre or arc radius beyond `max_outline_coordinate`: beyond it
+/// the flatness test squares coordinates to infinity, no piece is ever flat,
+/// and flattening would fail asking for a larger tolerance instead of naming
+/// the coordinates.
+inline void check_curve_range(const Curved_outline_2& outline) {
+  const auto too_large = [](double v) { return std::abs(v) > max_outline_coordinate; };
+  for (std::size_t index = 0; index < outline.segments.size(); ++index) {
+    const Curve_segment& s = outline.segments[index];
+    const std::string where = "segment " + std::to_string(index) + " ";
+    for (int k = 0; k <= std::max(1, s.degree()); ++k) {
+      const Plane_point& p = s.control_point(k);
+      if (too_large(p[0]) || too_large(p[1]))
+        throw Invalid_outline_error(Outline_defect::out_of_range,
+                                    where + "has a point " + format_point(p[0], p[1], 12) +
+                                        " with a coordinate beyond 1e100 in magnitude, too large to morph in "
+                                        "double; scale the outline");
+    }
+    if (s.kind() == Segment_kind::arc) {
+      const Elliptical_arc& a = s.arc();
+      if (too_large(a.center[0]) || too_large(a.center[1]) || too_large(a.rx) || too_large(a.ry))
+        throw Invalid_outline_error(Outline_defect::out_of_range,
+                                    where + "is an arc of centre " + format_point(a.center[0], a.center[1], 12) +
+                                        " and radii " + format_point(a.rx, a.ry, 12) +
+                                        ", beyond 1e100 in magnitude, too large to morph in double; scale the "
+                                        "outline");
+    }
+  }
+}
+
+}  // namespace internal
+
 /// The flattened outline (see the file comment). Throws
-/// `Invalid_argument_error` for a bad tolerance or when more than
-/// `options.max_points` points would be needed.
+/// `Invalid_argument_error` for a bad tolerance, a non-finite coordinate or
+/// when more than `options.max_points` points would be needed, and
+/// `Invalid_outline_error` (`out_of_range`) for coordinates beyond
+/// `max_outline_coordinate`.
 inline Flattened_curve flatten_curve(const Curved_outline_2& outline, const Flattening_options& options = {}) {
   for (const Curve_segment& s : outline.segments)
     for (int k = 0; k <= std::max(1, s.degree()); ++k)
       if (!std::isfinite(s.control_point(k)[0]) || !std::isfinite(s.control_point(k)[1]))
         throw Invalid_argument_error("the outline has a coordinate that is not a finite number");
+  internal::check_curve_range(outline);
   Flattened_curve result;
   result.tolerance = flattening_tolerance(outline, options);
   const double tolerance = result.tolerance;
   const auto emit = [&](const Plane_point& p, std::size_t segment, double u) {
     if (result.points.size() >= options.max_points)
       throw Invalid_argument_error("flattening needs more than " + std::to_string(options.max_points) +
-                                   " points at tolerance " + std::to_string(tolerance) +
+                                   " points at tolerance " + internal::format_number(tolerance, 6) +
                                    "; use a larger tolerance");
     result.points.push_back(p);
     result.locations.push_back({segment, u});
@@ -166,7 +206,7 @@ inline Flattened_curve flatten_curve(const Curved_outline_2& outline, const Flat
       const double pieces = std::ceil(std::abs(a.sweep_angle) / std::max(step, 1e-300));
       if (!(pieces < static_cast<double>(options.max_points)))
         throw Invalid_argument_error("flattening an arc needs more than " + std::to_string(options.max_points) +
-                                     " points at tolerance " + std::to_string(tolerance) +
+                                     " points at tolerance " + internal::format_number(tolerance, 6) +
                                      "; use a larger tolerance");
       const std::size_t count = std::max<std::size_t>(1, static_cast<std::size_t>(pieces));
       for (std::size_t k = 1; k < count; ++k) {

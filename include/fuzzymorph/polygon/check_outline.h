@@ -19,6 +19,7 @@
 #define FUZZYMORPH_POLYGON_CHECK_OUTLINE_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/polygon/internal/distinct_vertices.h>
 #include <fuzzymorph/polygon/internal/predicate_kernel.h>
 
@@ -30,7 +31,6 @@
 #include <cstddef>
 #include <numeric>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -64,13 +64,6 @@ constexpr double max_outline_coordinate = 1e100;
 constexpr double min_outline_extent = 1e-100;
 
 namespace internal {
-
-inline std::string format_point(double x, double y) {
-  std::ostringstream out;
-  out.precision(12);
-  out << '(' << x << ", " << y << ')';
-  return out.str();
-}
 
 /// First pair of edges of a non-simple ring that meet, found by a sweep over
 /// x-sorted bounding boxes (only run once the ring is known not to be simple).
@@ -155,7 +148,7 @@ Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
     const double x = CGAL::to_double(polygon[k].x()), y = CGAL::to_double(polygon[k].y());
     if (std::abs(x) > max_outline_coordinate || std::abs(y) > max_outline_coordinate) {
       result.defect = Outline_defect::out_of_range;
-      result.reason = "vertex " + std::to_string(k) + " " + internal::format_point(x, y) +
+      result.reason = "vertex " + std::to_string(k) + " " + internal::format_point(x, y, 12) +
                       " has a coordinate beyond 1e100 in magnitude, too large to morph in double; scale the outline";
       return result;
     }
@@ -171,7 +164,7 @@ Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
   }
   if (std::max(xmax - xmin, ymax - ymin) < min_outline_extent) {
     result.defect = Outline_defect::out_of_range;
-    result.reason = "the ring spans only " + internal::format_point(xmax - xmin, ymax - ymin) +
+    result.reason = "the ring spans only " + internal::format_point(xmax - xmin, ymax - ymin, 12) +
                     " (width, height), less than 1e-100, too small to morph in double; scale the outline";
     return result;
   }
@@ -211,7 +204,7 @@ Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
   result.reason = "the ring is not simple: edge " + edge_name(a) + " and edge " + edge_name(b) +
                   (consecutive ? " overlap (the ring doubles back) near "
                                : " intersect at ") +
-                  internal::format_point(x, y);
+                  internal::format_point(x, y, 12);
   return result;
 }
 
