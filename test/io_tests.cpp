@@ -5,12 +5,15 @@
 #include <fuzzymorph/io/read_geojson_polygon.h>
 #include <fuzzymorph/io/read_svg_path_polygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
+#include <fuzzymorph/polygon/check_outline.h>
 
 #include <boost/test/unit_test.hpp>
 
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <string>
@@ -86,7 +89,138 @@ std::string feature_json(const std::string& geometry) {
   return R"({"type": "Feature", "properties": {}, "geometry": )" + geometry + "}";
 }
 
+
+/// `ascii` in UTF-16 or UTF-32 of either byte order, optionally with a byte
+/// order mark.
+std::string wide_text(const std::string& ascii, std::size_t width, bool big_endian, bool byte_order_mark) {
+  std::string out;
+  const auto add = [&](unsigned code) {
+    for (std::size_t k = 0; k < width; ++k) {
+      const std::size_t shift = 8 * (big_endian ? width - 1 - k : k);
+      out += static_cast<char>((code >> shift) & 0xFF);
+    }
+  };
+  if (byte_order_mark) add(0xFEFF);
+  for (const char c : ascii) add(static_cast<unsigned char>(c));
+  return out;
+}
+
 }  // namespace
+
+// The WKT reader's tests are in input_tests.cpp; these cover the rules all
+// readers share.
+BOOST_AUTO_TEST_SUITE(wkt)
+
+BOOST_AUTO_TEST_CASE(a_utf8_byte_order_mark_is_skipped_and_utf16_and_utf32_are_named) {
+  const std::string square = "POLYGON ((0 0, 4 0, 4 3, 0 3, 0 0))";
+  const auto p = read_wkt_polygon<Epick>("\xEF\xBB\xBF" + square);
+  BOOST_TEST(ring_of(p) == (Ring{{0, 0}, {4, 0}, {4, 3}, {0, 3}}));
+  // Positions after the mark do not count it.
+  const Parse_error after_mark = parse_error_of([] { read_wkt_polygon<Epick>("\xEF\xBB\xBFPOLYGON ((0 0, x"); }, "mark");
+  BOOST_TEST(after_mark.column() == 16u, after_mark.what());
+
+  BOOST_TEST(ring_of(read_wkt_polygon_file<Epick>(data_path("io/bom_square.wkt"))) ==
+             (Ring{{0, 0}, {10, 0}, {10, 10}, {0, 10}}));
+  BOOST_TEST(parse_error_of([] { read_wkt_polygon_file<Epick>(data_path("bad/utf16le.wkt")); }, "utf16le.wkt").reason() ==
+             "the input is UTF-16 (little-endian, with a byte order mark); save it as UTF-8");
+  BOOST_TEST(parse_error_of([] { read_geojson_polygon_file<Epick>(data_path("bad/utf16be.geojson")); }, "utf16be")
+                 .reason() == "the input is UTF-16 (big-endian); save it as UTF-8");
+
+  // Every reader names UTF-16 and UTF-32, with or without a byte order mark.
+  const std::string json = polygon_json(unit_square), path = "M0 0 L4 0 L4 3 Z",
+                    svg = "<svg><path d='M0 0 L4 0 L4 3 Z'/></svg>";
+  struct Encoding {
+    std::size_t width;
+    bool big_endian, mark;
+    std::string name;
+  };
+  const std::vector<Encoding> encodings = {
+      {2, false, true, "the input is UTF-16 (little-endian, with a byte order mark); save it as UTF-8"},
+      {2, true, true, "the input is UTF-16 (big-endian, with a byte order mark); save it as UTF-8"},
+      {2, false, false, "the input is UTF-16 (little-endian); save it as UTF-8"},
+      {2, true, false, "the input is UTF-16 (big-endian); save it as UTF-8"},
+      {4, false, true, "the input is UTF-32 (little-endian, with a byte order mark); save it as UTF-8"},
+      {4, true, true, "the input is UTF-32 (big-endian, with a byte order mark); save it as UTF-8"},
+      {4, false, false, "the input is UTF-32 (little-endian); save it as UTF-8"},
+      {4, true, false, "the input is UTF-32 (big-endian); save it as UTF-8"},
+  };
+  for (const Encoding& encoding : encodings) {
+    const auto wide = [&](const std::string& text) {
+      return wide_text(text, encoding.width, encoding.big_endian, encoding.mark);
+    };
+    const std::vector<std::pair<std::string, std::function<void()>>> readers = {
+        {"wkt", [&] { read_wkt_polygon<Epick>(wide(square)); }},
+        {"geojson", [&] { read_geojson_polygon<Epick>(wide(json)); }},
+        {"svg path", [&] { read_svg_path_polygon<Epick>(wide(path)); }},
+        {"svg document", [&] { read_svg_polygon<Epick>(wide(svg)); }},
+        {"svg file", [&] { read_svg_text(wide(svg)); }},
+        {"svg path file", [&] { read_svg_text(wide(path)); }},
+    };
+    for (const auto& [reader, read] : readers) {
+      const Parse_error e = parse_error_of(read, reader + ": " + encoding.name);
+      BOOST_TEST(e.reason() == encoding.name, reader << " -> " << e.what());
+      BOOST_TEST(e.line() == 1u);
+      BOOST_TEST(e.column() == 1u);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(unclosed_rings_are_rejected_with_both_points_and_the_rule) {
+  const Parse_error e = parse_error_of([] { read_wkt_polygon<Epick>("POLYGON ((0 0, 10 0, 10 10, 0 10))"); }, "open");
+  BOOST_TEST(e.line() == 1u);
+  BOOST_TEST(e.column() == 33u);  // the ')' closing the ring
+  BOOST_TEST(e.reason() ==
+             "the ring is not closed: its first point is (0, 0) and its last (0, 10); a WKT ring ends with its "
+             "first point (OGC Simple Features 06-103r4, 6.1.7.1: a LinearRing is closed); add (0, 0) at its end");
+  // Holes, MULTIPOLYGON parts and points written differently but equal.
+  const Parse_error hole = parse_error_of(
+      [] { read_wkt_polygon<Epick>("POLYGON ((0 0, 9 0, 9 9, 0 0),\n (1 1, 2 1, 2 2.5))"); }, "open hole");
+  BOOST_TEST(hole.line() == 2u);
+  BOOST_TEST(hole.column() == 18u);
+  BOOST_TEST(contains(hole.reason(), "its first point is (1, 1) and its last (2, 2.5)"), hole.what());
+  const Parse_error part =
+      parse_error_of([] { read_wkt_polygon<Epick>("MULTIPOLYGON (((0 0, 1 0, 0 1)))"); }, "open part");
+  BOOST_TEST(contains(part.reason(), "the ring is not closed"), part.what());
+  BOOST_TEST(read_wkt_polygon<Epick>("POLYGON ((0 0, 1 0, 0 1, 0.0 -0e3))").size() == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(echoed_input_is_cut_to_forty_characters) {
+  const std::string long_word(5000, 'Q');
+  const Parse_error keyword = parse_error_of([&] { read_wkt_polygon<Epick>(long_word + " ((0 0))"); }, "keyword");
+  BOOST_TEST(keyword.reason() == "expected POLYGON or MULTIPOLYGON, found '" + std::string(40, 'Q') + "...'");
+  const std::string digits(10000, '9');
+  const Parse_error huge =
+      parse_error_of([&] { read_wkt_polygon<Epick>("POLYGON ((0 0, " + digits + " 0, 0 1, 0 0))"); }, "huge");
+  BOOST_TEST(huge.reason() == "expected a coordinate within the range of a double (" + std::string(40, '9') +
+                                  "... is not)");
+  const Parse_error bad_number =
+      parse_error_of([&] { read_wkt_polygon<Epick>("POLYGON ((0 0, " + digits + "x 0, 0 1, 0 0))"); }, "x");
+  BOOST_TEST(bad_number.reason() == "expected a number (found '" + std::string(40, '9') + "...')");
+  // Characters, not bytes: a UTF-8 character is never cut.
+  std::string e_acute;
+  for (int k = 0; k < 50; ++k) e_acute += "\xC3\x89";
+  BOOST_TEST(internal::abbreviate_input(e_acute) == e_acute.substr(0, 80) + "...");
+  BOOST_TEST(internal::abbreviate_input("short") == "short");
+  BOOST_TEST(internal::abbreviate_input(std::string(40, 'x')) == std::string(40, 'x'));
+  // The SVG and GeoJSON readers cut the same way.
+  const Parse_error svg = parse_error_of([&] { read_svg_path_polygon<Epick>("M0 0 L" + digits + " 0"); }, "svg");
+  BOOST_TEST(svg.reason() == "expected a number within the range of a double (" + std::string(40, '9') + "... is not)");
+  const Parse_error json = parse_error_of(
+      [&] { read_geojson_polygon<Epick>(polygon_json("[[[0, 0], [" + digits + ", 0], [0, 1], [0, 0]]]")); },
+      "json");
+  BOOST_TEST(json.reason() == "expected a number within the range of a double, found '" + std::string(40, '9') + "...'");
+  // nlohmann quotes the token it stopped in: a string of any length.
+  const Parse_error literal = parse_error_of(
+      [&] { read_geojson_polygon<Epick>("{\"type\": \"" + std::string(1000, 'r') + "\x01\"}"); }, "literal");
+  BOOST_TEST(contains(literal.reason(), "last read: '"), literal.what());
+  BOOST_TEST(contains(literal.reason(), std::string(20, 'r') + "...'"), literal.what());
+  BOOST_TEST(literal.reason().size() < 200u, literal.what());
+  const Parse_error type = parse_error_of(
+      [&] { read_geojson_polygon<Epick>("{\"type\": \"" + long_word + "\", \"coordinates\": []}"); }, "type");
+  BOOST_TEST(contains(type.reason(), "found type '" + std::string(40, 'Q') + "...'"), type.what());
+}
+
+BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(geojson)
 
@@ -95,9 +229,9 @@ BOOST_AUTO_TEST_CASE(reads_a_polygon_geometry_and_drops_the_closing_point) {
   BOOST_TEST(p.size() == 4u);
   BOOST_TEST(p[2].x() == 4.0);
   BOOST_TEST(p[2].y() == 3.0);
-  // An open ring, fractions and exponents, foreign members.
+  // Fractions and exponents, foreign members.
   const auto q = read_geojson_polygon<Epick>(
-      R"({"bbox": [0, 0, 1, 1], "coordinates": [[[-1.5e1, 2], [4.25, 0], [0.5, 3E-1]]], "type": "Polygon"})");
+      R"({"bbox": [0, 0, 1, 1], "coordinates": [[[-1.5e1, 2], [4.25, 0], [0.5, 3E-1], [-15, 2.0]]], "type": "Polygon"})");
   BOOST_TEST(q.size() == 3u);
   BOOST_TEST(q[0].x() == -15.0);
   BOOST_TEST(q[1].x() == 4.25);
@@ -267,9 +401,185 @@ BOOST_AUTO_TEST_CASE(missing_and_directory_files_are_errors) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(unclosed_rings_are_rejected_with_both_positions_and_the_rule) {
+  const Parse_error e = parse_error_of(
+      [] { read_geojson_polygon<Epick>(polygon_json("[[[0, 0], [10, 0], [10, 10], [0, 10]]]")); }, "open");
+  BOOST_TEST(e.reason() ==
+             "the linear ring at coordinates[0] is not closed: its first position is [0, 0] and its last [0, 10]; "
+             "RFC 7946 section 3.1.6 requires the last position of a ring to repeat the first; add [0, 0] at its end");
+  const std::string hole = R"({"type": "Feature", "geometry": {"type": "MultiPolygon", "coordinates": )"
+                           R"([[[[0, 0], [9, 0], [9, 9], [0, 0]], [[1, 1], [2, 1], [2, 2.5]]]]}})";
+  const Parse_error h = parse_error_of([&] { read_geojson_polygon<Epick>(hole); }, "open hole");
+  BOOST_TEST(contains(h.reason(), "the linear ring at geometry.coordinates[0][1] is not closed: its first position "
+                                  "is [1, 1] and its last [2, 2.5]"),
+             h.what());
+  // Equal numbers written differently close a ring.
+  BOOST_TEST(read_geojson_polygon<Epick>(polygon_json("[[[0, 0], [1, 0], [0, 1], [0.0, -0e3]]]")).size() == 3u);
+}
+
+BOOST_AUTO_TEST_CASE(a_name_twice_in_an_object_is_rejected_at_the_second) {
+  const std::vector<Error_case> cases = {
+      {R"({"type": "Polygon", "type": "Point", "coordinates": [[[0, 0], [1, 0], [0, 1], [0, 0]]]})", 1, 21,
+       "expected each name once in an object (JSON leaves it undefined which of two counts, RFC 8259 section 4), "
+       "found 'type' a second time in the top-level object"},
+      {"{\"type\": \"Feature\", \"geometry\": {\"type\": \"Polygon\",\n \"coordinates\": [[[0, 0], [1, 0], [0, 1], "
+       "[0, 0]]],\n   \"coordinates\": []}}",
+       3, 4, "found 'coordinates' a second time in the object at geometry"},
+      {R"({"type": "FeatureCollection", "features": [{}, {"properties": {"a\"b": 1, "a\"b": 2}}]})", 1, 75,
+       "found 'a\"b' a second time in the object at features[1].properties"},
+      {R"({"type": "FeatureCollection", "features": [[[], 3], [{"k": 1, "k": 2}]]})", 1, 63,
+       "found 'k' a second time in the object at features[1][0]"},
+      // The first problem in reading order is reported.
+      {R"({"a": 1, "a": 2, "b": tru})", 1, 10, "found 'a' a second time"},
+      {R"({"a": tru, "a": 2})", 1, 10, "invalid literal"},
+  };
+  for (const Error_case& c : cases) {
+    const Parse_error e = parse_error_of([&] { read_geojson_polygon<Epick>(c.text); }, c.text);
+    BOOST_TEST(e.line() == c.line, c.text << " -> " << e.what());
+    BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
+    BOOST_TEST(contains(e.what(), c.says), c.text << " -> " << e.what());
+  }
+  // The same name in different objects is no duplicate.
+  BOOST_TEST(read_geojson_polygon<Epick>(feature_json(polygon_json(unit_square))).size() == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(numbers_beyond_the_range_of_a_double_follow_the_rule_of_wkt) {
+  // One rule for every reader (std::from_chars'): overflow, and non-zero
+  // numbers that round to zero, are refused; subnormal numbers are read.
+  for (const std::string& number : {std::string("1e-400"), std::string("-2e-324"), std::string("1e999")}) {
+    const Parse_error json = parse_error_of(
+        [&] { read_geojson_polygon<Epick>(polygon_json("[[[0, 0], [" + number + ", 0], [0, 1], [0, 0]]]")); },
+        number);
+    BOOST_TEST(json.line() == 1u);
+    BOOST_TEST(json.column() == 47u, json.what());
+    BOOST_TEST(contains(json.reason(), "expected a number within the range of a double, found '" + number + "'"),
+               json.what());
+    BOOST_TEST(contains(json.reason(), "it would be read as 0") == (number != "1e999"), json.what());
+    const Parse_error wkt = parse_error_of(
+        [&] { read_wkt_polygon<Epick>("POLYGON ((0 0, " + number + " 0, 0 1, 0 0))"); }, number);
+    BOOST_TEST(contains(wkt.reason(), "within the range of a double (" + number + " is not)"), wkt.what());
+    const Parse_error svg = parse_error_of([&] { read_svg_path_polygon<Epick>("M0 0 L" + number + " 0 L0 1"); }, number);
+    BOOST_TEST(contains(svg.reason(), "within the range of a double (" + number + " is not)"), svg.what());
+  }
+  for (const std::string& number : {std::string("1e-310"), std::string("0e-999"), std::string("4.9e-324")}) {
+    const double expected = std::strtod(number.c_str(), nullptr);
+    const auto json = read_geojson_polygon<Epick>(polygon_json("[[[0, 0], [" + number + ", 1], [0, 1], [0, 0]]]"));
+    const auto wkt = read_wkt_polygon<Epick>("POLYGON ((0 0, " + number + " 1, 0 1, 0 0))");
+    BOOST_TEST(json[1].x() == expected, number);
+    BOOST_TEST(wkt[1].x() == expected, number);
+  }
+  // Integers beyond 64 bits are numbers like any other.
+  BOOST_TEST(read_geojson_polygon<Epick>(polygon_json("[[[0, 0], [123456789012345678901234567890, 0], [0, 1], "
+                                                      "[0, 0]]]"))[1]
+                 .x() == 1.2345678901234568e29);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(svg_path)
+
+BOOST_AUTO_TEST_CASE(curves_that_are_lines_or_points_are_read_as_lines_or_duplicate_vertices) {
+  // SVG 2 implementation notes F.6.2, F.6.6: an arc with a zero radius is a
+  // line to its end point, an arc to its own start is omitted (here: a
+  // duplicate vertex, merged later like any other); a Bezier whose points are
+  // all equal is a zero-length segment.
+  struct Case {
+    std::string path;
+    Ring ring;
+  };
+  const std::vector<Case> cases = {
+      {"M0 0 A0 5 0 0 1 10 0 L10 10 Z", {{0, 0}, {10, 0}, {10, 10}}},
+      {"M0 0 A5 0 30 1 0 10 0 L10 10 Z", {{0, 0}, {10, 0}, {10, 10}}},
+      {"M0 0 a-0 -0 0 0 1 10 0 l0 10 z", {{0, 0}, {10, 0}, {10, 10}}},
+      {"M0 0 L10 0 A5 5 0 1 1 10 0 L10 10 Z", {{0, 0}, {10, 0}, {10, 0}, {10, 10}}},
+      {"M0 0 L10 0 a5 5 0 1 1 0 0 L10 10 Z", {{0, 0}, {10, 0}, {10, 0}, {10, 10}}},
+      {"M0 0 L10 0 C10 0 10 0 10 0 L10 10", {{0, 0}, {10, 0}, {10, 0}, {10, 10}}},
+      {"M0 0 L10 0 c0 0 0 0 0 0 q0 0 0 0 L10 10", {{0, 0}, {10, 0}, {10, 0}, {10, 0}, {10, 10}}},
+      // S and T after a point reflect a point: still a point.
+      {"M0 0 L10 0 Q10 0 10 0 T10 0 S10 0 10 0 L10 10", {{0, 0}, {10, 0}, {10, 0}, {10, 0}, {10, 0}, {10, 10}}},
+  };
+  for (const Case& c : cases) {
+    const auto polygon = read_svg_path_polygon<Epick>(c.path);
+    BOOST_TEST(ring_of(polygon) == c.ring, c.path);
+    BOOST_TEST(check_outline(polygon).is_valid(), c.path << ": " << check_outline(polygon).reason);
+    // In a document too, where the CLI reads polygons.
+    BOOST_TEST(ring_of(read_svg_polygon<Epick>("<svg><path d='" + c.path + "'/></svg>")) == c.ring, c.path);
+  }
+  BOOST_TEST(ring_of(read_svg_path_polygon_file<Epick>(data_path("io/degenerate_curves.svgpath"))) ==
+             (Ring{{0, 0}, {10, 0}, {10, 0}, {10, 0}, {10, 0}, {10, 10}}));
+}
+
+BOOST_AUTO_TEST_CASE(transforms_of_the_path_and_the_groups_around_it_apply) {
+  struct Case {
+    std::string document;
+    Ring ring;
+  };
+  const std::string square = "d='M0 0 L2 0 L2 1 L0 1 Z'";
+  const std::vector<Case> cases = {
+      {"<svg><path transform='translate(10)' " + square + "/></svg>", {{10, 0}, {12, 0}, {12, 1}, {10, 1}}},
+      {"<svg><path transform='translate(10, -5)' " + square + "/></svg>", {{10, -5}, {12, -5}, {12, -4}, {10, -4}}},
+      {"<svg><path transform='scale(3)' " + square + "/></svg>", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
+      {"<svg><path transform='scale(3 -2)' " + square + "/></svg>", {{0, 0}, {6, 0}, {6, -2}, {0, -2}}},
+      {"<svg><path transform='rotate(90)' " + square + "/></svg>", {{0, 0}, {0, 2}, {-1, 2}, {-1, 0}}},
+      {"<svg><path transform='rotate(-90 1 1)' " + square + "/></svg>", {{0, 2}, {0, 0}, {1, 0}, {1, 2}}},
+      {"<svg><path transform='rotate(180,1,0.5)' " + square + "/></svg>", {{2, 1}, {0, 1}, {0, 0}, {2, 0}}},
+      {"<svg><path transform='skewX(45)' " + square + "/></svg>", {{0, 0}, {2, 0}, {3, 1}, {1, 1}}},
+      {"<svg><path transform='skewY(45)' " + square + "/></svg>", {{0, 0}, {2, 2}, {2, 3}, {0, 1}}},
+      {"<svg><path transform='matrix(1 2 3 4 5 6)' " + square + "/></svg>", {{5, 6}, {7, 10}, {10, 14}, {8, 10}}},
+      // A list applies right to left: scale first, then translate.
+      {"<svg><path transform=' translate(10,0) ,scale(2)\n' " + square + "/></svg>",
+       {{10, 0}, {14, 0}, {14, 2}, {10, 2}}},
+      {"<svg><path transform='scale(2)translate(10,0)' " + square + "/></svg>", {{20, 0}, {24, 0}, {24, 2}, {20, 2}}},
+      // Enclosing groups apply outside the path's own transform, outermost last.
+      {"<svg><g transform='translate(100 0)'><g><g transform='scale(2)'><path transform='translate(1 0)' " + square +
+           "/></g></g></g></svg>",
+       {{102, 0}, {106, 0}, {106, 2}, {102, 2}}},
+      // Closed groups and self-closing elements do not apply.
+      {"<svg><g transform='scale(5)'></g><g transform='scale(7)'/><svg:g transform='translate(1 1)'>"
+       "<rect transform='scale(9)'/><path " + square + "/></svg:g></svg>",
+       {{1, 1}, {3, 1}, {3, 2}, {1, 2}}},
+  };
+  const auto near_ring = [](const Ring& a, const Ring& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (std::fabs(a[k][0] - b[k][0]) > 1e-12 || std::fabs(a[k][1] - b[k][1]) > 1e-12) return false;
+    return true;
+  };
+  for (const Case& c : cases) {
+    const Ring read = ring_of(read_svg_polygon<Epick>(c.document));
+    // Exact but for the skews (tan 45 degrees is not 1 in double).
+    if (c.document.find("skew") == std::string::npos) BOOST_TEST(read == c.ring, c.document);
+    BOOST_TEST(near_ring(read, c.ring), c.document);
+    BOOST_TEST(read_svg_text(c.document) == read, c.document);
+  }
+  // Bare path data has no attributes: taken as written.
+  BOOST_TEST(ring_of(read_svg_path_polygon<Epick>("M0 0 L2 0 L2 1 L0 1 Z")) == (Ring{{0, 0}, {2, 0}, {2, 1}, {0, 1}}));
+
+  const std::vector<Error_case> errors = {
+      {"<svg><path transform='translate(1' d='M0 0 1 0 0 1'/></svg>", 1, 34, "a number (an argument of translate), "
+                                                                             "reached the end of the transform attribute"},
+      {"<svg><path transform='move(1)' d='M0 0 1 0 0 1'/></svg>", 1, 23,
+       "expected a transform (matrix, translate, scale, rotate, skewX or skewY), found 'm'"},
+      {"<svg><path transform='scale 2' d='M0 0 1 0 0 1'/></svg>", 1, 29, "expected '(' after scale, found '2'"},
+      {"<svg><path transform='scale(1 2 3)' d='M0 0 1 0 0 1'/></svg>", 1, 33,
+       "expected ')' closing scale (it takes at most 2 numbers), found '3'"},
+      {"<svg><path transform='matrix(1 2 3)' d='M0 0 1 0 0 1'/></svg>", 1, 35, "expected matrix with 6 numbers, found 3"},
+      {"<svg><path transform='rotate(1 2)' d='M0 0 1 0 0 1'/></svg>", 1, 33, "expected rotate with 1 or 3 numbers"},
+      {"<svg><path transform='scale()' d='M0 0 1 0 0 1'/></svg>", 1, 29, "a number (an argument of scale), found ')'"},
+      {"<svg><path transform='scale(2),' d='M0 0 1 0 0 1'/></svg>", 1, 32, "a transform after ','"},
+      {"<svg><g transform='scale(1e999)'><path d='M0 0 1 0 0 1'/></g></svg>", 1, 26,
+       "a number within the range of a double (1e999 is not)"},
+      {"<svg><g transform='scale(1e300)'>\n<path transform='scale(1e300)' d='M0 0 1 0 0 1'/></g></svg>", 1, 20,
+       "a transform that keeps the path within the range of a double"},
+      {"<svg><path transform='skewX(90)' d='M0 0 1 0 0 1'/></svg>", 1, 23, "within the range of a double"},
+  };
+  for (const Error_case& c : errors) {
+    const Parse_error e = parse_error_of([&] { read_svg_polygon<Epick>(c.text); }, c.text);
+    BOOST_TEST(e.line() == c.line, c.text << " -> " << e.what());
+    BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
+    BOOST_TEST(contains(e.what(), c.says), c.text << " -> " << e.what());
+  }
+}
 
 BOOST_AUTO_TEST_CASE(reads_absolute_and_relative_commands) {
   const Ring expected = {{0, 0}, {4, 0}, {4, 3}, {1, 3}, {1, 2}, {0, 2}};
@@ -355,12 +665,13 @@ BOOST_AUTO_TEST_CASE(malformed_path_data_is_rejected_with_its_position) {
       {"L 1 2 L 3 4", 1, 1, "starting with a moveto command (M or m), found 'L'"},
       {"10 20", 1, 1, "starting with a moveto command"},
       {"M 0 0 L 1 0 C 1 1 2 2 3 3 Z", 1, 13,
-       "expected a polygonal command (M, L, H, V or Z); curves (C, S, Q, T, A) are read by "
-       "read_svg_path_curve, found 'C'"},
-      {"M 0 0\nL 1 0\n  a 5 5 0 0 1 0 0", 3, 3, "curves (C, S, Q, T, A) are read by read_svg_path_curve"},
-      {"M 0 0 L 1 0 q 1 1 2 2", 1, 13, "curves"},
-      {"M 0 0 1 0 0 1 t 1 1 Z M 1 1 S 1 1 2 2", 1, 15, "read_svg_path_curve, found 't'"},
-      {"M 0 0 L 1 0 A 0 0 0 0 1 0 1", 1, 13, "read_svg_path_curve, found 'A'"},  // a line in SVG, still an arc command
+       "expected a polygonal command (M, L, H, V or Z), found the curve command 'C' (a polygon cannot hold it; "
+       "read curved paths as curved outlines)"},
+      {"M 0 0\nL 1 0\n  a 5 5 0 0 1 0 1", 3, 3, "found the curve command 'a'"},
+      {"M 0 0 L 1 0 q 1 1 2 2", 1, 13, "found the curve command 'q'"},
+      {"M 0 0 1 0 0 1 t 1 1 Z M 1 1 S 1 1 2 2", 1, 15, "found the curve command 't'"},
+      // The second argument group of a C is the curve: reported there.
+      {"M 0 0 L 1 0 C 1 0 1 0 1 0 1 1 2 2 3 3", 1, 27, "found the curve command 'C'"},
       {"M 0 0 L 1 0 X 1 2", 1, 13, "expected a path command (M, L, H, V, C, S, Q, T, A or Z), found 'X'"},
       {"M 0 0 L 1 0 # 1 2", 1, 13, "expected a path command or a number, found '#'"},
       {"M 0 0 L 1", 1, 10, "a number (the y coordinate), reached the end of the path data"},
@@ -389,7 +700,7 @@ BOOST_AUTO_TEST_CASE(malformed_path_data_is_rejected_with_its_position) {
 
 BOOST_AUTO_TEST_CASE(svg_file_errors_carry_positions_in_the_file) {
   const std::vector<Error_case> cases = {
-      {"io/bad_curve.svg", 5, 18, "curves (C, S, Q, T, A) are read by read_svg_path_curve, found 'Q'"},
+      {"io/bad_curve.svg", 5, 18, "found the curve command 'Q'"},
       {"io/no_path.svg", 6, 1, "a <path> element with a 'd' attribute, found none"},
   };
   for (const Error_case& c : cases) {
@@ -424,7 +735,7 @@ BOOST_AUTO_TEST_CASE(svg_documents_give_the_d_of_the_first_path_element) {
       {"<svg><path d=M0/></svg>", 1, 14, "a quoted value of the attribute 'd'"},
       {"<svg><path d='M0 0 1 0 0 1'fill='red'/></svg>", 1, 28, "white space before an attribute"},
       {"<svg>\n<!-- <path d='M0 0 1 0 0 1'/>\n</svg>", 2, 1, "'-->' closing the comment"},
-      {"\xEF\xBB\xBF<svg>\n<path d='M 0 0 L 1 0 T 1 1'/></svg>", 2, 22, "curves"},
+      {"\xEF\xBB\xBF<svg>\n<path d='M 0 0 L 1 0 T 1 1'/></svg>", 2, 22, "found the curve command 'T'"},
   };
   for (const Error_case& c : cases) {
     for (const Parse_error& e :
@@ -454,8 +765,10 @@ BOOST_AUTO_TEST_CASE(missing_and_directory_files_are_errors) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+#include <fuzzymorph/curve/flatten_curve.h>
 #include <fuzzymorph/io/internal/svg_path_parser.h>
 #include <fuzzymorph/io/read_svg_path_curve.h>
+#include <fuzzymorph/polygon/normalize_outline.h>
 
 #include <algorithm>
 #include <cmath>
@@ -926,6 +1239,92 @@ BOOST_AUTO_TEST_CASE(malformed_path_data_is_rejected_with_its_position) {
     BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
     BOOST_TEST(contains(e.what(), c.says), c.text << " -> " << e.what());
   }
+}
+
+BOOST_AUTO_TEST_CASE(curves_that_are_lines_or_points_read_the_same_as_polygons) {
+  // The command line reads a path as a curve, and again as a polygon when
+  // no curve is left (so vertex numbers are as written): both readers accept
+  // zero-radius arcs, arcs to their start and Beziers of one point.
+  for (const std::string path : {"M0 0 A0 5 0 0 1 10 0 L10 10 Z", "M0 0 L10 0 a5 5 0 1 1 0 0 L10 10 Z",
+                                 "M0 0 L10 0 C10 0 10 0 10 0 q0 0 0 0 L10 10", "M0 0 A-0 4 0 0 1 10 0 0 -3 0 0 1 10 10"}) {
+    const Svg_curve curve = read_svg_path_curve(path);
+    BOOST_TEST(curve.outline.is_polygonal(), path);
+    check_segments(curve.outline,
+                   {{line, {{0, 0}, {10, 0}}}, {line, {{10, 0}, {10, 10}}}, {line, {{10, 10}, {0, 0}}}}, path);
+    const auto polygon = read_svg_path_polygon<Epick>(path);
+    const auto normalized = normalize_outline(polygon);
+    BOOST_TEST(normalized.polygon.size() == 3u, path);
+  }
+  // A negative radius is taken absolute, radii too small are scaled up (F.6.6).
+  const Curve_segment s = first_arc("M0 0 A-1 -1 0 0 1 10 0");
+  BOOST_TEST(near(s.arc().rx, 5));
+  BOOST_TEST(near(s.arc().center, Plane_point{5, 0}));
+}
+
+BOOST_AUTO_TEST_CASE(transforms_map_lines_beziers_and_arcs_exactly) {
+  // Arcs under a non-uniform scale, a skew and a reflection: the mapped arc is
+  // the image of the arc, point for point (the image of an ellipse is an
+  // ellipse; its axes come from the singular value decomposition).
+  const std::string d = "M0 0 L10 0 A5 3 30 0 1 10 10 Q5 15 0 10 C-2 8 -2 2 0 0 Z";
+  const Curved_outline_2 plain = read_svg_path_curve(d).outline;
+  // matrix(a b c d e f): (x, y) -> (a x + c y + e, b x + d y + f).
+  const std::vector<std::pair<std::string, std::array<double, 6>>> maps = {
+      {"scale(2 0.5)", {2, 0, 0, 0.5, 0, 0}},
+      {"matrix(1 0.3 -0.7 2 5 -4)", {1, 0.3, -0.7, 2, 5, -4}},
+      {"scale(-1 1)", {-1, 0, 0, 1, 0, 0}},
+      {"translate(3 4) rotate(30)", {std::cos(pi / 6), std::sin(pi / 6), -std::sin(pi / 6), std::cos(pi / 6), 3, 4}},
+      {"matrix(0.001 2 3 0.002 0 0)", {0.001, 2, 3, 0.002, 0, 0}},
+  };
+  for (const auto& [transform, m] : maps) {
+    const auto map = [&m = m](const Plane_point& p) {
+      return Plane_point{m[0] * p[0] + m[2] * p[1] + m[4], m[1] * p[0] + m[3] * p[1] + m[5]};
+    };
+    const std::string document = "<svg><g transform='" + transform + "'><path d='" + d + "'/></g></svg>";
+    const Curved_outline_2 mapped = read_svg_curve(document).outline;
+    BOOST_REQUIRE(mapped.size() == plain.size());
+    for (std::size_t k = 0; k < plain.size(); ++k) {
+      const Curve_segment& before = plain.segments[k];
+      const Curve_segment& after = mapped.segments[k];
+      BOOST_TEST((after.kind() == before.kind()), transform << ", segment " << k);
+      BOOST_TEST((after.start() == map(before.start())), transform << ", segment " << k);
+      BOOST_TEST((after.end() == map(before.end())), transform << ", segment " << k);
+      for (const double u : {0.0, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0})
+        BOOST_TEST(near(after.point_at(u), map(before.point_at(u)), 1e-12),
+                   transform << ", segment " << k << " at " << u << ": " << str(after.point_at(u)) << " against "
+                             << str(map(before.point_at(u))));
+      if (after.kind() == arc) {
+        // Still on the arc at the ends (the centre parameterization agrees
+        // with the stored end points), radii positive.
+        const Elliptical_arc& e = after.arc();
+        BOOST_TEST(e.rx >= 0);
+        BOOST_TEST(e.ry >= 0);
+        BOOST_TEST(near(e.point_at_angle(e.start_angle), after.start(), 1e-12), transform);
+        BOOST_TEST(near(e.point_at_angle(e.start_angle + e.sweep_angle), after.end(), 1e-12), transform);
+      }
+    }
+  }
+  // A file with nested groups: translate(50 50) scale(2 1), then rotate(30,
+  // 5, 5) skewX(10), then the path's matrix(1 0 0 -1 0 10), innermost first.
+  const Curved_outline_2 nested = read_svg_path_curve_file(data_path("io/transformed.svg")).outline;
+  BOOST_REQUIRE(nested.size() == 4u);
+  const auto nested_map = [](Plane_point p) {
+    p = {p[0], 10 - p[1]};
+    p = {p[0] + std::tan(pi / 18) * p[1], p[1]};
+    const double c = std::cos(pi / 6), s = std::sin(pi / 6), x = p[0] - 5, y = p[1] - 5;
+    p = {5 + c * x - s * y, 5 + s * x + c * y};
+    return Plane_point{50 + 2 * p[0], 50 + p[1]};
+  };
+  for (const auto& [k, point] : std::vector<std::pair<std::size_t, Plane_point>>{{0, {0, 0}}, {1, {10, 0}}, {2, {10, 10}},
+                                                                                  {3, {0, 10}}})
+    BOOST_TEST(near(nested.segments[k].start(), nested_map(point), 1e-12),
+               k << ": " << str(nested.segments[k].start()) << " against " << str(nested_map(point)));
+  BOOST_TEST((nested.segments[1].kind() == arc));
+
+  // A reflection reverses the sweep; flattening follows the mapped arc.
+  const Curved_outline_2 mirrored = read_svg_curve("<svg><path transform='scale(-1 1)' d='" + d + "'/></svg>").outline;
+  BOOST_TEST(mirrored.segments[1].arc().sweep_angle == -plain.segments[1].arc().sweep_angle);
+  const Flattened_curve flat = flatten_curve(mirrored);
+  for (const Plane_point& p : flat.points) BOOST_TEST(std::isfinite(p[0]));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

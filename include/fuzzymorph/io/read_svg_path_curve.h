@@ -15,8 +15,8 @@
 // - arc flags are the single characters 0 or 1 and need no separator after
 //   them ("a1 1 0 0110 10" is rx 1, ry 1, rotation 0, large-arc 0, sweep 1,
 //   to (10, 10) relative);
-// - arcs follow the SVG implementation notes (F.6.5, F.6.6): negative radii
-//   are taken absolute, a zero radius makes the arc a straight line, equal
+// - arcs follow the SVG implementation notes (F.6.2, F.6.5, F.6.6): negative
+//   radii are taken absolute, a zero radius makes the arc a straight line, equal
 //   end points omit the arc, radii too small for the end points are scaled
 //   up (by sqrt(Lambda)) until the ellipse passes through both; the rotation
 //   is in degrees; sweep flag 1 is a positive angle sweep, i.e. from the x
@@ -33,15 +33,20 @@
 // written). Degenerate segments (every point of the segment is its start:
 // zero-length lines, curves with all control points equal) are dropped.
 // `ignored_subpaths` counts the further subpaths with at least one
-// non-degenerate segment. Relative coordinates are added up in double;
-// coordinates are taken as written (no transform, no viewBox, no y flip).
+// non-degenerate segment. Relative coordinates are added up in double. Bare
+// path data is taken as written; in a document the `transform` attributes of
+// the path and of the elements around it apply (see read_svg_path_polygon.h):
+// lines and Beziers map their control points, an arc maps to the arc of the
+// image ellipse (an affine image of an ellipse is one; its axes come from the
+// singular value decomposition, so non-uniform scaling and skews are exact,
+// not flattened). No viewBox, no y flip.
 //
 // Rejected with `Parse_error`, at the 1-based line and column of the offending
 // character (columns count UTF-8 characters): unknown letters, missing or
 // malformed numbers and flags, numbers beyond the range of a double (also
 // when relative steps or reflections add up beyond it, or when an arc's
 // centre or radii cannot be computed in double), empty path data, anywhere
-// in the path data. Rejected with `Invalid_outline_error`
+// in the path data, UTF-16 and UTF-32 text (named), malformed transform lists. Rejected with `Invalid_outline_error`
 // (`too_few_vertices`): a first subpath without any non-degenerate segment.
 // The outline is not validated otherwise (a single line there and back is
 // returned as is).

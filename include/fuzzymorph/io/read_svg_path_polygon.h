@@ -4,7 +4,12 @@
 // The path data is parsed with the whole SVG path grammar (see
 // read_svg_path_curve.h), and all of it is checked. The outline is the first
 // subpath, which must be polygonal: the commands M m L l H h V v Z z,
-// absolute (upper case) and relative (lower case). As in SVG:
+// absolute (upper case) and relative (lower case), and the curve commands
+// whose segment is a line or a point, as the SVG 2 implementation notes
+// define them: an arc with a zero radius is a line to its end point (F.6.2,
+// F.6.6), an arc to its own start point and a Bezier whose points are all
+// equal are zero-length segments (F.6.2 omits the arc; both are a duplicate
+// vertex here, merged like any other). As in SVG:
 // - the path data starts with M or m (an initial m is relative to (0, 0));
 // - a command's arguments may repeat without repeating the letter; extra
 //   coordinate pairs after M are implicit L, after m implicit l;
@@ -19,20 +24,27 @@
 // anywhere is an error, but ignored. Vertex k of the result is the k-th point
 // the first subpath visits (zero-length lines kept), a closing point equal to
 // the first dropped, so vertex indices match the same outline in WKT.
-// Relative coordinates are added up in double (exact for integers).
-// Coordinates are taken as written: no transform, no viewBox, no y flip.
+// Relative coordinates are added up in double (exact for integers). Bare path
+// data is taken as written; in a document, the `transform` attributes apply
+// (see read_svg_polygon below). No viewBox, no y flip.
 //
 // Rejected with `Parse_error`, at the 1-based line and column of the offending
-// character (columns count UTF-8 characters): a curve command (C c S s Q q T t
-// A a) in the first subpath (use read_svg_path_curve for curves), unknown
-// letters, missing or malformed numbers, numbers beyond the range of a double
-// (also when relative steps add up beyond it), empty path data.
+// character (columns count UTF-8 characters): a curve in the first subpath
+// (use read_svg_path_curve for curves), unknown letters, missing or malformed
+// numbers, numbers beyond the range of a double (also when relative steps add
+// up beyond it), empty path data, UTF-16 and UTF-32 text (named).
 //
 // `read_svg_polygon` reads an SVG document: the `d` attribute of its first
 // `path` element (any namespace prefix; comments, CDATA sections, processing
 // instructions and the DOCTYPE are skipped) is the path data, and errors carry
 // positions in the document. A first `path` without `d` is an error. XML
-// character references inside `d` are not decoded. `read_svg_path_polygon_file`
+// character references inside `d` are not decoded. The `transform` attributes
+// of the path and of the elements around it (`g`, ...) apply, outermost
+// first, as SVG 1.1 section 7.6 defines them (matrix, translate, scale, rotate
+// with an optional centre, skewX, skewY); the vertices are then computed in
+// double. A malformed transform list is a `Parse_error` at its position. The
+// CSS `transform` property (in `style`), `transform-origin` and `viewBox` are
+// not applied. `read_svg_path_polygon_file`
 // reads either kind of file: a file whose first non-space character is '<' as
 // an SVG document, any other (a `.svgpath` file) as bare path data.
 //

@@ -8,10 +8,15 @@
 // independent), which every kernel then holds exactly.
 //
 // Accepted: `POLYGON ((x y, x y, ...))`, keyword case-insensitive, any white
-// space, an optional closing point equal to the first (dropped, so vertex k of
-// the result is point k of the file), and `MULTIPOLYGON (((...)))` with exactly
-// one part. Rejected with `Parse_error`: anything else, Z/M coordinates, text
-// after the geometry, numbers that overflow a double. Rejected with
+// space, a leading UTF-8 byte order mark, and `MULTIPOLYGON (((...)))` with
+// exactly one part. Every ring ends with its first point, as OGC Simple
+// Features requires (06-103r4, 6.1.7.1: a LinearRing is closed; GEOS refuses
+// open rings too); that closing point is dropped, so vertex k of the result is
+// point k of the file. Rejected with `Parse_error`: anything else, a ring that
+// is not closed (the message gives its first and last point), Z/M
+// coordinates, text after the geometry, numbers beyond the range of a double
+// (std::from_chars' rule: overflow, and non-zero numbers that round to zero;
+// subnormal numbers are read), UTF-16 and UTF-32 text (named). Rejected with
 // `Invalid_outline_error` (defect `has_holes`): interior rings.
 //
 // Kernel requirements: `K::Point_2` constructible from two doubles.
@@ -19,6 +24,7 @@
 #define FUZZYMORPH_IO_READ_WKT_POLYGON_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/io/internal/ring_input.h>
 
 #include <CGAL/Polygon_2.h>
@@ -42,6 +48,8 @@ public:
 
   /// Outer ring first, then the holes.
   std::vector<Wkt_ring> parse() {
+    check_utf8_encoding(text_);
+    if (has_utf8_byte_order_mark(text_)) pos_ = 3;
     skip_space();
     const std::size_t keyword_pos = pos_;
     const std::string keyword = read_keyword();
@@ -58,7 +66,7 @@ public:
     } else if (keyword.empty()) {
       fail(at_end() ? "a WKT POLYGON, found empty input" : "the keyword POLYGON");
     } else {
-      fail_at(keyword_pos, "POLYGON or MULTIPOLYGON, found '" + keyword + "'");
+      fail_at(keyword_pos, "POLYGON or MULTIPOLYGON, found '" + abbreviate_input(keyword) + "'");
     }
     skip_space();
     if (!at_end()) fail("end of input after the polygon");
@@ -73,7 +81,7 @@ private:
     if (modifier == "EMPTY") fail_at(keyword_pos, "a polygon with vertices, found EMPTY");
     if (modifier == "Z" || modifier == "M" || modifier == "ZM")
       fail_at(keyword_pos, "2D coordinates (Z and M coordinates are not supported)");
-    if (!modifier.empty()) fail_at(keyword_pos, "'(' after POLYGON, found '" + modifier + "'");
+    if (!modifier.empty()) fail_at(keyword_pos, "'(' after POLYGON, found '" + abbreviate_input(modifier) + "'");
     expect('(', "'(' opening the polygon");
     std::vector<Wkt_ring> rings;
     rings.push_back(parse_ring());
@@ -100,6 +108,14 @@ private:
         continue;
       }
       if (peek() == ')') {
+        if (ring.front() != ring.back()) {
+          const auto& first = ring.front();
+          const auto& last = ring.back();
+          throw_at(pos_, "the ring is not closed: its first point is " + format_point(first[0], first[1]) +
+                             " and its last " + format_point(last[0], last[1]) +
+                             "; a WKT ring ends with its first point (OGC Simple Features 06-103r4, 6.1.7.1: "
+                             "a LinearRing is closed); add " + format_point(first[0], first[1]) + " at its end");
+        }
         ++pos_;
         return ring;
       }
@@ -130,14 +146,14 @@ private:
       p = q;
     }
     if (p < text_.size() && (std::isalpha(static_cast<unsigned char>(text_[p])) || text_[p] == '.'))
-      fail_at(begin, "a number (found '" + std::string(text_.substr(begin, p + 1 - begin)) + "')");
+      fail_at(begin, "a number (found '" + abbreviate_input(text_.substr(begin, p + 1 - begin)) + "')");
     // from_chars does not take a leading '+'.
     const char* first = text_.data() + (text_[begin] == '+' ? begin + 1 : begin);
     double value = 0;
     const auto [end, ec] = std::from_chars(first, text_.data() + p, value);
     if (ec == std::errc::result_out_of_range)
-      fail_at(begin, "a coordinate within the range of a double (" +
-                         std::string(text_.substr(begin, p - begin)) + " is not)");
+      fail_at(begin, "a coordinate within the range of a double (" + abbreviate_input(text_.substr(begin, p - begin)) +
+                         " is not)");
     if (ec != std::errc() || end != text_.data() + p) fail_at(begin, "a number");
     pos_ = p;
     return value;
@@ -169,14 +185,14 @@ private:
   [[noreturn]] void fail(const std::string& expected) const { fail_at(pos_, expected); }
 
   [[noreturn]] void fail_at(std::size_t where, const std::string& expected) const {
-    std::size_t line = 1, column = 1;
-    for (std::size_t k = 0; k < where && k < text_.size(); ++k) {
-      if (text_[k] == '\n') ++line, column = 1;
-      else ++column;
-    }
     std::string found;
     if (where >= text_.size()) found = " (reached the end of the input)";
-    throw Parse_error("expected " + expected + found, line, column);
+    throw_at(where, "expected " + expected + found);
+  }
+
+  [[noreturn]] void throw_at(std::size_t where, const std::string& reason) const {
+    const auto [line, column] = utf8_line_and_column(text_, where);
+    throw Parse_error(reason, line, column);
   }
 
   std::string_view text_;

@@ -22,17 +22,46 @@ namespace internal {
 /// A ring as read: the points exactly as written, closing point included if written.
 using Plain_ring = std::vector<std::array<double, 2>>;
 
+/// True when `text` starts with the UTF-8 byte order mark.
+inline bool has_utf8_byte_order_mark(std::string_view text) { return text.substr(0, 3) == "\xEF\xBB\xBF"; }
+
 /// 1-based line and column of byte `where` of `text`, columns counting UTF-8
 /// characters; a leading byte order mark is not a column.
 inline std::pair<std::size_t, std::size_t> utf8_line_and_column(std::string_view text, std::size_t where) {
   std::size_t line = 1, column = 1;
-  std::size_t k = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  std::size_t k = has_utf8_byte_order_mark(text) ? 3 : 0;
   for (; k < where && k < text.size(); ++k) {
     const unsigned char c = static_cast<unsigned char>(text[k]);
     if (c == '\n') line++, column = 1;
     else if ((c & 0xC0) != 0x80) ++column;
   }
   return {line, column};
+}
+
+/// Every reader takes UTF-8 (with or without a byte order mark). Text in
+/// UTF-16 or UTF-32, recognized by its byte order mark or by the zero bytes
+/// that ASCII characters have in those encodings, is a `Parse_error` naming
+/// the encoding (rather than one about the first zero byte).
+inline void check_utf8_encoding(std::string_view text) {
+  const auto byte = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0x100u; };
+  const char* encoding = nullptr;
+  if (byte(0) == 0xFF && byte(1) == 0xFE && byte(2) == 0 && byte(3) == 0)
+    encoding = "UTF-32 (little-endian, with a byte order mark)";
+  else if (byte(0) == 0 && byte(1) == 0 && byte(2) == 0xFE && byte(3) == 0xFF)
+    encoding = "UTF-32 (big-endian, with a byte order mark)";
+  else if (byte(0) == 0xFF && byte(1) == 0xFE)
+    encoding = "UTF-16 (little-endian, with a byte order mark)";
+  else if (byte(0) == 0xFE && byte(1) == 0xFF)
+    encoding = "UTF-16 (big-endian, with a byte order mark)";
+  else if (text.size() >= 4 && byte(0) != 0 && byte(1) == 0 && byte(2) == 0 && byte(3) == 0)
+    encoding = "UTF-32 (little-endian)";
+  else if (text.size() >= 4 && byte(0) == 0 && byte(1) == 0 && byte(2) == 0 && byte(3) != 0)
+    encoding = "UTF-32 (big-endian)";
+  else if (text.size() >= 2 && byte(0) != 0 && byte(1) == 0)
+    encoding = "UTF-16 (little-endian)";
+  else if (text.size() >= 2 && byte(0) == 0 && byte(1) != 0)
+    encoding = "UTF-16 (big-endian)";
+  if (encoding) throw Parse_error(std::string("the input is ") + encoding + "; save it as UTF-8", 1, 1);
 }
 
 /// The whole file at `path`; throws `Error` when it cannot be read.

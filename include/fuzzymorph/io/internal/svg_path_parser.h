@@ -1,8 +1,10 @@
 // The SVG path data parser shared by read_svg_path_polygon and
 // read_svg_path_curve: the full path grammar of SVG 1.1 / SVG 2 (M L H V C S
 // Q T A Z, absolute and relative), parsed strictly from the first character
-// to the last, into subpaths of Curve_segments; and the scanner that finds
-// the `d` attribute of the first `path` element of an SVG document.
+// to the last, into subpaths of Curve_segments; the scanner that finds the
+// `d` attribute of the first `path` element of an SVG document and the
+// `transform` attributes of that element and of the elements around it; and
+// the parser of transform lists (SVG 1.1 section 7.6), applied to the path.
 //
 // Positions: every error is a `Parse_error` at the 1-based line and column
 // (UTF-8 characters) of the offending character in the whole text, so a path
@@ -12,6 +14,7 @@
 
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/io/internal/ring_input.h>
 
 #include <algorithm>
@@ -58,8 +61,48 @@ private:
 /// True when `text` (after an optional byte order mark and white space)
 /// starts with '<': an SVG document rather than bare path data.
 inline bool svg_text_is_document(std::string_view text) {
-  const std::size_t first = text.find_first_not_of(" \t\n\r\f", text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0);
+  const std::size_t first = text.find_first_not_of(" \t\n\r\f", has_utf8_byte_order_mark(text) ? 3 : 0);
   return first != std::string_view::npos && text[first] == '<';
+}
+
+/// The SVG number at `pos` (sign, digits with an optional '.', optional
+/// exponent), read as the nearest double; `pos` moves past it. Errors name
+/// `what` and, at `end`, "the end of the `end_note`". A number beyond the
+/// range of a double (std::from_chars' rule: overflow, and a non-zero number
+/// that rounds to zero) is an error, as in the WKT and GeoJSON readers.
+inline double parse_svg_number(const Svg_text& text, std::size_t& pos, std::size_t end, const std::string& what,
+                               const char* end_note) {
+  const std::string_view s = text.text();
+  const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
+  const std::size_t begin = pos;
+  std::size_t p = pos;
+  if (p < end && (s[p] == '+' || s[p] == '-')) ++p;
+  std::size_t mantissa_digits = 0;
+  while (p < end && is_digit(s[p])) ++p, ++mantissa_digits;
+  if (p < end && s[p] == '.') {
+    ++p;
+    while (p < end && is_digit(s[p])) ++p, ++mantissa_digits;
+  }
+  if (mantissa_digits == 0) text.fail_at(begin, what + text.found_at(begin, end, end_note));
+  if (p < end && (s[p] == 'e' || s[p] == 'E')) {
+    std::size_t q = p + 1;
+    if (q < end && (s[q] == '+' || s[q] == '-')) ++q;
+    const std::size_t exponent_begin = q;
+    while (q < end && is_digit(s[q])) ++q;
+    if (q == exponent_begin) text.fail_at(q, "digits of the exponent" + text.found_at(q, end, end_note));
+    p = q;
+  }
+  // from_chars does not take a leading '+'.
+  const char* first = s.data() + (s[begin] == '+' ? begin + 1 : begin);
+  const char* last = s.data() + p;
+  double value = 0;
+  const auto [stop, ec] = std::from_chars(first, last, value);
+  if (ec == std::errc::result_out_of_range)
+    text.fail_at(begin, "a number within the range of a double (" + abbreviate_input(s.substr(begin, p - begin)) +
+                            " is not)");
+  if (ec != std::errc() || stop != last) text.fail_at(begin, what + text.found_at(begin, end, end_note));
+  pos = p;
+  return value;
 }
 
 /// One segment as written.
@@ -177,9 +220,6 @@ public:
         fail("a path command or a number" + found());
       }
       const char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(command)));
-      if (curves == Svg_curves::rejected_in_first_subpath && is_curve(command) && path.size() == 1 && !after_close)
-        fail("a polygonal command (M, L, H, V or Z); curves (C, S, Q, T, A) are read by read_svg_path_curve" +
-             found());
       ++pos_;
       const bool relative = command >= 'a';
       if (upper == 'Z') {
@@ -211,6 +251,12 @@ public:
         const char group_upper = static_cast<char>(std::toupper(static_cast<unsigned char>(group_command)));
         const Plane_point from = current;
         auto add = [&](const Curve_segment& segment) {
+          // A curve that is a line (an arc of radius 0) or a point (every
+          // control point the same, an arc to its start) is one in a polygon.
+          if (curves == Svg_curves::rejected_in_first_subpath && path.size() == 1 &&
+              segment.kind() != Segment_kind::line && !segment.is_degenerate())
+            fail_at(offset, std::string("a polygonal command (M, L, H, V or Z), found the curve command '") +
+                                group_command + "' (a polygon cannot hold it; read curved paths as curved outlines)");
           path.back().segments.push_back(Svg_segment{segment, offset, group_command});
         };
         switch (group_upper) {
@@ -348,37 +394,7 @@ private:
     return c == '1';
   }
 
-  double parse_number(const std::string& what) {
-    const std::size_t begin = pos_;
-    std::size_t p = pos_;
-    if (p < end_ && (s_[p] == '+' || s_[p] == '-')) ++p;
-    std::size_t mantissa_digits = 0;
-    while (p < end_ && is_digit(s_[p])) ++p, ++mantissa_digits;
-    if (p < end_ && s_[p] == '.') {
-      ++p;
-      while (p < end_ && is_digit(s_[p])) ++p, ++mantissa_digits;
-    }
-    if (mantissa_digits == 0) fail_at(begin, what + found_at(begin));
-    if (p < end_ && (s_[p] == 'e' || s_[p] == 'E')) {
-      std::size_t q = p + 1;
-      if (q < end_ && (s_[q] == '+' || s_[q] == '-')) ++q;
-      const std::size_t exponent_begin = q;
-      while (q < end_ && is_digit(s_[q])) ++q;
-      if (q == exponent_begin) fail_at(q, "digits of the exponent" + found_at(q));
-      p = q;
-    }
-    // from_chars does not take a leading '+'.
-    const char* first = s_.data() + (s_[begin] == '+' ? begin + 1 : begin);
-    const char* last = s_.data() + p;
-    double value = 0;
-    const auto [stop, ec] = std::from_chars(first, last, value);
-    if (ec == std::errc::result_out_of_range)
-      fail_at(begin, "a number within the range of a double (" + std::string(s_.substr(begin, p - begin)) +
-                         " is not)");
-    if (ec != std::errc() || stop != last) fail_at(begin, what + found_at(begin));
-    pos_ = p;
-    return value;
-  }
+  double parse_number(const std::string& what) { return parse_svg_number(text_, pos_, end_, what, "path data"); }
 
   static bool is_digit(char c) { return c >= '0' && c <= '9'; }
   static bool is_number_start(char c) { return is_digit(c) || c == '-' || c == '+' || c == '.'; }
@@ -419,18 +435,36 @@ private:
 
 /// Parses bare path data (a leading byte order mark skipped).
 inline Svg_path parse_svg_path_data(std::string_view path_data, Svg_curves curves = Svg_curves::accepted) {
-  const std::size_t start = path_data.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  check_utf8_encoding(path_data);
+  const std::size_t start = has_utf8_byte_order_mark(path_data) ? 3 : 0;
   return Svg_path_parser(path_data, start, path_data.size()).parse(curves);
 }
 
+/// Byte range [begin, end) of an attribute's value in the document.
+using Svg_attribute_range = std::pair<std::size_t, std::size_t>;
+
+/// Where the first path element's data is, and the `transform` attributes
+/// that apply to it: those of its enclosing elements, outermost first, then
+/// its own.
+struct Svg_path_location {
+  Svg_attribute_range d{0, 0};
+  std::vector<Svg_attribute_range> transforms;
+};
+
 /// Finds the `d` attribute of the first `path` element of an SVG document.
-/// Returns the byte range of its value.
 class Svg_document_scanner {
 public:
   explicit Svg_document_scanner(std::string_view text) : text_(text) {}
 
-  std::pair<std::size_t, std::size_t> find_path_data() {
+  Svg_path_location find_path_data() {
     const std::string_view s = text_.text();
+    // The elements open around the current position, with their transforms.
+    struct Open_element {
+      std::string_view name;
+      bool has_transform;
+      Svg_attribute_range transform;
+    };
+    std::vector<Open_element> open_elements;
     for (;;) {
       pos_ = s.find('<', pos_);
       if (pos_ == std::string_view::npos) break;
@@ -444,7 +478,17 @@ public:
       } else if (starts_with("<!")) {
         skip_declaration(open);
       } else if (starts_with("</")) {
+        std::size_t name_end = open + 2;
+        while (name_end < s.size() && !is_space(s[name_end]) && s[name_end] != '>') ++name_end;
+        const std::string_view name = s.substr(open + 2, name_end - open - 2);
         skip_past(open + 2, ">", open, "'>' closing the end tag");
+        // Closes the innermost element of that name (and any left open inside it).
+        for (std::size_t k = open_elements.size(); k-- > 0;) {
+          if (open_elements[k].name == name) {
+            open_elements.resize(k);
+            break;
+          }
+        }
       } else {
         ++pos_;
         const std::size_t name_begin = pos_;
@@ -453,27 +497,38 @@ public:
         if (name.empty()) text_.fail_at(open, "an element name after '<'");
         const std::size_t colon = name.rfind(':');
         const bool is_path = (colon == std::string_view::npos ? name : name.substr(colon + 1)) == "path";
-        std::pair<std::size_t, std::size_t> d{0, 0};
-        bool has_d = false;
-        scan_attributes([&](std::string_view attribute, std::size_t begin, std::size_t end) {
+        Svg_attribute_range d{0, 0}, transform{0, 0};
+        bool has_d = false, has_transform = false;
+        const bool closed = scan_attributes([&](std::string_view attribute, std::size_t begin, std::size_t end) {
           if (is_path && !has_d && attribute == "d") {
             d = {begin, end};
             has_d = true;
           }
+          if (!has_transform && attribute == "transform") {
+            transform = {begin, end};
+            has_transform = true;
+          }
         });
         if (is_path) {
           if (!has_d) text_.fail_at(open, "a 'd' attribute in the <path> element");
-          return d;
+          Svg_path_location location;
+          location.d = d;
+          for (const Open_element& element : open_elements)
+            if (element.has_transform) location.transforms.push_back(element.transform);
+          if (has_transform) location.transforms.push_back(transform);
+          return location;
         }
+        if (!closed) open_elements.push_back({name, has_transform, transform});
       }
     }
     text_.fail_at(s.size(), "a <path> element with a 'd' attribute, found none");
   }
 
 private:
-  /// Reads the attributes of a start tag up to and including its '>'.
+  /// Reads the attributes of a start tag up to and including its '>'; true
+  /// when the tag closes itself ('/>').
   template <class On_attribute>
-  void scan_attributes(On_attribute on_attribute) {
+  bool scan_attributes(On_attribute on_attribute) {
     const std::string_view s = text_.text();
     for (;;) {
       const std::size_t before_space = pos_;
@@ -481,12 +536,12 @@ private:
       if (pos_ >= s.size()) text_.fail_at(pos_, "'>' closing the tag, reached the end of the file");
       if (s[pos_] == '>') {
         ++pos_;
-        return;
+        return false;
       }
       if (s[pos_] == '/') {
         if (pos_ + 1 < s.size() && s[pos_ + 1] == '>') {
           pos_ += 2;
-          return;
+          return true;
         }
         text_.fail_at(pos_, "'/>' or '>' closing the tag");
       }
@@ -496,16 +551,16 @@ private:
       const std::string_view name = s.substr(name_begin, pos_ - name_begin);
       skip_space();
       if (pos_ >= s.size() || s[pos_] != '=')
-        text_.fail_at(pos_, "'=' after the attribute name '" + std::string(name) + "'");
+        text_.fail_at(pos_, "'=' after the attribute name '" + abbreviate_input(name) + "'");
       ++pos_;
       skip_space();
       if (pos_ >= s.size() || (s[pos_] != '"' && s[pos_] != '\''))
-        text_.fail_at(pos_, "a quoted value of the attribute '" + std::string(name) + "'");
+        text_.fail_at(pos_, "a quoted value of the attribute '" + abbreviate_input(name) + "'");
       const char quote = s[pos_];
       const std::size_t value_begin = ++pos_;
       const std::size_t value_end = s.find(quote, value_begin);
       if (value_end == std::string_view::npos)
-        text_.fail_at(value_begin - 1, "a closing quote of the attribute '" + std::string(name) + "'");
+        text_.fail_at(value_begin - 1, "a closing quote of the attribute '" + abbreviate_input(name) + "'");
       on_attribute(name, value_begin, value_end);
       pos_ = value_end + 1;
     }
@@ -541,11 +596,181 @@ private:
   std::size_t pos_ = 0;
 };
 
+/// An affine map of the plane as SVG writes it, matrix(a b c d e f):
+/// (x, y) -> (a x + c y + e, b x + d y + f).
+struct Svg_affine {
+  double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
+
+  Plane_point operator()(const Plane_point& p) const { return {a * p[0] + c * p[1] + e, b * p[0] + d * p[1] + f}; }
+  /// This map after `then`: p -> (*this)(then(p)), as a transform list composes.
+  Svg_affine operator*(const Svg_affine& then) const {
+    return {a * then.a + c * then.b, b * then.a + d * then.b, a * then.c + c * then.d,
+            b * then.c + d * then.d, a * then.e + c * then.f + e, b * then.e + d * then.f + f};
+  }
+  bool is_identity() const { return a == 1 && b == 0 && c == 0 && d == 1 && e == 0 && f == 0; }
+};
+
+/// cos and sin of an angle in degrees, exact at multiples of 90 degrees (a
+/// rotate(90) then moves integer coordinates to integers).
+inline std::pair<double, double> svg_cos_sin_degrees(double degrees) {
+  const double turn = std::fmod(degrees, 360.0);
+  if (turn == 0) return {1, 0};
+  if (turn == 90 || turn == -270) return {0, 1};
+  if (turn == 180 || turn == -180) return {-1, 0};
+  if (turn == 270 || turn == -90) return {0, -1};
+  constexpr double pi = 3.14159265358979323846;
+  return {std::cos(turn * (pi / 180)), std::sin(turn * (pi / 180))};
+}
+
+/// Parses the transform list of the attribute value [begin, end) of `text`
+/// (SVG 1.1 section 7.6: matrix, translate, scale, rotate with an optional
+/// centre, skewX, skewY, separated by white space or a comma) into one map.
+inline Svg_affine parse_svg_transform_list(const Svg_text& text, std::size_t begin, std::size_t end) {
+  const std::string_view s = text.text();
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  std::size_t pos = begin;
+  const auto skip_space = [&] {
+    while (pos < end && is_space(s[pos])) ++pos;
+  };
+  const auto found = [&](std::size_t where) { return text.found_at(where, end, "transform attribute"); };
+  Svg_affine total;
+  bool first = true;
+  for (;;) {
+    skip_space();
+    if (!first && pos < end && s[pos] == ',') {
+      ++pos;
+      skip_space();
+      if (pos >= end) text.fail_at(pos, "a transform after ','" + found(pos));
+    }
+    if (pos >= end) break;
+    first = false;
+    const std::size_t name_begin = pos;
+    while (pos < end && std::isalpha(static_cast<unsigned char>(s[pos]))) ++pos;
+    const std::string_view name = s.substr(name_begin, pos - name_begin);
+    std::size_t min_count = 1, max_count = 1;
+    if (name == "matrix") min_count = max_count = 6;
+    else if (name == "translate" || name == "scale") max_count = 2;
+    else if (name == "rotate") max_count = 3;
+    else if (name != "skewX" && name != "skewY")
+      text.fail_at(name_begin, "a transform (matrix, translate, scale, rotate, skewX or skewY)" + found(name_begin));
+    skip_space();
+    if (pos >= end || s[pos] != '(') text.fail_at(pos, "'(' after " + std::string(name) + found(pos));
+    ++pos;
+    std::vector<double> values;
+    for (;;) {
+      skip_space();
+      if (pos < end && s[pos] == ')' && !values.empty()) break;
+      if (!values.empty() && pos < end && s[pos] == ',') {
+        ++pos;
+        skip_space();
+      }
+      if (values.size() == max_count)
+        text.fail_at(pos, "')' closing " + std::string(name) + " (it takes " +
+                              (min_count == max_count ? std::to_string(max_count)
+                                                      : "at most " + std::to_string(max_count)) +
+                              " numbers)" + found(pos));
+      values.push_back(parse_svg_number(text, pos, end, "a number (an argument of " + std::string(name) + ")",
+                                        "transform attribute"));
+    }
+    const std::size_t close = pos++;
+    if (values.size() < min_count || (name == "rotate" && values.size() == 2))
+      text.fail_at(close, std::string(name) + " with " +
+                              (name == "matrix" ? "6 numbers" : name == "rotate" ? "1 or 3 numbers" : "1 or 2 numbers") +
+                              ", found " + std::to_string(values.size()));
+    Svg_affine step;
+    if (name == "matrix") {
+      step = {values[0], values[1], values[2], values[3], values[4], values[5]};
+    } else if (name == "translate") {
+      step.e = values[0];
+      step.f = values.size() > 1 ? values[1] : 0;
+    } else if (name == "scale") {
+      step.a = values[0];
+      step.d = values.size() > 1 ? values[1] : values[0];
+    } else if (name == "rotate") {
+      const auto [cosine, sine] = svg_cos_sin_degrees(values[0]);
+      const Svg_affine rotation{cosine, sine, -sine, cosine, 0, 0};
+      if (values.size() == 3) {
+        // About (cx, cy): translate(cx, cy) rotate(angle) translate(-cx, -cy).
+        step = Svg_affine{1, 0, 0, 1, values[1], values[2]} * rotation * Svg_affine{1, 0, 0, 1, -values[1], -values[2]};
+      } else {
+        step = rotation;
+      }
+    } else {
+      const auto [cosine, sine] = svg_cos_sin_degrees(values[0]);
+      (name == "skewX" ? step.c : step.b) = sine / cosine;
+    }
+    total = total * step;
+  }
+  return total;
+}
+
+/// `segment` mapped by `m`. Lines and Beziers map their control points (exact
+/// for an affine map). An arc's ellipse maps to an ellipse: with the linear
+/// part L of `m`, the arc's points are m(centre) + L R(rotation) diag(rx, ry)
+/// (cos t, sin t), and the singular value decomposition R(phi) diag(s1, s2)
+/// R(theta) of that 2x2 matrix gives the new rotation phi, radii s1 and |s2|,
+/// and angles t + theta (s2 < 0, a reflection: -(t + theta), the sweep
+/// reversed).
+inline Curve_segment transform_segment(const Curve_segment& segment, const Svg_affine& m) {
+  switch (segment.kind()) {
+    case Segment_kind::line: return Curve_segment::line(m(segment.start()), m(segment.end()));
+    case Segment_kind::quadratic:
+      return Curve_segment::quadratic(m(segment.start()), m(segment.control_point(1)), m(segment.end()));
+    case Segment_kind::cubic:
+      return Curve_segment::cubic(m(segment.start()), m(segment.control_point(1)), m(segment.control_point(2)),
+                                  m(segment.end()));
+    case Segment_kind::arc: break;
+  }
+  const Elliptical_arc& arc = segment.arc();
+  const double cr = std::cos(arc.rotation), sr = std::sin(arc.rotation);
+  // A = L R(rotation) diag(rx, ry), columns (p, r) and (q, t).
+  const double p = (m.a * cr + m.c * sr) * arc.rx, q = (-m.a * sr + m.c * cr) * arc.ry;
+  const double r = (m.b * cr + m.d * sr) * arc.rx, t = (-m.b * sr + m.d * cr) * arc.ry;
+  const double e = (p + t) / 2, f = (p - t) / 2, g = (r + q) / 2, h = (r - q) / 2;
+  const double rotation_part = std::hypot(e, h), reflection_part = std::hypot(f, g);
+  const double alpha = std::atan2(g, f), beta = std::atan2(h, e);
+  const double theta = (beta - alpha) / 2;
+  Elliptical_arc mapped;
+  mapped.center = m(arc.center);
+  mapped.rotation = (beta + alpha) / 2;
+  mapped.rx = rotation_part + reflection_part;
+  const double s2 = rotation_part - reflection_part;
+  mapped.ry = std::fabs(s2);
+  mapped.start_angle = s2 < 0 ? -(arc.start_angle + theta) : arc.start_angle + theta;
+  mapped.sweep_angle = s2 < 0 ? -arc.sweep_angle : arc.sweep_angle;
+  return Curve_segment::elliptical_arc(m(segment.start()), mapped, m(segment.end()));
+}
+
 /// Parses the path data of the first `path` element of an SVG document
-/// (positions in the document).
+/// (positions in the document), mapped by the `transform` attributes of the
+/// element and of the elements around it.
 inline Svg_path parse_svg_document_path(std::string_view document, Svg_curves curves = Svg_curves::accepted) {
-  const auto [begin, end] = Svg_document_scanner(document).find_path_data();
-  return Svg_path_parser(document, begin, end).parse(curves);
+  check_utf8_encoding(document);
+  const Svg_path_location location = Svg_document_scanner(document).find_path_data();
+  Svg_path path = Svg_path_parser(document, location.d.first, location.d.second).parse(curves);
+  const Svg_text text(document);
+  Svg_affine transform;
+  for (const auto& [begin, end] : location.transforms) transform = transform * parse_svg_transform_list(text, begin, end);
+  if (transform.is_identity()) return path;
+  const auto finite = [](const Plane_point& point) { return std::isfinite(point[0]) && std::isfinite(point[1]); };
+  for (Svg_subpath& subpath : path) {
+    subpath.start = transform(subpath.start);
+    bool ok = finite(subpath.start);
+    for (Svg_segment& s : subpath.segments) {
+      s.segment = transform_segment(s.segment, transform);
+      for (int k = 0; k <= std::max(1, s.segment.degree()); ++k) ok = ok && finite(s.segment.control_point(k));
+      if (s.segment.kind() == Segment_kind::arc) {
+        const Elliptical_arc& arc = s.segment.arc();
+        ok = ok && finite(arc.center) && std::isfinite(arc.rx) && std::isfinite(arc.ry) &&
+             std::isfinite(arc.rotation) && std::isfinite(arc.start_angle) && std::isfinite(arc.sweep_angle);
+      }
+      if (!ok) break;
+    }
+    if (!ok)
+      text.fail_at(location.transforms.front().first,
+                   "a transform that keeps the path within the range of a double (this one maps it beyond)");
+  }
+  return path;
 }
 
 /// Parses a file's text: an SVG document when it starts with '<', bare path data otherwise.
