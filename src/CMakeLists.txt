@@ -20,6 +20,7 @@ fuzzymorph_embed_files(
 add_executable(fuzzymorph_cli
   cli/main.cpp
   cli/arguments.cpp
+  cli/atomic_file.cpp
   cli/correspond_command.cpp
   cli/morph_command.cpp
   cli/frames_output.cpp
