@@ -529,6 +529,37 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(bad_arguments)
 
+BOOST_AUTO_TEST_CASE(slow_solvers_are_refused_beyond_their_work_limit_naming_the_fast_one) {
+  // The dynamic program and the Dijkstra reference over all starts grow as
+  // m^2 n and m n^2 log: beyond their limits they fail at once, naming the
+  // divide and conquer solver, which then gives the optimum.
+  const auto a = to_polygon<Epick>(load_ring("icon_cow")), b = to_polygon<Epick>(load_ring("icon_deer"));
+  Correspondence_options options;
+  options.max_dynamic_programming_cells = 1e5;
+  options.max_dijkstra_nodes = 1e5;
+  for (const auto solver : {Correspondence_solver::dynamic_programming, Correspondence_solver::dijkstra}) {
+    options.solver = solver;
+    try {
+      compute_vertex_correspondence(a, b, options);
+      BOOST_FAIL("no error beyond the work limit");
+    } catch (const Invalid_argument_error& e) {
+      const std::string message = e.what();
+      BOOST_TEST(message.find("--solver dc") != std::string::npos, message);
+      BOOST_TEST(message.find("the limit is 1e+05") != std::string::npos, message);
+      BOOST_TEST(message.find("248 starts") != std::string::npos, message);
+    }
+  }
+  options.solver = Correspondence_solver::divide_and_conquer;
+  BOOST_TEST(compute_vertex_correspondence(a, b, options).pairs.size() >= 255u);
+  // Within the limits (the defaults) the slow solvers run as before.
+  const auto e = to_polygon<Epick>(load_ring("glyph_sans_E")), f = to_polygon<Epick>(load_ring("glyph_sans_F"));
+  for (const auto solver : {Correspondence_solver::dynamic_programming, Correspondence_solver::dijkstra}) {
+    Correspondence_options defaults;
+    defaults.solver = solver;
+    BOOST_TEST(compute_vertex_correspondence(e, f, defaults).pairs.size() == 12u);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_million_vertices_fail_fast_naming_the_solver_to_use) {
   // The exact search would take days here; the limit turns it into an
   // immediate error that says what to do.

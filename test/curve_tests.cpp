@@ -579,6 +579,29 @@ BOOST_AUTO_TEST_CASE(ordered_pairing_stays_inside_its_table_whatever_the_costs) 
   }
 }
 
+BOOST_AUTO_TEST_CASE(an_invalid_outline_is_reported_with_its_role) {
+  // The caller names the file by the role that starts the message: a source
+  // defect must not be reported against the target, nor the other way.
+  Curved_outline_2 bow_tie;
+  bow_tie.segments.push_back(Curve_segment::quadratic({0, 0}, {50, 50}, {100, 100}));
+  bow_tie.segments.push_back(Curve_segment::line({100, 100}, {100, 0}));
+  bow_tie.segments.push_back(Curve_segment::line({100, 0}, {0, 100}));
+  bow_tie.segments.push_back(Curve_segment::line({0, 100}, {0, 0}));
+  const auto message = [](const Curved_outline_2& source, const Curved_outline_2& target) -> std::string {
+    try {
+      Curve_morpher_2<Epick> morph(source, target);
+    } catch (const Invalid_outline_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string as_source = message(bow_tie, hexagon()), as_target = message(hexagon(), bow_tie);
+  BOOST_TEST(as_source.rfind("source: the outline, flattened within ", 0) == 0u, as_source);
+  BOOST_TEST(as_source.find("not simple") != std::string::npos, as_source);
+  BOOST_TEST(as_target.rfind("target: the outline, flattened within ", 0) == 0u, as_target);
+  BOOST_TEST(message(Curved_outline_2{}, hexagon()) == "source: the outline is empty");
+}
+
 BOOST_AUTO_TEST_CASE(bad_key_pairs_are_rejected_with_a_reason) {
   using K = Epick;
   const Curved_outline_2 circle = bezier_circle(), hex = hexagon();

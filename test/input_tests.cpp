@@ -3,14 +3,18 @@
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/io/internal/bounded_read.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -45,8 +49,9 @@ BOOST_AUTO_TEST_CASE(reads_a_polygon_and_drops_the_closing_point) {
   BOOST_TEST(p[2].y() == 3.0);
 }
 
-BOOST_AUTO_TEST_CASE(accepts_case_space_signs_exponents_and_open_rings) {
-  const auto p = read_wkt_polygon<Epick>("  polygon\n(( -1.5e1 +2 ,\t4. 0,.5 3E-1 ))\n");
+BOOST_AUTO_TEST_CASE(accepts_case_space_signs_and_exponents) {
+  // Rings must be closed (OGC): the last point repeats the first, in any spelling.
+  const auto p = read_wkt_polygon<Epick>("  polygon\n(( -1.5e1 +2 ,\t4. 0,.5 3E-1, -15 2.0 ))\n");
   BOOST_TEST(p.size() == 3u);
   BOOST_TEST(p[0].x() == -15.0);
   BOOST_TEST(p[0].y() == 2.0);
@@ -110,6 +115,46 @@ BOOST_AUTO_TEST_CASE(holes_are_rejected_with_a_clear_reason) {
     BOOST_TEST(static_cast<int>(e.defect()) == static_cast<int>(Outline_defect::has_holes));
     BOOST_TEST(contains(e.what(), "1 interior ring"));
   }
+}
+
+BOOST_AUTO_TEST_CASE(an_input_beyond_the_size_limit_is_refused_before_it_fills_the_memory) {
+  // An endless input (here a stream of spaces, as /dev/zero would be of
+  // zeros) stops at the cap with a typed error naming the input and the cap.
+  struct Endless : std::streambuf {
+    char spaces[4096];
+    Endless() {
+      std::fill(std::begin(spaces), std::end(spaces), ' ');
+      setg(spaces, spaces, std::end(spaces));
+    }
+    int_type underflow() override {
+      setg(spaces, spaces, std::end(spaces));
+      return traits_type::to_int_type(' ');
+    }
+  } endless;
+  std::istream in(&endless);
+  try {
+    internal::read_stream_bounded(in, std::size_t{3} << 20, "endless");
+    BOOST_FAIL("an endless input was read");
+  } catch (const Input_too_large_error& e) {
+    BOOST_TEST(contains(e.what(), "'endless' has more than 3 MiB, the input size limit"), e.what());
+  }
+  // Up to the cap, exactly, the text is read whole.
+  std::istringstream exact(std::string(1000, 'x'));
+  BOOST_TEST(internal::read_stream_bounded(exact, 1000, "exact").size() == 1000u);
+  std::istringstream over(std::string(1001, 'x'));
+  BOOST_CHECK_THROW(internal::read_stream_bounded(over, 1000, "over"), Input_too_large_error);
+  // A file larger than the cap is refused by its size, before it is read;
+  // within it, read whole.
+  const std::string e_path = data_path("glyph_sans_E.wkt");
+  try {
+    internal::read_text_file(e_path, 100);
+    BOOST_FAIL("a file beyond the limit was read");
+  } catch (const Input_too_large_error& e) {
+    BOOST_TEST(contains(e.what(), "bytes, more than 100 bytes, the input size limit"), e.what());
+  }
+  BOOST_TEST(internal::read_text_file(e_path).rfind("POLYGON", 0) == 0u);
+  BOOST_TEST(internal::byte_count_text(300) == "300 bytes");
+  BOOST_TEST(internal::byte_count_text(std::size_t{256} << 20) == "256 MiB");
 }
 
 BOOST_AUTO_TEST_CASE(missing_and_directory_files_are_errors) {

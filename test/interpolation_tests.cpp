@@ -120,6 +120,29 @@ double diameter(const std::vector<Point>& p) {
 
 BOOST_AUTO_TEST_SUITE(polar_decomposition_and_blend)
 
+BOOST_AUTO_TEST_CASE(scales_beyond_the_range_of_the_determinant_still_decompose) {
+  // A turn by 30 degrees with a scale of 1e156 (the determinant 1e312 is no
+  // double) or 1e-156 (it underflows to 0): the same rotation and the
+  // stretch scaled. A reflection at either scale is still refused, saying so.
+  for (const double scale : {1e156, 1e-156, 1.0}) {
+    const Matrix_2 r = rotation_matrix(30);
+    const Matrix_2 a{{{scale * r[0][0], scale * r[0][1]}, {scale * r[1][0], scale * r[1][1]}}};
+    const Polar_decomposition d = polar_decomposition(a);
+    BOOST_TEST(std::abs(d.theta - 30.0) < 1e-9, scale);
+    BOOST_TEST(std::abs(d.stretch[0][0] / scale - 1.0) < 1e-12, scale);
+    BOOST_TEST(std::abs(d.stretch[1][1] / scale - 1.0) < 1e-12, scale);
+    BOOST_TEST(std::abs(d.stretch[0][1] / scale) < 1e-12, scale);
+    const Matrix_2 mirrored{{{a[0][0], a[0][1]}, {-a[1][0], -a[1][1]}}};
+    try {
+      polar_decomposition(mirrored);
+      BOOST_FAIL("a reflection was decomposed at scale " << scale);
+    } catch (const Invalid_argument_error& e) {
+      BOOST_TEST(std::string(e.what()).find("reverses orientation (a reflection)") != std::string::npos, e.what());
+    }
+  }
+  BOOST_CHECK_THROW(polar_decomposition(Matrix_2{{{0, 0}, {0, 0}}}), Invalid_argument_error);
+}
+
 BOOST_AUTO_TEST_CASE(closed_form_matches_an_independent_polar_decomposition) {
   std::mt19937 random(5);
   std::uniform_real_distribution<double> entry(-3, 3);
@@ -342,6 +365,57 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_frame_whose_sides_round_to_parallel_is_no_frame,
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(in_betweens)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_across_a_scale_ratio_of_1e156_is_finite_with_exact_endpoints, K, Kernels) {
+  // A square 1e-78 across into a triangle 1e78 across, both inside the
+  // documented range: once refused with "determinant inf". Every frame is
+  // finite and valid, the endpoints are the inputs, and the size at t = 0.5
+  // lies between the two (the blend of the stretch is linear in t).
+  const Ring square = similarity_transform(load_ring("prim_square"), 1e-80, 0, 0, 0);
+  const Ring triangle = similarity_transform(load_ring("prim_triangle"), 1e76, 0, 0, 0);
+  const Polygon_morpher_2<K> morph(to_polygon<K>(square), to_polygon<K>(triangle));
+  for (const double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    const auto frame = morph.polygon_at(t);
+    BOOST_TEST(check_outline(frame).is_valid(), "t = " << t << ": " << check_outline(frame).reason);
+    for (const auto& p : frame) BOOST_TEST((std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))));
+  }
+  // Frame 0 is the source from its vertex 0; the last frame is the target
+  // from the partner of that vertex, in the target's order.
+  const auto first = morph.polygon_at(0.0), last = morph.polygon_at(1.0);
+  BOOST_TEST_REQUIRE(first.size() == square.size());
+  BOOST_TEST_REQUIRE(last.size() == triangle.size());
+  for (std::size_t k = 0; k < square.size(); ++k)
+    BOOST_TEST((CGAL::to_double(first[k].x()) == square[k][0] && CGAL::to_double(first[k].y()) == square[k][1]));
+  std::size_t offset = 0;
+  while (offset < triangle.size() && CGAL::to_double(last[0].x()) != triangle[offset][0]) ++offset;
+  BOOST_TEST_REQUIRE(offset < triangle.size());
+  for (std::size_t k = 0; k < triangle.size(); ++k) {
+    const auto& expected = triangle[(k + offset) % triangle.size()];
+    BOOST_TEST((CGAL::to_double(last[k].x()) == expected[0] && CGAL::to_double(last[k].y()) == expected[1]));
+  }
+  const auto middle = morph.polygon_at(0.5);
+  const double width = CGAL::to_double(middle.bbox().xmax() - middle.bbox().xmin());
+  BOOST_TEST((width > 1e60 && width < 1e79), width);
+}
+
+BOOST_AUTO_TEST_CASE(with_a_hint_frame_0_is_the_source_from_its_vertex_0) {
+  // A known pair starts the search there; the frames still list the source
+  // from its first vertex, as without a hint (once frame 0 began at vertex I).
+  const Ring e = load_ring("glyph_sans_E"), f = load_ring("glyph_sans_F");
+  for (const Vertex_pair hint : {Vertex_pair{3, 2}, Vertex_pair{7, 5}, Vertex_pair{0, 0}}) {
+    Morph_options options;
+    options.correspondence.hint = hint;
+    const Polygon_morpher_2<Epick> morph(to_polygon<Epick>(e), to_polygon<Epick>(f), options);
+    const auto first = morph.polygon_at(0.0);
+    BOOST_TEST_REQUIRE(first.size() == e.size());
+    for (std::size_t k = 0; k < e.size(); ++k)
+      BOOST_TEST((first[k].x() == e[k][0] && first[k].y() == e[k][1]), "hint " << hint.source << ":" << hint.target);
+    BOOST_TEST(morph.correspondence().pairs.front().source == 0u);
+    // The hint's pair is still among the pairs.
+    const auto& pairs = morph.correspondence().pairs;
+    BOOST_TEST((std::find(pairs.begin(), pairs.end(), hint) != pairs.end()));
+  }
+}
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(far_from_the_origin_or_tiny_the_morph_moves_with_its_inputs, K, Kernels) {
   // The morph of moved inputs is the moved morph: translated by 1e12 (where

@@ -57,6 +57,13 @@ private:
   Outline_defect defect_;
 };
 
+/// An input larger than the cap its reader was given (see
+/// `read_stream_bounded`): refused before it fills the memory.
+class Input_too_large_error : public Error {
+public:
+  using Error::Error;
+};
+
 /// An option or argument outside its domain (a hint index out of range,
 /// similarity weights that do not sum to 1, ...).
 class Invalid_argument_error : public Error {

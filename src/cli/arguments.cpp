@@ -7,7 +7,6 @@
 #include <fuzzymorph/io/read_svg_path_curve.h>
 
 #include <iostream>
-#include <iterator>
 
 #include <algorithm>
 #include <cctype>
@@ -53,6 +52,27 @@ Key_point parse_key_point(const std::string& text, const std::string& whole) {
 
 std::string shown(const std::string& text) {
   return text.size() <= 40 ? text : text.substr(0, 37) + "...";
+}
+
+/// "300M", "2G", "1048576", "64KiB" -> bytes; nullopt when malformed or
+/// beyond 2^64.
+std::optional<std::size_t> parse_byte_size(const std::string& text) {
+  std::size_t digits = 0;
+  while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
+  if (digits == 0) return std::nullopt;
+  const auto number = parse_index(text.substr(0, digits));
+  std::string unit = text.substr(digits);
+  std::transform(unit.begin(), unit.end(), unit.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  const std::string units = "KMGT";
+  int shift = 0;
+  if (!unit.empty()) {
+    const auto at = units.find(unit[0]);
+    if (at == std::string::npos || !(unit.size() == 1 || unit.substr(1) == "B" || unit.substr(1) == "IB"))
+      return unit == "B" && number ? number : std::nullopt;
+    shift = 10 * static_cast<int>(at + 1);
+  }
+  if (!number || (shift > 0 && *number > (~std::size_t{0} >> shift))) return std::nullopt;
+  return *number << shift;
 }
 
 }  // namespace
@@ -146,6 +166,7 @@ void Correspondence_arguments::add_to(CLI::App& command) {
       ->check(CLI::IsMember({"dc", "dp", "dijkstra", "multires"}))
       ->capture_default_str();
   command.add_option("--weights", weights, "sim_t weights W1,W2 for edge ratio and angle (default 0.5,0.5)");
+  add_max_input_size_option(command, max_input_bytes);
 }
 
 Correspondence_options Correspondence_arguments::options() const {
@@ -183,24 +204,45 @@ std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_argum
   check_feature_options();
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
-  return {read_outline(source_path, input_format, source_feature ? source_feature : feature),
-          read_outline(target_path, input_format, target_feature ? target_feature : feature)};
+  return {read_outline(source_path, input_format, source_feature ? source_feature : feature, max_input_bytes),
+          read_outline(target_path, input_format, target_feature ? target_feature : feature, max_input_bytes)};
 }
 
 std::pair<Outline_input, Outline_input> Correspondence_arguments::read_outline_inputs() const {
   check_feature_options();
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
-  return {read_outline_input(source_path, input_format, source_feature ? source_feature : feature),
-          read_outline_input(target_path, input_format, target_feature ? target_feature : feature)};
+  return {read_outline_input(source_path, input_format, source_feature ? source_feature : feature, max_input_bytes),
+          read_outline_input(target_path, input_format, target_feature ? target_feature : feature, max_input_bytes)};
 }
 
 Curved_outline_2 Outline_input::as_curve() const {
   return curve ? *curve : curved_outline_from_polygon(polygon);
 }
 
+std::string read_input_text(const std::string& path, std::size_t max_bytes) {
+  if (path == "-") return internal::read_stream_bounded(std::cin, max_bytes, "standard input");
+  return internal::read_text_file(path, max_bytes);
+}
+
+void add_max_input_size_option(CLI::App& command, std::size_t& max_bytes) {
+  command
+      .add_option_function<std::string>(
+          "--max-input-size",
+          [&max_bytes](const std::string& text) {
+            const auto bytes = parse_byte_size(text);
+            if (!bytes)
+              throw CLI::ValidationError("--max-input-size",
+                                         "expected a size such as 300M, 2G or 1048576 (bytes), got '" + shown(text) +
+                                             "'");
+            max_bytes = *bytes;
+          },
+          "refuse inputs larger than this (default 256M; suffixes K, M, G, T are powers of 1024)")
+      ->type_name("SIZE");
+}
+
 Outline_input read_outline_input(const std::string& path, const std::string& format,
-                                 std::optional<std::size_t> feature) {
+                                 std::optional<std::size_t> feature, std::size_t max_input_bytes) {
   const std::string name = path == "-" ? "standard input" : path;
   try {
     std::string text;
@@ -209,10 +251,10 @@ Outline_input read_outline_input(const std::string& path, const std::string& for
       if (format.empty())
         throw Command_error("reading standard input needs --input-format (wkt, geojson, svg, svgpath)",
                             exit_usage_error);
-      text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+      text = read_input_text(path, max_input_bytes);
       chosen = outline_format_named(format);
     } else {
-      text = internal::read_text_file(path);  // a missing file is reported before its extension
+      text = read_input_text(path, max_input_bytes);  // a missing file is reported before its extension
       chosen = format.empty() ? outline_format_of(path) : outline_format_named(format);
     }
     Outline_input input;
@@ -231,14 +273,16 @@ Outline_input read_outline_input(const std::string& path, const std::string& for
     return input;
   } catch (const Invalid_argument_error& e) {
     throw Command_error(name + ": " + e.what(), exit_usage_error);
+  } catch (const Input_too_large_error& e) {
+    throw Command_error(name + ": " + e.what() + "; --max-input-size raises it", exit_input_error);
   } catch (const Error& e) {
     throw Command_error(name + ": " + e.what(), exit_input_error);
   }
 }
 
 CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format,
-                                     std::optional<std::size_t> feature) {
-  Outline_input input = read_outline_input(path, format, feature);
+                                     std::optional<std::size_t> feature, std::size_t max_input_bytes) {
+  Outline_input input = read_outline_input(path, format, feature, max_input_bytes);
   if (input.is_curved())
     throw Command_error((path == "-" ? std::string("standard input") : path) +
                             ": the outline has curves; this command takes polygons ('fuzzymorph morph' takes curves)",

@@ -9,6 +9,7 @@
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/curve/Curved_outline_2.h>
+#include <fuzzymorph/io/internal/bounded_read.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
@@ -38,6 +39,7 @@ struct Correspondence_arguments {
   std::optional<std::size_t> feature;         ///< GeoJSON FeatureCollection member, both files
   std::optional<std::size_t> source_feature;  ///< ... of SRC only
   std::optional<std::size_t> target_feature;  ///< ... of DST only
+  std::size_t max_input_bytes = default_max_input_bytes;  ///< --max-input-size
 
   /// Registers them on `command`.
   void add_to(CLI::App& command);
@@ -63,9 +65,18 @@ struct Outline_input {
 };
 
 /// Reads a polygon or a curved outline; notes on standard error when an SVG
-/// path has more subpaths than the first (which is the outline).
+/// path has more subpaths than the first (which is the outline). Inputs
+/// beyond `max_input_bytes` are refused (exit 3) before they are read whole.
 Outline_input read_outline_input(const std::string& path, const std::string& format = "",
-                                 std::optional<std::size_t> feature = std::nullopt);
+                                 std::optional<std::size_t> feature = std::nullopt,
+                                 std::size_t max_input_bytes = default_max_input_bytes);
+
+/// The whole file at `path` ("-": standard input), at most `max_bytes`;
+/// throws the library's `Error`s (`Input_too_large_error` past the cap).
+std::string read_input_text(const std::string& path, std::size_t max_bytes);
+
+/// Registers --max-input-size on `command`, writing bytes to `max_bytes`.
+void add_max_input_size_option(CLI::App& command, std::size_t& max_bytes);
 
 /// A CLI11 check: the text is a whole number (decimal digits only, so "-1"
 /// never wraps around) in [low, high]; the message says so in a sentence.
@@ -85,7 +96,8 @@ Similarity_weights parse_similarity_weights(const std::string& text);
 /// input and needs a named format); errors name the file. A curved outline
 /// is an error here (the commands that take curves use read_outline_input).
 CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format = "",
-                                     std::optional<std::size_t> feature = std::nullopt);
+                                     std::optional<std::size_t> feature = std::nullopt,
+                                     std::size_t max_input_bytes = default_max_input_bytes);
 
 /// Runs `compute`, turning library errors into Command_errors: an invalid
 /// outline names its file (the message starts with "source: " or

@@ -38,6 +38,7 @@ struct Batch_options {
   std::size_t frames = 11;
   std::string format = "wkt";
   std::size_t max_vertices = 25000;
+  std::size_t max_input_bytes = default_max_input_bytes;
   bool strict = false;
 };
 
@@ -64,8 +65,8 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
   Batch_result result;
   const auto started = std::chrono::steady_clock::now();
   try {
-    const auto source = read_outline(pair.source);
-    const auto target = read_outline(pair.target);
+    const auto source = read_outline(pair.source, "", std::nullopt, options.max_input_bytes);
+    const auto target = read_outline(pair.target, "", std::nullopt, options.max_input_bytes);
     result.source_vertices = source.size();
     result.target_vertices = target.size();
     if (source.size() > options.max_vertices || target.size() > options.max_vertices) {
@@ -107,48 +108,12 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
   return result;
 }
 
-/// Where `path` leads (links resolved as far as the path exists), to compare
-/// two paths that may name one file.
-std::filesystem::path resolved(const std::string& path) {
-  std::error_code error;
-  std::filesystem::path result = std::filesystem::weakly_canonical(path, error);
-  return error ? std::filesystem::absolute(path).lexically_normal() : result;
-}
-
-/// Refuses a pairs file where an output would replace an input (a source,
-/// a target or the pairs file itself), before anything is written.
-void check_outputs_are_not_inputs(const std::vector<Batch_pair>& pairs, const std::string& pairs_path) {
-  struct Input {
-    std::filesystem::path path;
-    std::string what;
-  };
-  std::vector<Input> inputs{{resolved(pairs_path), "the pairs file"}};
-  for (const Batch_pair& pair : pairs) {
-    inputs.push_back({resolved(pair.source), "the source_file of line " + std::to_string(pair.line)});
-    inputs.push_back({resolved(pair.target), "the target_file of line " + std::to_string(pair.line)});
-  }
-  for (const Batch_pair& pair : pairs) {
-    const std::filesystem::path output = resolved(pair.output);
-    for (const Input& input : inputs) {
-      std::error_code error;
-      // Equal paths, or two names of one file (a hard link).
-      if (output == input.path || std::filesystem::equivalent(output, input.path, error))
-        throw Command_error(pairs_path + ": line " + std::to_string(pair.line) + ": pair '" + pair.id +
-                                "' would write " + pair.output + ", which is " + input.what +
-                                "; choose another --out or pair_id (nothing was written)",
-                            exit_usage_error);
-    }
-  }
-}
-
 void run_batch(const Batch_options& options) {
+  std::vector<Pairs_file_entry> entries = read_pairs_file(options.pairs_path);
+  const std::vector<std::string> outputs =
+      batch_output_paths(entries, options.pairs_path, options.out_dir, extension_of(options.format));
   std::vector<Batch_pair> pairs;
-  for (Pairs_file_entry& entry : read_pairs_file(options.pairs_path)) {
-    Batch_pair pair{std::move(entry), {}};
-    pair.output = (std::filesystem::path(options.out_dir) / (pair.id + extension_of(options.format))).string();
-    pairs.push_back(std::move(pair));
-  }
-  check_outputs_are_not_inputs(pairs, options.pairs_path);
+  for (std::size_t k = 0; k < entries.size(); ++k) pairs.push_back({std::move(entries[k]), outputs[k]});
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) throw Command_error("cannot create '" + options.out_dir + "': " + error.message(), exit_output_error);
@@ -235,6 +200,7 @@ Command_action add_batch_command(CLI::App& app) {
                       "skip pairs with more vertices on either side")
       ->check(whole_number_in(3, 100000000))
       ->capture_default_str();
+  add_max_input_size_option(*command, options->max_input_bytes);
   command->add_flag("--strict", options->strict,
                     "a pair with a frame that is not a valid outline fails and writes nothing (exit 5 when no\n"
                     "pair failed otherwise); without it such a pair is written and counted in the summary");

@@ -359,7 +359,6 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }
 
 void run_bench_quality(const Bench_options& options) {
-  if (options.frames < 3) throw Command_error("--frames: the measures need at least 3 frames", exit_usage_error);
   std::vector<Peer> peers;
   for (const std::string& path : options.peers) peers.push_back(read_peer(path));
   std::vector<Pairs_file_entry> entries = read_pairs_file(options.pairs_path);

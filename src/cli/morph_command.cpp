@@ -165,8 +165,6 @@ nlohmann::json curve_explanation(const Curve_morpher_2<Kernel>& morpher, const M
 void run_morph(const Morph_command_options& options) {
   if (!options.explain && options.frames.has_value() == options.t.has_value())
     throw Command_error("morph: give exactly one of --frames N and --t T (or --explain)", exit_usage_error);
-  if (options.frames && *options.frames < 2)
-    throw Command_error("--frames: a morph needs at least 2 frames (t = 0 and t = 1)", exit_usage_error);
   if (options.t && !(*options.t >= 0.0 && *options.t <= 1.0))
     throw Command_error("--t: expected a number in [0, 1]", exit_usage_error);
 

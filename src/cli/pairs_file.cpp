@@ -3,6 +3,9 @@
 #include "commands.h"
 #include "exit_codes.h"
 
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/internal/bounded_read.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -38,11 +41,54 @@ std::string shown(const std::string& text) {
   return text.size() <= 60 ? text : text.substr(0, 57) + "...";
 }
 
+/// Where `path` leads (links resolved as far as the path exists), to compare
+/// two paths that may name one file.
+std::filesystem::path resolved(const std::string& path) {
+  std::error_code error;
+  std::filesystem::path result = std::filesystem::weakly_canonical(path, error);
+  return error ? std::filesystem::absolute(path).lexically_normal() : result;
+}
+
+/// Refuses a pairs file where an output would replace an input (a source,
+/// a target or the pairs file itself), before anything is written.
+void check_outputs_are_not_inputs(const std::vector<Pairs_file_entry>& pairs, const std::vector<std::string>& outputs,
+                                  const std::string& pairs_path) {
+  struct Input {
+    std::filesystem::path path;
+    std::string what;
+  };
+  std::vector<Input> inputs{{resolved(pairs_path), "the pairs file"}};
+  for (const Pairs_file_entry& pair : pairs) {
+    inputs.push_back({resolved(pair.source), "the source_file of line " + std::to_string(pair.line)});
+    inputs.push_back({resolved(pair.target), "the target_file of line " + std::to_string(pair.line)});
+  }
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Pairs_file_entry& pair = pairs[k];
+    const std::filesystem::path output = resolved(outputs[k]);
+    for (const Input& input : inputs) {
+      std::error_code error;
+      // Equal paths, or two names of one file (a hard link).
+      if (output == input.path || std::filesystem::equivalent(output, input.path, error))
+        throw Command_error(pairs_path + ": line " + std::to_string(pair.line) + ": pair '" + pair.id +
+                                "' would write " + outputs[k] + ", which is " + input.what +
+                                "; choose another --out or pair_id (nothing was written)",
+                            exit_usage_error);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Command_error(path + ": cannot open for reading", exit_input_error);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw Command_error(path + ": cannot open for reading", exit_input_error);
+  std::istringstream in = [&] {
+    try {
+      return std::istringstream(internal::read_stream_bounded(file, default_max_input_bytes, path));
+    } catch (const Error& e) {
+      throw Command_error(path + ": " + e.what(), exit_input_error);
+    }
+  }();
   std::string line;
   if (!std::getline(in, line)) throw Command_error(path + ": empty file, expected a header line", exit_input_error);
   if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -95,6 +141,15 @@ std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
                             "; each pair_id names one output file",
                         exit_input_error);
   return pairs;
+}
+
+std::vector<std::string> batch_output_paths(const std::vector<Pairs_file_entry>& pairs, const std::string& pairs_path,
+                                            const std::string& out_dir, const std::string& extension) {
+  std::vector<std::string> outputs;
+  for (const Pairs_file_entry& pair : pairs)
+    outputs.push_back((std::filesystem::path(out_dir) / (pair.id + extension)).string());
+  check_outputs_are_not_inputs(pairs, outputs, pairs_path);
+  return outputs;
 }
 
 }  // namespace fuzzymorph::cli

@@ -22,6 +22,13 @@ struct Pairs_file_entry {
 /// when a pair_id is used twice: ids name output files.
 std::vector<Pairs_file_entry> read_pairs_file(const std::string& path);
 
+/// The file each pair of `pairs` (read from `pairs_path`) writes:
+/// out_dir / (pair_id + extension). A Command_error (exit 2) naming the line
+/// when one of them would replace an input (a source, a target or the pairs
+/// file; links and hard links followed), so nothing is written.
+std::vector<std::string> batch_output_paths(const std::vector<Pairs_file_entry>& pairs, const std::string& pairs_path,
+                                            const std::string& out_dir, const std::string& extension);
+
 }  // namespace fuzzymorph::cli
 
 #endif  // FUZZYMORPH_CLI_PAIRS_FILE_H

@@ -105,7 +105,7 @@ cli_test(morph_explain_paper_with_a_change EXIT 0 ARGS morph ${E} ${F} --explain
 cli_test(morph_help EXIT 0 ARGS morph --help STDOUT "--frames.*--matrix-blend.*--explain")
 cli_test(morph_needs_frames_or_t EXIT 2 ARGS morph ${E} ${F} STDERR "exactly one of --frames N and --t T")
 cli_test(morph_frames_and_t EXIT 2 ARGS morph ${E} ${F} --frames 3 --t 0.5 STDERR "excludes")
-cli_test(morph_one_frame EXIT 2 ARGS morph ${E} ${F} --frames 1 STDERR "at least 2 frames")
+cli_test(morph_one_frame EXIT 2 ARGS morph ${E} ${F} --frames 1 STDERR "--frames: expected a whole number from 2 to 100000, got '1'")
 cli_test(morph_t_out_of_range EXIT 2 ARGS morph ${E} ${F} --t 1.5 STDERR "--t: expected a number in \\[0, 1\\]")
 cli_test(morph_t_not_a_number EXIT 2 ARGS morph ${E} ${F} --t half STDERR "--t")
 cli_test(morph_bad_blend EXIT 2 ARGS morph ${E} ${F} --frames 3 --matrix-blend linear STDERR "linear")
@@ -151,7 +151,8 @@ cli_test(bench_quality_peer EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --fra
 cli_test(bench_quality_bad_peer EXIT 3 ARGS bench-quality ${quality}/pairs.tsv --peer ${data}/SOURCES.md STDERR "SOURCES\\.md: not JSON")
 cli_test(bench_quality_unknown_pair EXIT 2 ARGS bench-quality ${quality}/pairs.tsv --only nope STDERR "--only: no pair 'nope'")
 cli_test(bench_quality_missing_pairs EXIT 3 ARGS bench-quality ${quality}/none.tsv STDERR "none\\.tsv: cannot open")
-cli_test(bench_quality_too_few_frames EXIT 2 ARGS bench-quality ${quality}/pairs.tsv --frames 2 STDERR "at least 3 frames")
+cli_test(bench_quality_too_few_frames EXIT 2 ARGS bench-quality ${quality}/pairs.tsv --frames 2
+  STDERR "--frames: expected a whole number from 3 to 1000, got '2'")
 
 # Formats in: the same E and F in WKT, GeoJSON and SVG give the same correspondence.
 set(io "${data}/io")
@@ -203,11 +204,91 @@ cli_test(batch_errors_do_not_stop_the_rest EXIT 3 ARGS batch ${data}/batch/mixed
 cli_test(batch_bad_header EXIT 3 ARGS batch ${data}/batch/bad_header.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_bad
   STDERR "line 1: expected the columns pair_id, source_file and target_file")
 cli_test(batch_zero_jobs EXIT 2 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_zero --jobs 0
-  STDERR "--jobs: expected at least 1")
+  STDERR "--jobs: expected a whole number from 1 to 1024, got '0'")
 cli_test(batch_missing_file EXIT 3 ARGS batch ${data}/batch/none.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_none
   STDERR "none\\.tsv: cannot open for reading")
 cli_test(batch_help EXIT 0 ARGS batch --help STDOUT "--jobs.*--max-vertices")
 cli_test(demo_help EXIT 0 ARGS demo --help STDOUT "--out")
+
+# What happens to the user's files (doc/robustness.md, "What happens to your files").
+set(out "${CMAKE_CURRENT_BINARY_DIR}/files")
+set(italy_110m "${data}/country_italy_110m.wkt")
+set(italy_10m "${PROJECT_SOURCE_DIR}/demo/data/country_italy_10m.wkt")
+cli_test(batch_refuses_an_id_that_leaves_the_folder EXIT 3
+  ARGS batch ${data}/batch/escaping_id.tsv --out ${out}/escaping/inside
+  STDERR "escaping_id\\.tsv: line 2: pair_id '\\.\\./escaped' contains '/' \\(a pair_id must be a plain file name\\)")
+cli_test(batch_refuses_an_absolute_id_before_writing_anything EXIT 3
+  ARGS batch ${data}/batch/absolute_id.tsv --out ${out}/absolute
+  STDERR "line 3: pair_id '/tmp/fuzzymorph_absolute_id' contains '/'")
+cli_test(batch_refuses_duplicate_ids EXIT 3 ARGS batch ${data}/batch/duplicate_ids.tsv --out ${out}/duplicates
+  STDERR "1 pair_id used more than once: 'e_to_f' \\(lines 2, 4\\); each pair_id names one output file")
+cli_test(batch_reads_a_byte_order_mark EXIT 0 ARGS batch ${data}/batch/byte_order_mark.tsv --out ${out}/bom
+  STDOUT "\\| e_to_f \\| ok \\|" FILE ${out}/bom/e_to_f.wkt FILE_CONTENT "^${e_wkt}\n")
+cli_test(batch_names_utf16 EXIT 3 ARGS batch ${data}/batch/utf16.tsv --out ${out}/utf16
+  STDERR "utf16\\.tsv: the file is UTF-16 or UTF-32; save it as UTF-8")
+# Z to S has invalid frames under the default method (2 of 11 at the time of
+# writing); the row and the summary say so, --strict fails the pair alone.
+cli_test(batch_reports_invalid_frames EXIT 0 ARGS batch ${data}/batch/invalid_frames.tsv --out ${out}/invalid
+  STDOUT "\\| z_to_s \\| ok \\| 10 to 158 \\| [0-9.]+ \\| [1-9][0-9]* \\| [0-9.]+ \\| [1-9][0-9]* of 11 frames are not valid outlines; the first at t = [^\n]*\n\\| e_to_f \\| ok \\| 12 to 10 \\| [0-9.]+ \\| 0 \\|.*2 ok, 0 failed, 0 skipped, 1 with invalid frames"
+  STDERR "warning: 1 of 2 pairs have frames that are not valid outlines")
+cli_test(batch_strict_fails_the_pair_with_invalid_frames EXIT 5
+  ARGS batch ${data}/batch/invalid_frames.tsv --out ${out}/strict --strict
+  STDOUT "\\| z_to_s \\| failed \\|[^\n]*\\(--strict: not written\\).*\\| e_to_f \\| ok \\|.*1 ok, 1 failed"
+  STDERR "1 of 2 pairs have frames that are not valid outlines and were not written \\(--strict\\)"
+  FILE ${out}/strict/e_to_f.wkt FILE_CONTENT "^${e_wkt}\n")
+cli_test(morph_output_error_gives_the_reason EXIT 4 ARGS morph ${E} ${F} --frames 2 -o ${out}/no/such/folder/x.wkt
+  STDERR "cannot write '[^']*/no/such/folder/x\\.wkt': No such file or directory \\(nothing was changed\\)")
+cli_test(morph_full_device EXIT 4 ARGS morph ${E} ${F} --frames 2 -o /dev/full
+  STDERR "cannot write '/dev/full': No space left on device")
+foreach(signal IN ITEMS INT TERM)
+  add_test(NAME cli.batch_interrupted_by_sig${signal}_leaves_no_partial_file
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/interrupted_write.sh" "$<TARGET_FILE:fuzzymorph_cli>" "${data}"
+            "${out}/interrupted_${signal}" ${signal})
+  set_tests_properties(cli.batch_interrupted_by_sig${signal}_leaves_no_partial_file PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+add_test(NAME cli.failed_writes_keep_the_files
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/output_safety.sh" "$<TARGET_FILE:fuzzymorph_cli>" "${data}" "${out}/safety")
+set_tests_properties(cli.failed_writes_keep_the_files PROPERTIES LABELS cli TIMEOUT 300)
+
+# Limits: counts in their range, bounded output, bounded input.
+cli_test(morph_negative_frames EXIT 2 ARGS morph ${E} ${F} --frames -1
+  STDERR "--frames: expected a whole number from 2 to 100000, got '-1'")
+cli_test(morph_frames_beyond_2_to_the_64 EXIT 2 ARGS morph ${E} ${F} --frames 18446744073709551616
+  STDERR "--frames: expected a whole number from 2 to 100000, got '18446744073709551616'")
+cli_test(morph_output_budget EXIT 2 ARGS morph ${italy_110m} ${italy_10m} --frames 100000
+  STDERR "--frames 100000: 100000 frames of [0-9]+ vertices are [0-9.e+]+ vertices, more than one command writes \\(5e\\+07\\)"
+  FORBID_STDOUT ".")
+cli_test(batch_negative_frames EXIT 2 ARGS batch ${data}/batch/ok.tsv --out ${out}/negative --frames -1
+  STDERR "--frames: expected a whole number from 2 to 100000, got '-1'")
+cli_test(negative_feature EXIT 2 ARGS correspond ${io}/glyph_sans_EF_collection.geojson ${F} --feature -1
+  STDERR "--feature: expected a whole number from 0 to 1000000000, got '-1'")
+cli_test(feature_option_on_wkt EXIT 2 ARGS correspond ${E} ${F} --source-feature 0
+  STDERR "--source-feature selects a feature of a GeoJSON FeatureCollection, and SRC is not GeoJSON; leave it out")
+cli_test(feature_option_on_neither EXIT 2 ARGS morph ${E} ${F} --t 0.5 --feature 1
+  STDERR "neither SRC nor DST is GeoJSON")
+# An empty argument (or one with ';') cannot travel through run_cli.cmake's
+# list: these run directly.
+add_test(NAME cli.empty_hint COMMAND fuzzymorph_cli morph ${E} ${F} --t 0.5 --hint "")
+set_tests_properties(cli.empty_hint PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--hint: expected I:J with two vertex indices \\(0-based\\), got ''")
+cli_test(tolerance_on_polygons EXIT 2 ARGS morph ${E} ${F} --t 0.5 --tolerance -1
+  STDERR "--tolerance sets how closely curves are flattened, and SRC and DST have no curves")
+cli_test(pairing_on_polygons EXIT 2 ARGS morph ${E} ${F} --t 0.5 --pairing nearest
+  STDERR "--pairing pairs the points of curved outlines, and SRC and DST are polygons")
+add_test(NAME cli.keys_without_pairs COMMAND fuzzymorph_cli morph ${E} ${F} --t 0.5 "--keys=; ;")
+set_tests_properties(cli.keys_without_pairs PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "--keys: no key pairs in '; ;'")
+cli_test(endless_input_is_cut_at_the_limit EXIT 3 ARGS morph /dev/zero ${F} --t 0.5 --input-format wkt --max-input-size 1M
+  STDERR "/dev/zero: '/dev/zero' has more than 1 MiB, the input size limit; --max-input-size raises it" FORBID_STDOUT ".")
+cli_test(endless_input_default_limit EXIT 3 ARGS correspond /dev/zero ${F} --input-format wkt
+  STDERR "has more than 256 MiB, the input size limit")
+cli_test(large_file_refused_before_reading EXIT 3 ARGS correspond ${E} ${F} --max-input-size 100
+  STDERR "glyph_sans_E\\.wkt: '[^']*' has [0-9]+ bytes, more than 100 bytes, the input size limit")
+cli_test(malformed_input_size EXIT 2 ARGS correspond ${E} ${F} --max-input-size lots
+  STDERR "--max-input-size: expected a size such as 300M, 2G or 1048576 \\(bytes\\), got 'lots'")
+cli_test(batch_input_limit EXIT 3 ARGS batch ${data}/batch/ok.tsv --out ${out}/limit --max-input-size 100 --max-vertices 100
+  STDOUT "\\| e_to_f \\| failed \\|[^\n]*more than 100 bytes, the input size limit")
+# With a known pair, frame 0 is still the source from its vertex 0.
+cli_test(morph_hint_keeps_frame_0_the_source EXIT 0 ARGS morph ${E} ${F} --t 0 --hint 3:2 STDOUT "^${e_wkt}\n$")
 
 # Curved outlines (SVG paths with curves), morphed through key points.
 set(circle "${data}/prim_circle64.svgpath")

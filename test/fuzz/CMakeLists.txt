@@ -32,9 +32,16 @@ endif()
 
 set(FUZZYMORPH_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.<target> CTest entry fuzzes")
 
-set(fuzz_targets wkt geojson svg_path pipeline)
+set(fuzz_targets wkt geojson svg_path pipeline pairs_file)
+# The pairs file target fuzzes the command line tool's batch planning, which
+# it compiles in (the fuzz build has no CLI target); CLI11 for its errors.
+find_package(CLI11 REQUIRED)
+set(fuzz_pairs_file_sources "${PROJECT_SOURCE_DIR}/src/cli/pairs_file.cpp")
 foreach(name IN LISTS fuzz_targets)
-  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  add_executable(fuzz_${name} fuzz_${name}.cpp ${fuzz_${name}_sources})
+  if(name STREQUAL "pairs_file")
+    target_link_libraries(fuzz_${name} PRIVATE CLI11::CLI11)
+  endif()
   target_link_libraries(fuzz_${name} PRIVATE fuzzymorph::fuzzymorph)
   fuzzymorph_target_defaults(fuzz_${name})
   # -fno-sanitize-recover: undefined behaviour aborts, so libFuzzer keeps the

@@ -3,7 +3,7 @@
 #
 #   test/fuzz/run_fuzzers.sh BUILD_DIR SECONDS [TARGET...]
 #
-# TARGETs are wkt, geojson, svg_path and pipeline (default: all). For each:
+# TARGETs are wkt, geojson, svg_path, pipeline and pairs_file (default: all). For each:
 # 1. the saved crash inputs of test/fuzz/regressions/TARGET/ run once each
 #    (a regression that crashes again fails at once, with its file name);
 # 2. the target fuzzes for SECONDS (-max_total_time), starting from the
@@ -15,7 +15,7 @@
 set -euo pipefail
 
 if [ $# -lt 2 ]; then
-  echo "usage: $0 BUILD_DIR SECONDS [wkt|geojson|svg_path|pipeline ...]" >&2
+  echo "usage: $0 BUILD_DIR SECONDS [wkt|geojson|svg_path|pipeline|pairs_file ...]" >&2
   exit 2
 fi
 build=$(cd "$1" && pwd)
@@ -27,16 +27,17 @@ esac
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 data="$source_dir/test/data"
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(wkt geojson svg_path pipeline)
+[ ${#targets[@]} -gt 0 ] || targets=(wkt geojson svg_path pipeline pairs_file)
 
 # Seeds: the test inputs of each format (valid and malformed). Globs, not
 # folders, so each target starts from its own format only.
 seeds_of() {
   case "$1" in
-    wkt) printf '%s\n' "$data"/*.wkt "$data"/bad/*.wkt ;;
+    wkt) printf '%s\n' "$data"/*.wkt "$data"/io/*.wkt "$data"/bad/*.wkt ;;
     geojson) printf '%s\n' "$data"/io/*.geojson "$data"/bad/*.geojson ;;
     svg_path) printf '%s\n' "$data"/*.svgpath "$data"/io/*.svgpath "$data"/io/*.svg "$data"/bad/*.svgpath ;;
     pipeline) ;;  # binary input, see make_pipeline_seeds
+    pairs_file) printf '%s\n' "$data"/batch/*.tsv ;;
   esac
 }
 

@@ -21,6 +21,7 @@
 
 #include <CGAL/Polygon_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <optional>
@@ -68,6 +69,14 @@ struct Correspondence_options {
   /// pair. A fast, clear failure is better than an hour of work; the
   /// multi-resolution solver without a known pair has no such limit.
   double max_exact_pairs = 1e9;
+  /// Per-solver limits on the work of the slower exact solvers over all
+  /// starts, so that none runs for minutes without a word: the dynamic
+  /// program fills m min(m - n + 1, n + 1) cells a start (2e9 cells: about
+  /// 17 s at -O1 on one core), the Dijkstra reference visits 2 (m + 1) n
+  /// nodes a start (5e7 nodes: about 17 s). Beyond them the error names the
+  /// divide and conquer solver, which finds the same optimum in O(mn log n).
+  double max_dynamic_programming_cells = 2e9;
+  double max_dijkstra_nodes = 5e7;
 };
 
 /// The result, from the caller's point of view (source first, input indices).
@@ -152,12 +161,14 @@ public:
   /// the start whose P1 vertex has the smallest input index.
   Vertex_correspondence solve(const Correspondence_options& options) const {
     return solve(options.hint, options.solver, options.multiresolution_base, options.multiresolution_radius,
-                 options.max_exact_pairs, options.multiresolution_candidates);
+                 options.max_exact_pairs, options.multiresolution_candidates, options.max_dynamic_programming_cells,
+                 options.max_dijkstra_nodes);
   }
 
   Vertex_correspondence solve(const std::optional<Vertex_pair>& hint, Correspondence_solver solver,
                               std::size_t multiresolution_base = 1500, std::size_t multiresolution_radius = 32,
-                              double max_exact_pairs = 1e9, std::size_t multiresolution_candidates = 16) const {
+                              double max_exact_pairs = 1e9, std::size_t multiresolution_candidates = 16,
+                              double max_dynamic_programming_cells = 2e9, double max_dijkstra_nodes = 5e7) const {
     const std::size_t m = matrix_.rows(), n = matrix_.columns();
     // Cells an exact search touches: the band of one start with a hint, all
     // pairs without (the multi-resolution solver does not search them).
@@ -179,6 +190,27 @@ public:
       if (row >= m) row -= m;
       return matrix_.cost(row, j);
     };
+
+    // The slower exact solvers over many starts: refused with the faster
+    // one's name before they start, as the limit above does.
+    const auto refuse_slow = [&](const char* what, double amount, double limit, const char* unit) {
+      std::ostringstream message;
+      message.precision(3);
+      message << "the " << what << " would take " << amount << " " << unit << " over " << starts.size()
+              << (starts.size() == 1 ? " start" : " starts") << " for outlines of " << m << " and " << n
+              << " vertices (the limit is " << limit << "); use the divide and conquer solver (--solver dc, the "
+              << "default), which finds the same optimum in O(mn log n)";
+      throw Invalid_argument_error(message.str());
+    };
+    const double start_count = static_cast<double>(starts.size());
+    if (solver == Correspondence_solver::dijkstra) {
+      const double nodes = start_count * 2.0 * static_cast<double>(m + 1) * static_cast<double>(n);
+      if (nodes > max_dijkstra_nodes) refuse_slow("Dijkstra reference solver", nodes, max_dijkstra_nodes, "node visits");
+    } else if (solver == Correspondence_solver::dynamic_programming || hint) {  // one dynamic program a start
+      const double cells = start_count * static_cast<double>(m) * static_cast<double>(std::min(m - n + 1, n + 1));
+      if (cells > max_dynamic_programming_cells)
+        refuse_slow("dynamic programming solver", cells, max_dynamic_programming_cells, "cells");
+    }
 
     internal::Cyclic_path best;
     if (solver == Correspondence_solver::dijkstra) {

@@ -19,6 +19,7 @@
 #define FUZZYMORPH_CORRESPONDENCE_TRIANGLE_SIMILARITY_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/polygon/internal/predicate_kernel.h>
 
 #include <CGAL/Kernel_traits.h>
@@ -46,7 +47,7 @@ inline void check_similarity_weights(const Similarity_weights& w) {
                         w.edge_ratio >= 0 && w.edge_ratio <= 1 && w.angle >= 0 && w.angle <= 1;
   if (!in_range || std::abs(w.edge_ratio + w.angle - 1.0) > 1e-9)
     throw Invalid_argument_error("similarity weights must lie in [0, 1] and sum to 1, got " +
-                                 std::to_string(w.edge_ratio) + " and " + std::to_string(w.angle));
+                                 internal::format_number(w.edge_ratio) + " and " + internal::format_number(w.angle));
 }
 
 /// A polygon angle with its adjacent edges.

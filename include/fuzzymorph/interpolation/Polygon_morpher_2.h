@@ -32,6 +32,7 @@
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
 #include <fuzzymorph/correspondence/physical_correspondence.h>
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/interpolation/affine_transformation.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
 #include <fuzzymorph/interpolation/fit_affine_transformation.h>
@@ -230,7 +231,65 @@ public:
   /// Correspondence, control triple and transformation computed here.
   Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target,
                     const Morph_options& options = {})
-      : Polygon_morpher_2(source, target, options, false) {}
+      : options_(options) {
+    // The automatic choice needs the sizes; the fuzzy worker normalizes itself.
+    if (options.correspondence_method != Correspondence_method::fuzzy) {
+      source_ = internal::normalize_named(source, "source");
+      target_ = internal::normalize_named(target, "target");
+      const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
+      physical_ = options.correspondence_method == Correspondence_method::physical ||
+                  internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value()) <=
+                      automatic_physical_max_cells;
+    }
+    if (physical_) {
+      correspondence_ =
+          physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
+    } else {
+      const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
+      source_ = problem.source();
+      target_ = problem.target();
+      correspondence_ = problem.solve(options.correspondence);
+    }
+    // A search through a known pair (the caller's hint, a positional anchor)
+    // lists its pairs from that pair; frame 0 lists the source from its
+    // first vertex all the same.
+    if (options.correspondence.hint) start_at_source_vertex_zero();
+    if (options.transformation == Transformation_rule::control_triple)
+      control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
+    else
+      control_.rule = Control_triple_rule::none;
+    prepare();
+    const bool automatic = options.correspondence_method == Correspondence_method::automatic;
+    // Only within the physical search's size: beyond it each anchor would be
+    // a fuzzy search of one start over outlines of many thousand vertices.
+    std::optional<std::size_t> invalid_known;
+    if (automatic && physical_) invalid_known = take_anchored_if_better(source, target);
+    // Automatic: where the physical correspondence's morph has frames that
+    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
+    if (physical_ && automatic && !options.fallback.empty()) {
+      const std::size_t invalid = invalid_known ? *invalid_known : invalid_sample_frames();
+      if (invalid > 0) {
+        Morph_options fuzzy = options;
+        fuzzy.correspondence_method = Correspondence_method::fuzzy;
+        std::optional<Polygon_morpher_2> other;
+        try {
+          other.emplace(source, target, fuzzy);
+        } catch (const Error&) {
+          // The physical morph stands; the fuzzy one was only a candidate.
+        }
+        std::optional<std::size_t> other_invalid;
+        if (other) {
+          other_invalid = other->take_anchored_if_better(source, target);
+          if (!other_invalid) other_invalid = other->invalid_sample_frames();
+        }
+        if (other && *other_invalid < invalid) {
+          *this = std::move(*other);
+          options_.correspondence_method = Correspondence_method::automatic;
+        }
+      }
+    }
+  }
+
 
   /// With the caller's correspondence (`pairs` in input indices, as
   /// `compute_vertex_correspondence` returns them); `control`, if given,
@@ -302,67 +361,6 @@ public:
   std::vector<CGAL::Polygon_2<K>> frames(std::size_t count) const { return internal::sample_frames(*this, count); }
 
 private:
-  /// `from_source_start`: the pairs are turned to begin at the first pair on
-  /// the source's vertex 0, so that frame 0 lists the source from its first
-  /// vertex whatever pair the search went through (the positional anchors).
-  Polygon_morpher_2(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target, const Morph_options& options,
-                    bool from_source_start)
-      : options_(options) {
-    // The automatic choice needs the sizes; the fuzzy worker normalizes itself.
-    if (options.correspondence_method != Correspondence_method::fuzzy) {
-      source_ = internal::normalize_named(source, "source");
-      target_ = internal::normalize_named(target, "target");
-      const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
-      physical_ = options.correspondence_method == Correspondence_method::physical ||
-                  internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value()) <=
-                      automatic_physical_max_cells;
-    }
-    if (physical_) {
-      correspondence_ =
-          physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
-    } else {
-      const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
-      source_ = problem.source();
-      target_ = problem.target();
-      correspondence_ = problem.solve(options.correspondence);
-    }
-    if (from_source_start) start_at_source_vertex_zero();
-    if (options.transformation == Transformation_rule::control_triple)
-      control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
-    else
-      control_.rule = Control_triple_rule::none;
-    prepare();
-    const bool automatic = options.correspondence_method == Correspondence_method::automatic;
-    // Only within the physical search's size: beyond it each anchor would be
-    // a fuzzy search of one start over outlines of many thousand vertices.
-    std::optional<std::size_t> invalid_known;
-    if (automatic && physical_) invalid_known = take_anchored_if_better(source, target);
-    // Automatic: where the physical correspondence's morph has frames that
-    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
-    if (physical_ && automatic && !options.fallback.empty()) {
-      const std::size_t invalid = invalid_known ? *invalid_known : invalid_sample_frames();
-      if (invalid > 0) {
-        Morph_options fuzzy = options;
-        fuzzy.correspondence_method = Correspondence_method::fuzzy;
-        std::optional<Polygon_morpher_2> other;
-        try {
-          other.emplace(source, target, fuzzy);
-        } catch (const Error&) {
-          // The physical morph stands; the fuzzy one was only a candidate.
-        }
-        std::optional<std::size_t> other_invalid;
-        if (other) {
-          other_invalid = other->take_anchored_if_better(source, target);
-          if (!other_invalid) other_invalid = other->invalid_sample_frames();
-        }
-        if (other && *other_invalid < invalid) {
-          *this = std::move(*other);
-          options_.correspondence_method = Correspondence_method::automatic;
-        }
-      }
-    }
-  }
-
   /// The body of the constructor with the caller's correspondence.
   void init_with_pairs(const std::vector<Vertex_pair>& pairs, const std::optional<std::array<std::size_t, 3>>& control) {
     if (pairs.size() < 3) throw Invalid_argument_error("a correspondence needs at least 3 pairs");
@@ -429,7 +427,7 @@ private:
       through.correspondence_method = physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
       through.correspondence.hint = anchor;
       try {
-        candidates.push_back(Polygon_morpher_2(source, target, through, true));
+        candidates.push_back(Polygon_morpher_2(source, target, through));
       } catch (const Error&) {
         // Only a candidate: the morph over all starts stands.
       }
@@ -566,7 +564,7 @@ private:
   }
 
   static void check_t(double t) {
-    if (!(t >= 0.0 && t <= 1.0)) throw Invalid_argument_error("t must lie in [0, 1], got " + std::to_string(t));
+    if (!(t >= 0.0 && t <= 1.0)) throw Invalid_argument_error("t must lie in [0, 1], got " + internal::format_number(t));
   }
 
   void prepare() {

@@ -18,6 +18,7 @@
 #define FUZZYMORPH_INTERPOLATION_INTERPOLATE_TRANSFORMATION_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 
 #include <CGAL/Aff_transformation_2.h>
@@ -95,7 +96,7 @@ inline Affine_map_2 interpolate_transformation(const Affine_map_2& transformatio
                                                const std::array<double, 2>& pivot,
                                                Matrix_blend blend = Matrix_blend::shoemake_duff) {
   if (!(t >= 0.0 && t <= 1.0))
-    throw Invalid_argument_error("t must lie in [0, 1], got " + std::to_string(t));
+    throw Invalid_argument_error("t must lie in [0, 1], got " + internal::format_number(t));
   const Polar_decomposition d = polar_decomposition(transformation.linear);
   Affine_map_2 result;
   result.linear = blend_matrix(d, t, blend);

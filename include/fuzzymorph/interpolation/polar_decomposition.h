@@ -16,8 +16,10 @@
 
 #include <CGAL/Aff_transformation_2.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 namespace fuzzymorph {
 
@@ -48,11 +50,20 @@ inline Matrix_2 multiply(const Matrix_2& a, const Matrix_2& b) {
 /// `Invalid_argument_error` unless det(a) > 0: a reflection (or a collapse)
 /// has no rotation to interpolate.
 inline Polar_decomposition polar_decomposition(const Matrix_2& a) {
-  const double det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
-  if (!(det > 0) || !std::isfinite(det))
-    throw Invalid_argument_error(
-        "the affine transformation reverses orientation or is degenerate (determinant " +
-        std::to_string(det) + "); it has no rotation to interpolate");
+  // The sign of det(a) is decided on a scaled by its largest entry: a map
+  // that scales by 1e156 has a determinant of 1e312, beyond double, and one
+  // that scales by 1e-156 one that underflows to 0, yet both are rotations
+  // and stretches like any other.
+  const double largest = std::max(std::max(std::abs(a[0][0]), std::abs(a[0][1])),
+                                  std::max(std::abs(a[1][0]), std::abs(a[1][1])));
+  if (!std::isfinite(largest))
+    throw Invalid_argument_error("the affine transformation has an entry that is not a finite number");
+  const double det = largest > 0 ? (a[0][0] / largest) * (a[1][1] / largest) - (a[0][1] / largest) * (a[1][0] / largest)
+                                 : 0.0;
+  if (!(det > 0))
+    throw Invalid_argument_error(std::string("the affine transformation ") +
+                                 (det < 0 ? "reverses orientation (a reflection)" : "is degenerate (it collapses the plane)") +
+                                 "; it has no rotation to interpolate");
   // B = A + [[a11, -a10], [-a01, a00]] (det > 0); both columns of this sum
   // have the same length, so it is that length times a rotation.
   const double b00 = a[0][0] + a[1][1];

@@ -1,16 +1,15 @@
-// What every reader shares: reading a whole file, and turning the rings it
-// parsed into a CGAL::Polygon_2 (holes rejected, closing point dropped).
+// What every reader shares: reading a whole file (bounded_read.h), and
+// turning the rings it parsed into a CGAL::Polygon_2 (holes rejected,
+// closing point dropped).
 #ifndef FUZZYMORPH_IO_INTERNAL_RING_INPUT_H
 #define FUZZYMORPH_IO_INTERNAL_RING_INPUT_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/io/internal/bounded_read.h>
 
 #include <CGAL/Polygon_2.h>
 
 #include <array>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -62,18 +61,6 @@ inline void check_utf8_encoding(std::string_view text) {
   else if (text.size() >= 2 && byte(0) == 0 && byte(1) != 0)
     encoding = "UTF-16 (big-endian)";
   if (encoding) throw Parse_error(std::string("the input is ") + encoding + "; save it as UTF-8", 1, 1);
-}
-
-/// The whole file at `path`; throws `Error` when it cannot be read.
-inline std::string read_text_file(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw Error("'" + path + "' is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open '" + path + "' for reading");
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw Error("cannot read '" + path + "'");
-  return content.str();
 }
 
 /// The outer ring as a polygon (vertex k = point k as written, a closing
