@@ -22,17 +22,26 @@ namespace {
 namespace fs = std::filesystem;
 
 /// A folder of this process's own, made once: the pairs file, two inputs
-/// that pairs may name, and the output folder inside it.
-const fs::path& work_folder() {
-  static const fs::path folder = [] {
+/// that pairs may name, and the output folder inside it; made at first use
+/// and removed when the fuzzer exits.
+struct Work_folder {
+  fs::path path;
+  Work_folder() {
     std::string pattern = (fs::temp_directory_path() / "fuzz_pairs_file_XXXXXX").string();
     if (!mkdtemp(pattern.data())) std::abort();
-    const fs::path made(pattern);
-    std::ofstream(made / "a.wkt") << "POLYGON ((0 0, 1 0, 0 1, 0 0))\n";
-    std::ofstream(made / "b.wkt") << "POLYGON ((0 0, 2 0, 0 2, 0 0))\n";
-    return made;
-  }();
-  return folder;
+    path = pattern;
+    std::ofstream(path / "a.wkt") << "POLYGON ((0 0, 1 0, 0 1, 0 0))\n";
+    std::ofstream(path / "b.wkt") << "POLYGON ((0 0, 2 0, 0 2, 0 0))\n";
+  }
+  ~Work_folder() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+const fs::path& work_folder() {
+  static const Work_folder folder;
+  return folder.path;
 }
 
 }  // namespace
