@@ -1,10 +1,11 @@
-// fuzzymorph correspond SRC DST [--hint I:J] [--solver dijkstra|dp] [--weights W1,W2]
+// fuzzymorph correspond SRC DST [--correspondence auto|fuzzy|physical] [--hint I:J] [--solver ...] [--weights W1,W2]
 #include "arguments.h"
 #include "commands.h"
 #include "exit_codes.h"
 
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -16,28 +17,50 @@
 namespace fuzzymorph::cli {
 namespace {
 
-void run_correspond(const Correspondence_arguments& options) {
+struct Correspond_options : Correspondence_arguments {
+  std::string correspondence = "auto";
+};
+
+void run_correspond(const Correspond_options& options) {
   const Correspondence_options settings = options.options();
 
   const auto outlines = options.read_outlines();
   const auto& source = outlines.first;
   const auto& target = outlines.second;
 
+  // The fuzzy search alone, or the morph's own choice (the one `morph` uses
+  // with the same options), which may be the physical correspondence.
   Vertex_correspondence result;
-  run_reporting_files([&] { result = compute_vertex_correspondence(source, target, settings); },
-                      options.source_path, options.target_path);
+  std::string method = "fuzzy";
+  run_reporting_files(
+      [&] {
+        if (options.correspondence == "fuzzy") {
+          result = compute_vertex_correspondence(source, target, settings);
+          return;
+        }
+        Morph_options morph;
+        morph.correspondence = settings;
+        morph.correspondence_method =
+            options.correspondence == "physical" ? Correspondence_method::physical : Correspondence_method::automatic;
+        const Polygon_morpher_2<Kernel> morpher(source, target, morph);
+        result = morpher.correspondence();
+        if (morpher.correspondence_method() == Correspondence_method::physical) method = "physical";
+      },
+      options.source_path, options.target_path);
 
   nlohmann::json pairs = nlohmann::json::array();
   for (const Vertex_pair& pair : result.pairs) pairs.push_back({pair.source, pair.target});
-  const nlohmann::json out = {
+  nlohmann::json out = {
       {"source_vertices", result.source_vertices},
       {"target_vertices", result.target_vertices},
       {"pairs", pairs},
       {"similarity", result.similarity},
       {"cost", result.cost},
       {"start", {result.start.source, result.start.target}},
-      {"solver", options.solver},
+      {"correspondence", method},
   };
+  // The solver searches the fuzzy correspondence; the physical one has its own.
+  if (method == "fuzzy") out["solver"] = options.solver;
   std::cout << out.dump() << '\n' << std::flush;
   if (!std::cout) throw Command_error("cannot write the result to standard output", exit_output_error);
 }
@@ -45,13 +68,20 @@ void run_correspond(const Correspondence_arguments& options) {
 }  // namespace
 
 Command_action add_correspond_command(CLI::App& app) {
-  auto options = std::make_shared<Correspondence_arguments>();
+  auto options = std::make_shared<Correspond_options>();
   CLI::App* command = app.add_subcommand(
       "correspond",
-      "Find the fuzzy vertex correspondence of two outlines and print it as JSON:\n"
-      "{\"source_vertices\":M,\"target_vertices\":N,\"pairs\":[[i,j],...],\"similarity\":S,"
-      "\"cost\":C,...}\nwith 0-based vertex indices in input order (closing point excluded).");
+      "Find the vertex correspondence of two outlines, the one 'morph' uses with the same options,\n"
+      "and print it as JSON: {\"source_vertices\":M,\"target_vertices\":N,\"pairs\":[[i,j],...],\n"
+      "\"similarity\":S,\"cost\":C,\"correspondence\":\"physical\"|\"fuzzy\",...} with 0-based vertex indices\n"
+      "in input order (closing point excluded). similarity is sim_p of the pairs whichever search found\n"
+      "them; cost is what that search minimized (the sum of 1 - sim_t, or the physical work).");
   options->add_to(*command);
+  command->add_option("--correspondence", options->correspondence,
+                      "auto (default: what morph uses), fuzzy (the paper: maximal sim_p; --solver applies) or\n"
+                      "physical (least stretching and bending work)")
+      ->check(CLI::IsMember({"auto", "fuzzy", "physical"}))
+      ->capture_default_str();
   command->footer(exit_codes_help);
   return [options] { run_correspond(*options); };
 }

@@ -122,7 +122,9 @@ void run_demo(const std::string& out_dir) {
     const Morph_view view = curved ? view_of(*curve_morpher) : view_of(*polygon_morpher);
     const Polygon_morpher_2<Kernel>& morpher = curved ? curve_morpher->key_morph() : *polygon_morpher;
     const std::vector<double> strip_times = frame_times(9);
-    const std::string filmstrip = render_frames(view, "svg", strip_times, !curved);
+    Render_options strip;
+    strip.lines = !curved;
+    const std::string filmstrip = render_frames(view, "svg", strip_times, strip);
     const std::string animation = render_frames(view, "svg-anim", frame_times(41));
     const std::string wkt = render_frames(view, "wkt", frame_times(11));
     std::size_t simple = 0;

@@ -29,24 +29,26 @@ std::vector<double> frame_times(std::size_t count) {
 }
 
 std::string render_frames(const Morph_view& morpher, const std::string& format, const std::vector<double>& ts,
-                          bool lines) {
+                          const Render_options& options) {
   if (format == "svg-anim") {
     if (ts.size() < 2) throw Command_error("svg-anim: an animation needs --frames N >= 2", exit_usage_error);
     std::vector<Frame_points> frames;
     for (double t : ts) frames.push_back(morpher.vertices_at(t));
-    return write_svg_animation(frames);
+    return write_svg_animation(frames, options.svg);
   }
+  // Paired: the end frames too in the pairs' form (a vertex per pair, the
+  // repeated or spread ones included), so every frame has one count.
   std::vector<Frame_points> frames;
-  for (double t : ts) frames.push_back(frame_points(morpher.polygon_at(t)));
-  if (format == "wkt") return write_wkt_frames(frames);
-  if (format == "geojson") return write_geojson_frames(frames, ts);
+  for (double t : ts) frames.push_back(options.paired ? morpher.vertices_at(t) : frame_points(morpher.polygon_at(t)));
+  if (format == "wkt") return write_wkt_frames(frames, options.text);
+  if (format == "geojson") return write_geojson_frames(frames, ts, options.text);
   std::vector<std::pair<std::array<double, 2>, std::array<double, 2>>> pairs;
-  if (lines) {
+  if (options.lines) {
     const auto start = morpher.vertices_at(0.0), end = morpher.vertices_at(1.0);
     for (std::size_t k = 0; k < start.size(); ++k) pairs.push_back({start[k], end[k]});
   }
   return write_svg_filmstrip(frames, frame_points(morpher.polygon_at(0.0)), frame_points(morpher.polygon_at(1.0)),
-                             ts, pairs);
+                             ts, pairs, options.svg);
 }
 
 void write_output(const std::string& text, const std::string& path) {

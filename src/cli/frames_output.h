@@ -5,6 +5,8 @@
 
 #include "arguments.h"
 
+#include <fuzzymorph/io/write_frames.h>
+
 #include <CGAL/Polygon_2.h>
 
 #include <array>
@@ -41,9 +43,17 @@ inline constexpr double max_output_vertices = 5e7;
 /// vertices are more than one command writes.
 void check_frame_budget(std::size_t frames, std::size_t vertices_per_frame);
 
-/// The morph at `ts` in `format`; `lines` adds the correspondence to svg.
+/// What render_frames writes besides the frames' shape.
+struct Render_options {
+  bool lines = false;   ///< svg: the correspondence as lines
+  bool paired = false;  ///< every frame one vertex per pair, the end frames too
+  Frame_text_options text;
+  Svg_style svg;
+};
+
+/// The morph at `ts` in `format`.
 std::string render_frames(const Morph_view& morph, const std::string& format, const std::vector<double>& ts,
-                          bool lines = false);
+                          const Render_options& options = {});
 
 /// t = k / (count - 1), k = 0..count-1.
 std::vector<double> frame_times(std::size_t count);

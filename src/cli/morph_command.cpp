@@ -13,8 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -44,7 +47,15 @@ struct Morph_command_options : Correspondence_arguments {
   std::optional<std::string> correspondence;
   std::optional<std::string> transformation;
   std::optional<std::string> intrinsic_closure;
-  bool pairing_given = false;
+  bool paired_endpoints = false;
+  std::optional<int> precision;
+  std::optional<double> size;
+  std::optional<double> duration;
+  std::optional<std::string> fill, stroke, easing;
+  bool once = false;
+  /// What was given on the command line, for the options that apply only
+  /// to some formats or inputs.
+  bool pairing_given = false, format_given = false;
   bool paper = false;
   bool no_fallback = false;
   bool strict = false;
@@ -108,20 +119,28 @@ const char* rule_name(Control_triple_rule rule) {
 
 nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph_command_options& options) {
   const Control_triple& triple = morpher.control_triple();
-  nlohmann::json pairs = nlohmann::json::array();
-  for (int k = 0; k < 3; ++k)
-    pairs.push_back({{"source", triple.pairs[k].source},
-                     {"target", triple.pairs[k].target},
-                     {"smooth_a", triple.smoothness[k]}});
+  // A control triple only where T comes from one; a fitted T has none.
+  nlohmann::json control = {{"rule", rule_name(triple.rule)}};
+  if (triple.rule != Control_triple_rule::none) {
+    nlohmann::json control_pairs = nlohmann::json::array();
+    for (int k = 0; k < 3; ++k)
+      control_pairs.push_back({{"source", triple.pairs[k].source},
+                               {"target", triple.pairs[k].target},
+                               {"smooth_a", triple.smoothness[k]}});
+    control["pairs"] = control_pairs;
+    control["smooth_t"] = triple.product;
+  }
   const auto& t = morpher.transformation();
   const Polar_decomposition& d = morpher.decomposition();
   const Vertex_correspondence& c = morpher.correspondence();
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const Vertex_pair& p : c.pairs) pairs.push_back({p.source, p.target});
   return {
       {"similarity", c.similarity},
       {"source_vertices", c.source_vertices},
       {"target_vertices", c.target_vertices},
-      {"pairs", c.pairs.size()},
-      {"control_triple", {{"pairs", pairs}, {"smooth_t", triple.product}, {"rule", rule_name(triple.rule)}}},
+      {"pairs", pairs},
+      {"control_triple", control},
       {"affine", {{"matrix", {{CGAL::to_double(t.cartesian(0, 0)), CGAL::to_double(t.cartesian(0, 1))},
                               {CGAL::to_double(t.cartesian(1, 0)), CGAL::to_double(t.cartesian(1, 1))}}},
                   {"translation", {CGAL::to_double(t.cartesian(0, 2)), CGAL::to_double(t.cartesian(1, 2))}}}},
@@ -162,9 +181,96 @@ nlohmann::json curve_explanation(const Curve_morpher_2<Kernel>& morpher, const M
   return result;
 }
 
+/// An option that does not apply to the chosen output is an error, never
+/// silently ignored.
+void check_output_options(const Morph_command_options& options) {
+  const auto refuse = [](const std::string& option, const std::string& why) {
+    throw Command_error(option + " " + why + "; leave it out", exit_usage_error);
+  };
+  const std::string& format = options.format;
+  if (options.explain) {
+    const char* why = "shapes the frames, and --explain prints the explanation (JSON) instead of frames";
+    if (options.format_given) refuse("--format", why);
+    if (options.lines) refuse("--lines", why);
+    if (options.paired_endpoints) refuse("--paired-endpoints", why);
+    if (options.precision) refuse("--precision", why);
+  }
+  if (options.lines && format != "svg") refuse("--lines", "draws the correspondence in the svg filmstrip, and --format is " + format);
+  if (options.precision && (format == "svg" || format == "svg-anim"))
+    refuse("--precision", "sets the digits of wkt and geojson coordinates, and --format is " + format);
+  if (options.precision && !(*options.precision >= 1 && *options.precision <= 17))
+    throw Command_error("--precision: expected a number of significant digits from 1 to 17", exit_usage_error);
+  const bool svg = format == "svg" || format == "svg-anim";
+  if (options.size && !svg) refuse("--size", "sets the size of svg output, and --format is " + format);
+  if (options.fill && !svg) refuse("--fill", "colours svg output, and --format is " + format);
+  if (options.stroke && !svg) refuse("--stroke", "colours svg output, and --format is " + format);
+  if (format != "svg-anim") {
+    const std::string why = "times the svg-anim animation, and --format is " + format;
+    if (options.duration) refuse("--duration", why);
+    if (options.easing) refuse("--easing", why);
+    if (options.once) refuse("--once", why);
+  }
+}
+
+/// --fill and --stroke go into an SVG attribute: colours only (a name, #rgb,
+/// rgb(...), ...), nothing that could close the attribute.
+std::string colour_argument(const std::string& option, const std::string& value) {
+  const bool plain = !value.empty() && value.size() <= 64 && std::all_of(value.begin(), value.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '#' || c == '(' || c == ')' || c == ',' || c == '.' || c == '%' || c == ' ';
+  });
+  if (!plain)
+    throw Command_error(option + ": expected a colour (a name such as teal, #rrggbb or rgb(r, g, b)), got '" +
+                            value.substr(0, 40) + "'",
+                        exit_usage_error);
+  return value;
+}
+
+Render_options render_options(const Morph_command_options& options, const std::optional<long>& srid) {
+  Render_options render;
+  render.lines = options.lines;
+  render.paired = options.paired_endpoints;
+  if (options.precision) render.text.significant_digits = *options.precision;
+  render.text.srid = srid;
+  if (options.size) {
+    if (!(*options.size >= 16 && *options.size <= 10000))
+      throw Command_error("--size: expected a size in pixels from 16 to 10000", exit_usage_error);
+    render.svg.cell_size = *options.size;
+  }
+  if (options.duration) {
+    if (!(*options.duration > 0 && *options.duration <= 3600))
+      throw Command_error("--duration: expected a number of seconds above 0, at most 3600", exit_usage_error);
+    render.svg.animation_seconds = *options.duration;
+  }
+  if (options.fill) render.svg.fill = colour_argument("--fill", *options.fill);
+  if (options.stroke) render.svg.stroke = colour_argument("--stroke", *options.stroke);
+  render.svg.loop = !options.once;
+  if (options.easing) {
+    const std::string& text = *options.easing;
+    if (text.find(',') == std::string::npos) {
+      try {
+        render.svg.easing = Svg_easing::named(text);
+      } catch (const Invalid_argument_error& e) {
+        throw Command_error(std::string("--easing: ") + e.what(), exit_usage_error);
+      }
+    } else {
+      double v[4];
+      char extra = 0;
+      if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &extra) != 4 ||
+          !std::all_of(std::begin(v), std::end(v), [](double x) { return x >= 0 && x <= 1; }))
+        throw Command_error("--easing: expected a name or X1,Y1,X2,Y2 (a cubic Bezier as CSS's cubic-bezier, each "
+                            "value in [0, 1] as SMIL requires), got '" + text.substr(0, 40) + "'",
+                            exit_usage_error);
+      render.svg.easing = {v[0], v[1], v[2], v[3]};
+    }
+  }
+  return render;
+}
+
 void run_morph(const Morph_command_options& options) {
   if (!options.explain && options.frames.has_value() == options.t.has_value())
     throw Command_error("morph: give exactly one of --frames N and --t T (or --explain)", exit_usage_error);
+  check_output_options(options);
+  const Render_options render = render_options(options, std::nullopt);
   if (options.t && !(*options.t >= 0.0 && *options.t <= 1.0))
     throw Command_error("--t: expected a number in [0, 1]", exit_usage_error);
 
@@ -216,7 +322,7 @@ void run_morph(const Morph_command_options& options) {
     }
     check_frame_budget(ts.size(), morpher->correspondence().pairs.size());
     check_rendered_frames(*morpher, ts, options.strict);
-    write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
+    write_output(render_frames(view_of(*morpher), options.format, ts, render), options.output);
     return;
   }
   if (settings.correspondence.hint)
@@ -245,7 +351,7 @@ void run_morph(const Morph_command_options& options) {
   }
   check_frame_budget(ts.size(), morpher->point_pairs().size());
   check_rendered_frames(*morpher, ts, options.strict);
-  write_output(render_frames(view_of(*morpher), options.format, ts, options.lines), options.output);
+  write_output(render_frames(view_of(*morpher), options.format, ts, render), options.output);
 }
 
 }  // namespace
@@ -254,7 +360,7 @@ Command_action add_morph_command(CLI::App& app) {
   auto options = std::make_shared<Morph_command_options>();
   CLI::App* command = app.add_subcommand(
       "morph",
-      "Morph SRC into DST by the fuzzy method and print the frames, one WKT POLYGON per line,\n"
+      "Morph SRC into DST and print the frames, one WKT POLYGON per line,\n"
       "for t = k / (N - 1), k = 0..N-1 (or the one frame at --t). Frame 0 is SRC and the last DST,\n"
       "exactly; in between there is one vertex per corresponding pair. SVG inputs with curves are\n"
       "morphed through key points (see --keys); their frames are the outlines flattened within\n"
@@ -286,6 +392,22 @@ Command_action add_morph_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "write to this file instead of standard output");
   command->add_flag("--lines", options->lines, "svg: also draw the correspondence as lines");
+  command->add_flag("--paired-endpoints", options->paired_endpoints,
+                    "every frame with one vertex per corresponding pair, the first and last too (the same\n"
+                    "outlines, with the repeated or spread vertices the pairing needs): one vertex count for\n"
+                    "animation pipelines (svg-anim always is)");
+  command->add_option("--precision", options->precision,
+                      "wkt, geojson: coordinates to N significant digits (default: the shortest form that reads\n"
+                      "back as the same double)");
+  command->add_option("--size", options->size, "svg, svg-anim: pixels per frame (default 240)");
+  command->add_option("--fill", options->fill, "svg, svg-anim: the in-between's fill colour (default #9ecae1)");
+  command->add_option("--stroke", options->stroke, "svg, svg-anim: the in-between's outline colour (default #08519c)");
+  command->add_option("--duration", options->duration, "svg-anim: seconds from source to target (default 4)");
+  command->add_flag("--once", options->once,
+                    "svg-anim: play once and stay on the target (default: there and back, looping)");
+  command->add_option("--easing", options->easing,
+                      "svg-anim: linear (default), ease, ease-in, ease-out, ease-in-out, or X1,Y1,X2,Y2 as CSS's\n"
+                      "cubic-bezier (SMIL keySplines; values in [0, 1])");
   command->add_option("--keys", options->keys,
                       "curves: corresponding key points 'A:B;A:B;...', each side a joint index K (the start of\n"
                       "segment K) or a point X,Y (the nearest boundary point); at least 3 pairs, in the same\n"
@@ -331,6 +453,7 @@ Command_action add_morph_command(CLI::App& app) {
   command->footer(exit_codes_help);
   return [options, command] {
     options->pairing_given = command->count("--pairing") > 0;
+    options->format_given = command->count("--format") > 0;
     run_morph(*options);
   };
 }

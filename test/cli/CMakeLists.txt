@@ -34,19 +34,41 @@ endfunction()
 
 # The JSON contract, with the E to F pairs checked in the unit tests.
 set(e_to_f_pairs [=[\[\[0,9\],\[1,0\],\[2,1\],\[3,2\],\[4,2\],\[5,3\],\[6,4\],\[7,5\],\[8,6\],\[9,7\],\[10,8\],\[11,9\]\]]=])
-cli_test(correspond_json EXIT 0 ARGS correspond ${E} ${F}
-  STDOUT "^{\"cost\":[0-9.e-]+,\"pairs\":${e_to_f_pairs},\"similarity\":0\\.937[0-9]*,\"solver\":\"dc\",\"source_vertices\":12,\"start\":\\[0,9\\],\"target_vertices\":10}\n$")
-cli_test(correspond_dijkstra EXIT 0 ARGS correspond ${E} ${F} --solver dijkstra
+cli_test(correspond_json EXIT 0 ARGS correspond ${E} ${F} --correspondence fuzzy
+  STDOUT "^{\"correspondence\":\"fuzzy\",\"cost\":[0-9.e-]+,\"pairs\":${e_to_f_pairs},\"similarity\":0\\.937[0-9]*,\"solver\":\"dc\",\"source_vertices\":12,\"start\":\\[0,9\\],\"target_vertices\":10}\n$")
+# By default correspond prints the correspondence morph uses (here the physical
+# one); morph --explain lists the same pairs.
+set(e_to_f_physical_pairs [=[\[\[0,0\],\[1,1\],\[2,1\],\[3,2\],\[4,2\],\[5,3\],\[6,4\],\[7,5\],\[8,6\],\[9,7\],\[10,8\],\[11,9\]\]]=])
+cli_test(correspond_default_is_what_morph_uses EXIT 0 ARGS correspond ${E} ${F}
+  STDOUT "^{\"correspondence\":\"physical\",\"cost\":[0-9.e-]+,\"pairs\":${e_to_f_physical_pairs},\"similarity\":0\\.897[0-9]*,\"source_vertices\":12,")
+foreach(case IN ITEMS "glyph_sans_E|glyph_sans_F|" "icon_cow|icon_deer|" "glyph_sans_L|glyph_sans_T|--hint@0:0"
+                      "state_colorado|state_wyoming|" "glyph_sans_E|glyph_sans_F|--correspondence@physical")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 a)
+  list(GET case 1 b)
+  list(GET case 2 extra)
+  string(REPLACE "@" ";" extra "${extra}")
+  string(REGEX REPLACE "[^a-z0-9]+" "_" variant "${a}_${b}_${extra}")
+  add_test(NAME cli.correspond_matches_morph_${variant}
+    COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:fuzzymorph_cli>" "-DSOURCE=${data}/${a}.wkt"
+            "-DTARGET=${data}/${b}.wkt" "-DOPTIONS=${extra}" -P "${CMAKE_CURRENT_SOURCE_DIR}/same_correspondence.cmake")
+  set_tests_properties(cli.correspond_matches_morph_${variant} PROPERTIES LABELS cli)
+endforeach()
+cli_test(morph_explain_lists_the_pairs EXIT 0 ARGS morph ${E} ${F} --explain
+  STDOUT "\"pairs\": \\[\n *\\[\n *0,\n *0\n *\\],\n *\\[\n *1,\n *1\n *\\],.*\"similarity\"")
+cli_test(morph_explain_has_no_placeholder_control_pairs EXIT 0 ARGS morph ${E} ${F} --explain
+  STDOUT "\"control_triple\": {\n *\"rule\": \"none \\(T fitted to all pairs\\)\"\n *}")
+cli_test(correspond_dijkstra EXIT 0 ARGS correspond ${E} ${F} --solver dijkstra --correspondence fuzzy
   STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"dijkstra\"")
-cli_test(correspond_multires EXIT 0 ARGS correspond ${E} ${F} --solver multires
+cli_test(correspond_multires EXIT 0 ARGS correspond ${E} ${F} --solver multires --correspondence fuzzy
   STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"multires\"")
-cli_test(correspond_dp EXIT 0 ARGS correspond ${E} ${F} --solver dp
+cli_test(correspond_dp EXIT 0 ARGS correspond ${E} ${F} --solver dp --correspondence fuzzy
   STDOUT "\"pairs\":${e_to_f_pairs}.*\"solver\":\"dp\"")
-cli_test(correspond_hint EXIT 0 ARGS correspond ${E} ${F} --hint 0:0
+cli_test(correspond_hint EXIT 0 ARGS correspond ${E} ${F} --hint 0:0 --correspondence fuzzy
   STDOUT "\"pairs\":\\[\\[0,0\\],\\[1,0\\],.*\"start\":\\[0,0\\]")
-cli_test(correspond_swapped_roles EXIT 0 ARGS correspond ${F} ${E}
+cli_test(correspond_swapped_roles EXIT 0 ARGS correspond ${F} ${E} --correspondence fuzzy
   STDOUT "\"pairs\":\\[\\[9,0\\],\\[0,1\\],\\[1,2\\],\\[2,3\\],\\[2,4\\],.*\"source_vertices\":10,.*\"target_vertices\":12")
-cli_test(correspond_weights EXIT 0 ARGS correspond ${E} ${F} --weights 0.25,0.75
+cli_test(correspond_weights EXIT 0 ARGS correspond ${E} ${F} --weights 0.25,0.75 --correspondence fuzzy
   STDOUT "\"similarity\":0\\.9")
 cli_test(help EXIT 0 ARGS --help STDOUT "correspond.*Exit codes")
 cli_test(correspond_help EXIT 0 ARGS correspond --help STDOUT "--hint.*--solver.*--weights")
@@ -156,13 +178,13 @@ cli_test(bench_quality_too_few_frames EXIT 2 ARGS bench-quality ${quality}/pairs
 
 # Formats in: the same E and F in WKT, GeoJSON and SVG give the same correspondence.
 set(io "${data}/io")
-cli_test(correspond_geojson_and_svg_inputs EXIT 0 ARGS correspond ${io}/glyph_sans_E_feature.geojson
+cli_test(correspond_geojson_and_svg_inputs EXIT 0 ARGS correspond ${io}/glyph_sans_E_feature.geojson --correspondence fuzzy
   ${io}/glyph_sans_EF_collection.geojson --target-feature 1 STDOUT "\"pairs\":${e_to_f_pairs}")
-cli_test(correspond_svgpath_input EXIT 0 ARGS correspond ${io}/glyph_sans_E.svgpath ${F}
+cli_test(correspond_svgpath_input EXIT 0 ARGS correspond ${io}/glyph_sans_E.svgpath ${F} --correspondence fuzzy
   STDOUT "\"pairs\":${e_to_f_pairs}")
-cli_test(correspond_svg_document_input EXIT 0 ARGS correspond ${io}/glyph_sans_E.svg ${F}
+cli_test(correspond_svg_document_input EXIT 0 ARGS correspond ${io}/glyph_sans_E.svg ${F} --correspondence fuzzy
   STDOUT "\"pairs\":${e_to_f_pairs}")
-cli_test(correspond_stdin EXIT 0 ARGS correspond - ${F} --input-format wkt STDIN ${E}
+cli_test(correspond_stdin EXIT 0 ARGS correspond - ${F} --input-format wkt --correspondence fuzzy STDIN ${E}
   STDOUT "\"pairs\":${e_to_f_pairs}")
 cli_test(stdin_needs_a_format EXIT 2 ARGS correspond - ${F} STDIN ${E} STDERR "reading standard input needs --input-format")
 cli_test(stdin_only_once EXIT 2 ARGS morph - - --input-format wkt --frames 2 STDIN ${E} STDERR "only one of SRC and DST")
@@ -321,3 +343,33 @@ cli_test(morph_curves_more_subpaths_noted EXIT 0 ARGS morph ${io}/two_subpaths.s
   STDERR "two_subpaths\\.svgpath: the outline is the first subpath; 1 more ignored")
 cli_test(morph_curves_malformed_path EXIT 3 ARGS morph ${data}/bad/truncated_cubic.svgpath ${hexagon} --t 0.5
   STDERR "truncated_cubic\\.svgpath: line 3, column 1: expected")
+include("${CMAKE_CURRENT_SOURCE_DIR}/gis_inputs.cmake")
+
+# Output options: one vertex count, digits, the animation's timing, and
+# options that do not apply to the chosen output.
+# E has 12 vertices, F 10: 12 pairs, so every frame has 12 points (13 with the closing one).
+string(REPEAT "[-0-9.e]+ [-0-9.e]+, " 12 twelve_points)
+string(REPEAT "[-0-9.e]+ [-0-9.e]+, " 11 eleven_points)
+cli_test(morph_paired_endpoints_one_vertex_count EXIT 0 ARGS morph ${E} ${F} --frames 3 --paired-endpoints
+  STDOUT "^POLYGON \\(\\(201 0, ${eleven_points}201 0\\)\\)\nPOLYGON \\(\\(${twelve_points}[-0-9.e]+ [-0-9.e]+\\)\\)\nPOLYGON \\(\\(${twelve_points}[-0-9.e]+ [-0-9.e]+\\)\\)\n$")
+cli_test(morph_precision EXIT 0 ARGS morph ${E} ${F} --t 0.5 --precision 2
+  STDOUT "^POLYGON \\(\\(([-0-9]\\.?[0-9]?e\\+[0-9]+|[-0-9][0-9]?|0) ")
+cli_test(morph_precision_out_of_range EXIT 2 ARGS morph ${E} ${F} --t 0.5 --precision 30
+  STDERR "--precision: expected a number of significant digits from 1 to 17")
+cli_test(morph_svg_animation_once_with_easing EXIT 0
+  ARGS morph ${E} ${F} --frames 3 --format svg-anim --once --easing ease-in-out --duration 2 --size 120 --fill teal
+  STDOUT "width=\"120\".*fill=\"teal\".*dur=\"2s\" fill=\"freeze\" calcMode=\"spline\" keyTimes=\"0;0\\.5;1\" keySplines=\"0\\.42 0 0\\.71 0\\.5;0\\.29 0\\.5 0\\.58 1\"")
+cli_test(morph_svg_animation_loops_by_default EXIT 0 ARGS morph ${E} ${F} --frames 3 --format svg-anim
+  STDOUT "dur=\"8s\" repeatCount=\"indefinite\" values=")
+cli_test(morph_bad_colour EXIT 2 ARGS morph ${E} ${F} --frames 3 --format svg --fill "red\"/><script>"
+  STDERR "--fill: expected a colour")
+cli_test(morph_bad_easing EXIT 2 ARGS morph ${E} ${F} --frames 3 --format svg-anim --easing 0.5,1.5,0.5,1
+  STDERR "--easing: expected a name or X1,Y1,X2,Y2")
+cli_test(morph_explain_with_format EXIT 2 ARGS morph ${E} ${F} --explain --format svg
+  STDERR "--format shapes the frames, and --explain prints the explanation \\(JSON\\) instead of frames; leave it out")
+cli_test(morph_lines_without_svg EXIT 2 ARGS morph ${E} ${F} --frames 3 --format geojson --lines
+  STDERR "--lines draws the correspondence in the svg filmstrip, and --format is geojson")
+cli_test(morph_easing_without_animation EXIT 2 ARGS morph ${E} ${F} --frames 3 --easing ease
+  STDERR "--easing times the svg-anim animation, and --format is wkt")
+cli_test(morph_precision_with_svg EXIT 2 ARGS morph ${E} ${F} --frames 3 --format svg --precision 3
+  STDERR "--precision sets the digits of wkt and geojson coordinates, and --format is svg")

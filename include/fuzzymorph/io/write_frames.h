@@ -18,7 +18,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,16 +38,38 @@ Frame_points frame_points(const CGAL::Polygon_2<K>& polygon) {
   return points;
 }
 
-/// One WKT POLYGON per line.
-inline std::string write_wkt_frames(const std::vector<Frame_points>& frames) {
+/// How the text writers (WKT, GeoJSON) write coordinates.
+struct Frame_text_options {
+  /// 0: the shortest decimal that reads back as the same double (frames
+  /// round-trip exactly); 1 to 17: rounded to that many significant digits.
+  int significant_digits = 0;
+  /// Written as EWKT (`SRID=4326;POLYGON ...`) and as the GeoJSON `crs`
+  /// member of the 2008 specification (RFC 7946 has no other place for it).
+  std::optional<long> srid;
+};
+
+namespace internal {
+
+inline double rounded_to_digits(double value, int significant_digits) {
+  if (significant_digits <= 0 || !std::isfinite(value)) return value;
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*g", std::min(significant_digits, 17), value);
+  return std::strtod(buffer, nullptr);
+}
+
+}  // namespace internal
+
+/// One WKT POLYGON per line (EWKT with an SRID).
+inline std::string write_wkt_frames(const std::vector<Frame_points>& frames, const Frame_text_options& options = {}) {
   std::string out;
+  const std::string prefix = options.srid ? "SRID=" + std::to_string(*options.srid) + ";POLYGON ((" : "POLYGON ((";
   for (const Frame_points& frame : frames) {
-    out += "POLYGON ((";
+    out += prefix;
     for (std::size_t k = 0; k <= frame.size(); ++k) {
       const auto& p = frame[k % frame.size()];
-      internal::append_number(out, p[0]);
+      internal::append_number(out, internal::rounded_to_digits(p[0], options.significant_digits));
       out += ' ';
-      internal::append_number(out, p[1]);
+      internal::append_number(out, internal::rounded_to_digits(p[1], options.significant_digits));
       if (k < frame.size()) out += ", ";
     }
     out += "))\n";
@@ -55,20 +79,42 @@ inline std::string write_wkt_frames(const std::vector<Frame_points>& frames) {
 
 /// A FeatureCollection with one Polygon Feature per frame; each has the
 /// properties `frame` (0-based) and `t`.
-inline std::string write_geojson_frames(const std::vector<Frame_points>& frames, const std::vector<double>& ts) {
+inline std::string write_geojson_frames(const std::vector<Frame_points>& frames, const std::vector<double>& ts,
+                                        const Frame_text_options& options = {}) {
   if (frames.size() != ts.size()) throw Invalid_argument_error("write_geojson_frames: one t per frame");
+  const auto number = [&](double v) { return internal::rounded_to_digits(v, options.significant_digits); };
   nlohmann::json features = nlohmann::json::array();
   for (std::size_t k = 0; k < frames.size(); ++k) {
     nlohmann::json ring = nlohmann::json::array();
-    for (const auto& p : frames[k]) ring.push_back({p[0], p[1]});
-    if (!frames[k].empty()) ring.push_back({frames[k].front()[0], frames[k].front()[1]});
+    for (const auto& p : frames[k]) ring.push_back({number(p[0]), number(p[1])});
+    if (!frames[k].empty()) ring.push_back({number(frames[k].front()[0]), number(frames[k].front()[1])});
     features.push_back({{"type", "Feature"},
                         {"properties", {{"frame", k}, {"t", ts[k]}}},
                         {"geometry", {{"type", "Polygon"}, {"coordinates", {ring}}}}});
   }
-  const nlohmann::json collection = {{"type", "FeatureCollection"}, {"features", features}};
+  nlohmann::json collection = {{"type", "FeatureCollection"}, {"features", features}};
+  if (options.srid)
+    collection["crs"] = {{"type", "name"},
+                         {"properties", {{"name", "urn:ogc:def:crs:EPSG::" + std::to_string(*options.srid)}}}};
   return collection.dump() + "\n";
 }
+
+/// The timing of an animation, as CSS's cubic-bezier(x1, y1, x2, y2): time
+/// runs along x, the morph's t along y, from (0, 0) to (1, 1). SMIL needs
+/// every value in [0, 1] (no overshoot).
+struct Svg_easing {
+  double x1 = 0, y1 = 0, x2 = 1, y2 = 1;  ///< linear
+  bool is_linear() const { return x1 == y1 && x2 == y2; }
+  static Svg_easing named(const std::string& name) {
+    if (name == "ease") return {0.25, 0.1, 0.25, 1};
+    if (name == "ease-in") return {0.42, 0, 1, 1};
+    if (name == "ease-out") return {0, 0, 0.58, 1};
+    if (name == "ease-in-out") return {0.42, 0, 0.58, 1};
+    if (name == "linear") return {};
+    throw Invalid_argument_error("unknown easing '" + name +
+                                 "' (expected linear, ease, ease-in, ease-out, ease-in-out or X1,Y1,X2,Y2)");
+  }
+};
 
 /// How the SVG writers draw.
 struct Svg_style {
@@ -77,7 +123,9 @@ struct Svg_style {
   std::string stroke = "#08519c";    ///< in-between outline
   std::string source_color = "#d95f02";
   std::string target_color = "#1b9e77";
-  double animation_seconds = 4;      ///< one way; the animation plays there and back
+  double animation_seconds = 4;      ///< one way
+  bool loop = true;                  ///< there and back, forever; else once, ending on the target
+  Svg_easing easing;                 ///< over each way, frames taken at evenly spaced t
 };
 
 namespace internal {
@@ -178,25 +226,125 @@ inline std::string write_svg_filmstrip(const std::vector<Frame_points>& frames, 
   return out + "</svg>\n";
 }
 
-/// One SVG whose outline animates through the frames and back, looping
-/// (SMIL `<animate attributeName="d">`, which plays in browsers). Every
-/// frame must have the same number of points.
+namespace internal {
+
+/// The SMIL timing of `frames` values at evenly spaced t under `easing`:
+/// keyTimes (frame k is reached when the easing's t is k / (frames - 1)) and,
+/// for each interval, the piece of the easing curve between its two frames,
+/// rescaled to the unit square (keySplines), so the whole way follows the
+/// easing exactly rather than repeating it between every two frames.
+struct Smil_timing {
+  std::vector<double> key_times;
+  std::vector<std::array<double, 4>> key_splines;
+};
+
+inline Smil_timing smil_timing(std::size_t frames, const Svg_easing& e) {
+  const auto bezier = [](double p1, double p2, double s) {
+    const double u = 1 - s;
+    return 3 * u * u * s * p1 + 3 * u * s * s * p2 + s * s * s;
+  };
+  // The curve parameter where the easing's t (y) reaches `y`: y is monotone
+  // in s when y1 and y2 lie in [0, 1].
+  const auto parameter_of = [&](double y) {
+    double lo = 0, hi = 1;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (bezier(e.y1, e.y2, mid) < y ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  std::vector<double> s(frames);
+  for (std::size_t k = 0; k < frames; ++k)
+    s[k] = k == 0 ? 0.0 : k + 1 == frames ? 1.0 : parameter_of(static_cast<double>(k) / static_cast<double>(frames - 1));
+  Smil_timing timing;
+  for (std::size_t k = 0; k < frames; ++k) timing.key_times.push_back(k + 1 == frames ? 1.0 : bezier(e.x1, e.x2, s[k]));
+  using Point = std::array<double, 2>;
+  const auto lerp = [](const Point& a, const Point& b, double u) -> Point {
+    return {a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])};
+  };
+  // De Casteljau: the part of the control polygon after parameter u.
+  const auto after = [&](const std::array<Point, 4>& c, double u) {
+    const Point a = lerp(c[0], c[1], u), b = lerp(c[1], c[2], u), d = lerp(c[2], c[3], u);
+    const Point ab = lerp(a, b, u), bd = lerp(b, d, u), m = lerp(ab, bd, u);
+    return std::array<Point, 4>{m, bd, d, c[3]};
+  };
+  const auto before = [&](const std::array<Point, 4>& c, double u) {
+    const Point a = lerp(c[0], c[1], u), b = lerp(c[1], c[2], u), d = lerp(c[2], c[3], u);
+    const Point ab = lerp(a, b, u), bd = lerp(b, d, u), m = lerp(ab, bd, u);
+    return std::array<Point, 4>{c[0], a, ab, m};
+  };
+  const std::array<Point, 4> whole{Point{0, 0}, Point{e.x1, e.y1}, Point{e.x2, e.y2}, Point{1, 1}};
+  for (std::size_t k = 0; k + 1 < frames; ++k) {
+    const auto tail = after(whole, s[k]);
+    const double span = s[k] < 1 ? (s[k + 1] - s[k]) / (1 - s[k]) : 1.0;
+    const auto piece = before(tail, span);
+    const double width = piece[3][0] - piece[0][0], height = piece[3][1] - piece[0][1];
+    const auto unit = [](double value, double from, double extent) {
+      return extent > 0 ? std::clamp((value - from) / extent, 0.0, 1.0) : 0.0;  // SMIL needs [0, 1]
+    };
+    timing.key_splines.push_back({unit(piece[1][0], piece[0][0], width), unit(piece[1][1], piece[0][1], height),
+                                  unit(piece[2][0], piece[0][0], width), unit(piece[2][1], piece[0][1], height)});
+  }
+  return timing;
+}
+
+}  // namespace internal
+
+/// One SVG whose outline animates through the frames (SMIL `<animate
+/// attributeName="d">`, which plays in browsers): there and back, looping,
+/// or once, ending on the last frame (`Svg_style::loop`), timed by
+/// `Svg_style::easing` over each way. Every frame must have the same number
+/// of points, and the frames are taken to lie at evenly spaced t.
 inline std::string write_svg_animation(const std::vector<Frame_points>& frames, const Svg_style& style = {}) {
   if (frames.size() < 2) throw Invalid_argument_error("write_svg_animation: at least 2 frames needed");
   for (const Frame_points& f : frames)
     if (f.size() != frames.front().size() || f.size() < 3)
       throw Invalid_argument_error("write_svg_animation: every frame needs the same number (>= 3) of points");
+  const Svg_easing& e = style.easing;
+  for (const double v : {e.x1, e.y1, e.x2, e.y2})
+    if (!(v >= 0 && v <= 1))
+      throw Invalid_argument_error("write_svg_animation: the easing's control values must lie in [0, 1] (SMIL keySplines)");
+  if (!(style.animation_seconds > 0) || !std::isfinite(style.animation_seconds))
+    throw Invalid_argument_error("write_svg_animation: the duration must be a positive number of seconds");
   std::vector<const Frame_points*> all;
   for (const Frame_points& f : frames) all.push_back(&f);
   const internal::Svg_viewport view(all, style.cell_size);
   std::string values;
-  for (std::size_t k = 0; k < frames.size(); ++k) values += view.path(frames[k]) + ";";
-  for (std::size_t k = frames.size() - 1; k-- > 0;) values += view.path(frames[k]) + (k ? ";" : "");
+  for (std::size_t k = 0; k < frames.size(); ++k) values += (k ? ";" : "") + view.path(frames[k]);
+  if (style.loop)
+    for (std::size_t k = frames.size() - 1; k-- > 0;) values += ";" + view.path(frames[k]);
   char duration[32];
-  std::snprintf(duration, sizeof duration, "%gs", 2 * style.animation_seconds);
+  std::snprintf(duration, sizeof duration, "%gs", (style.loop ? 2 : 1) * style.animation_seconds);
+  std::string timing;
+  if (!e.is_linear()) {
+    // Each way follows the easing: the way back reaches frame N-1-j when the
+    // way there reaches frame j, so its times and pieces are the same.
+    const internal::Smil_timing one_way = internal::smil_timing(frames.size(), e);
+    std::string times, splines;
+    char number[64];
+    const auto add_time = [&](double value) {
+      std::snprintf(number, sizeof number, "%.6g", value);
+      times += (times.empty() ? "" : ";") + std::string(number);
+    };
+    const auto add_splines = [&] {
+      for (const auto& c : one_way.key_splines) {
+        std::snprintf(number, sizeof number, "%.6g %.6g %.6g %.6g", c[0], c[1], c[2], c[3]);
+        splines += (splines.empty() ? "" : ";") + std::string(number);
+      }
+    };
+    const double share = style.loop ? 0.5 : 1.0;
+    for (const double t : one_way.key_times) add_time(share * t);
+    add_splines();
+    if (style.loop) {
+      for (std::size_t k = 1; k < one_way.key_times.size(); ++k) add_time(0.5 + 0.5 * one_way.key_times[k]);
+      add_splines();
+    }
+    timing = "\" calcMode=\"spline\" keyTimes=\"" + times + "\" keySplines=\"" + splines;
+  }
   std::string out = internal::svg_header(style.cell_size, style.cell_size);
   out += "<path d=\"" + view.path(frames.front()) + "\" fill=\"" + style.fill + "\" stroke=\"" + style.stroke +
-         "\">\n<animate attributeName=\"d\" dur=\"" + duration + "\" repeatCount=\"indefinite\" values=\"" + values +
+         "\">\n<animate attributeName=\"d\" dur=\"" + duration +
+         (style.loop ? "\" repeatCount=\"indefinite" : "\" fill=\"freeze") + timing + "\" values=\"" + values +
          "\"/>\n</path>\n</svg>\n";
   return out;
 }

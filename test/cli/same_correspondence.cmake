@@ -1,0 +1,31 @@
+# `correspond SRC DST` prints the pairs `morph SRC DST` uses: both commands
+# run with the same options, and their "pairs" arrays must be equal.
+# Variables (-D): PROGRAM, SOURCE, TARGET, optionally OPTIONS (a ;-list).
+execute_process(COMMAND "${PROGRAM}" correspond "${SOURCE}" "${TARGET}" ${OPTIONS}
+  RESULT_VARIABLE correspond_exit OUTPUT_VARIABLE correspond_out ERROR_VARIABLE correspond_err TIMEOUT 120)
+execute_process(COMMAND "${PROGRAM}" morph "${SOURCE}" "${TARGET}" --explain ${OPTIONS}
+  RESULT_VARIABLE morph_exit OUTPUT_VARIABLE morph_out ERROR_VARIABLE morph_err TIMEOUT 120)
+if(NOT correspond_exit EQUAL 0 OR NOT morph_exit EQUAL 0)
+  message(FATAL_ERROR "correspond exit ${correspond_exit}: ${correspond_err}\nmorph exit ${morph_exit}: ${morph_err}")
+endif()
+string(JSON count_a LENGTH "${correspond_out}" pairs)
+string(JSON count_b LENGTH "${morph_out}" pairs)
+if(NOT count_a EQUAL count_b)
+  message(FATAL_ERROR "correspond has ${count_a} pairs, morph --explain ${count_b}")
+endif()
+string(JSON method_a GET "${correspond_out}" correspondence)
+string(JSON method_b GET "${morph_out}" correspondence)
+if(NOT method_a STREQUAL method_b)
+  message(FATAL_ERROR "correspond used the ${method_a} correspondence, morph the ${method_b} one")
+endif()
+math(EXPR last "${count_a} - 1")
+foreach(k RANGE ${last})
+  foreach(side 0 1)
+    string(JSON a GET "${correspond_out}" pairs ${k} ${side})
+    string(JSON b GET "${morph_out}" pairs ${k} ${side})
+    if(NOT a EQUAL b)
+      message(FATAL_ERROR "pair ${k} differs: correspond ${a}, morph ${b} (side ${side})")
+    endif()
+  endforeach()
+endforeach()
+message(STATUS "${count_a} pairs (${method_a}), the same in both")
