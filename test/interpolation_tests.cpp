@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 #include <string>
@@ -702,6 +703,70 @@ BOOST_AUTO_TEST_CASE(bad_arguments_are_rejected) {
   BOOST_CHECK_THROW(Polygon_morpher_2<Epick>(e, to_polygon<Epick>(mirrored), identity_pairs(er.size()),
                                              std::array<std::size_t, 3>{0, 1, 2}),
                     Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE(an_extrapolated_rigid_motion_stays_rigid) {
+  // E onto a copy turned by 90 degrees and moved: T is that rigid motion, and
+  // past the ends the frames continue it, X(t) = p + t (T(p) - p) + R(90 t)
+  // (X - p) about the pivot p, by the paper's method and by the default.
+  const Ring e = load_ring("glyph_sans_E");
+  const Ring turned = similarity_transform(e, 1.0, 90.0, 1500.0, -300.0);
+  for (const Morph_options& options : {Morph_options{}, Morph_options::paper()}) {
+    const Polygon_morpher_2<Epick> morph(to_polygon<Epick>(e), to_polygon<Epick>(turned), options);
+    BOOST_TEST_REQUIRE(morph.decomposition().theta == 90.0, tt::tolerance(1e-9));
+    const std::vector<Point> start = morph.vertices_at(0.0);
+    const Point p = morph.pivot();
+    const auto moved = morph.transformation().transform(Epick::Point_2(p[0], p[1]));
+    const Point image{moved.x(), moved.y()};
+    const double size = diameter(start);
+    for (const double t : {-0.75, -0.25, 1.2, 1.5, 2.0, 3.0}) {
+      const std::vector<Point> frame = morph.vertices_at(t, Extrapolation::continued);
+      const double c = std::cos(t * M_PI / 2), s = std::sin(t * M_PI / 2);
+      std::vector<Point> expected;
+      for (const Point& x : start) {
+        const double dx = x[0] - p[0], dy = x[1] - p[1];
+        expected.push_back({p[0] + t * (image[0] - p[0]) + c * dx - s * dy, p[1] + t * (image[1] - p[1]) + s * dx + c * dy});
+      }
+      BOOST_TEST(max_distance(frame, expected) < 1e-9 * size, "t = " << t);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(extrapolation_in_zero_one_is_vertices_at_and_past_the_ends_continues_them) {
+  const auto e = load<Epick>("glyph_sans_E");
+  const auto f = load<Epick>("glyph_sans_F");
+  Morph_options intrinsic;
+  intrinsic.method = Interpolation_method::intrinsic;
+  for (const Morph_options& options : {Morph_options{}, Morph_options::paper(), intrinsic}) {
+    const Polygon_morpher_2<Epick> morph(e, f, options);
+    // Exactly the checked frames, fallback included, in [0, 1].
+    for (const double t : {0.0, 0.1, 0.37, 0.5, 0.9, 1.0})
+      BOOST_TEST((morph.vertices_at(t, Extrapolation::continued) == morph.vertices_at(t)), "t = " << t);
+    // Continuous at both ends: a step of 1e-7 in t moves no vertex by more
+    // than 1e-5 of the outline's size.
+    const double size = diameter(morph.vertices_at(0.0));
+    BOOST_TEST(max_distance(morph.vertices_at(1 + 1e-7, Extrapolation::continued), morph.vertices_at(1.0)) < 1e-5 * size);
+    BOOST_TEST(max_distance(morph.vertices_at(-1e-7, Extrapolation::continued), morph.vertices_at(0.0)) < 1e-5 * size);
+    // ... and not stuck at the end outlines.
+    BOOST_TEST(max_distance(morph.vertices_at(1.2, Extrapolation::continued), morph.vertices_at(1.0)) > 1e-3 * size);
+    BOOST_CHECK_THROW(morph.vertices_at(1.2), Invalid_argument_error);
+    BOOST_CHECK_THROW(morph.vertices_at(1.2, Extrapolation::none), Invalid_argument_error);
+    BOOST_CHECK_THROW(morph.vertices_at(std::nan(""), Extrapolation::continued), Invalid_argument_error);
+    BOOST_CHECK_THROW(morph.vertices_at(std::numeric_limits<double>::infinity(), Extrapolation::continued),
+                      Invalid_argument_error);
+  }
+  // Linear paths continue as straight lines: X(2) = 2 X1 - X0, X(-1) = 2 X0 - X1.
+  Morph_options linear;
+  linear.method = Interpolation_method::linear;
+  const Polygon_morpher_2<Epick> straight(e, f, linear);
+  const std::vector<Point> x0 = straight.vertices_at(0.0), x1 = straight.vertices_at(1.0);
+  std::vector<Point> beyond, before;
+  for (std::size_t k = 0; k < x0.size(); ++k) {
+    beyond.push_back({2 * x1[k][0] - x0[k][0], 2 * x1[k][1] - x0[k][1]});
+    before.push_back({2 * x0[k][0] - x1[k][0], 2 * x0[k][1] - x1[k][1]});
+  }
+  BOOST_TEST(max_distance(straight.vertices_at(2.0, Extrapolation::continued), beyond) < 1e-9 * diameter(x0));
+  BOOST_TEST(max_distance(straight.vertices_at(-1.0, Extrapolation::continued), before) < 1e-9 * diameter(x0));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

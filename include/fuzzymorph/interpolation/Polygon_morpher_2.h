@@ -223,6 +223,17 @@ struct Morph_options {
   }
 };
 
+/// What `Polygon_morpher_2::vertices_at(t, Extrapolation)` does with t
+/// outside [0, 1] (easings that overshoot, as flubber's interpolators allow).
+enum class Extrapolation {
+  none,      ///< t must lie in [0, 1]: `Invalid_argument_error` otherwise
+  /// the in-between method's formula continued past the ends, linear in t
+  /// where the method is: T_t and the blended local coordinates (fuzzy),
+  /// the vertex paths (linear), the blended lengths, turns and area
+  /// (intrinsic, fuzzy-intrinsic)
+  continued
+};
+
 template <class K>
 class Polygon_morpher_2 {
 public:
@@ -335,6 +346,24 @@ public:
     if (t == 0.0) return source_points_;
     if (t == 1.0) return target_points_;
     return checked_in_between(t).first;
+  }
+
+  /// The same, and with `Extrapolation::continued` also at a finite t
+  /// outside [0, 1], where the positions continue the formula of
+  /// `options().method` (T_t = M_t (X - p) + (1 - t) p + t T(p) with M_t
+  /// from `blend_matrix`, and u, v = (1 - t) u1 + t u2 for the fuzzy
+  /// method). In [0, 1] the result is exactly `vertices_at(t)`. Outside,
+  /// frames are not checked and no fallback replaces them: the fallback is
+  /// another method, and switching to it past an end would make the paths
+  /// jump there. Just past 0 and 1 a frame is near the end outlines; far
+  /// out it may cross itself (a rigid motion stays rigid, with
+  /// `Matrix_blend::shoemake_duff`). Far enough out, the intrinsic methods'
+  /// blended edge lengths turn negative, and their area is left unscaled
+  /// where the blended area is not positive.
+  std::vector<Point> vertices_at(double t, Extrapolation extrapolation) const {
+    if (extrapolation == Extrapolation::none || (t >= 0.0 && t <= 1.0)) return vertices_at(t);
+    if (!std::isfinite(t)) throw Invalid_argument_error("t must be finite, got " + internal::format_number(t));
+    return in_between(options_.method, t);
   }
 
   /// The in-between polygon at t in [0, 1]: exactly the source at 0 and the
