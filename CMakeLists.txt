@@ -27,6 +27,10 @@ if(FUZZYMORPH_BUILD_CLI)
   add_subdirectory(src)
 endif()
 
+if(FUZZYMORPH_PYTHON)
+  add_subdirectory(src/python)
+endif()
+
 include(cmake/install-rules.cmake)
 
 if(PROJECT_IS_TOP_LEVEL)
@@ -36,6 +40,9 @@ endif()
 if(FUZZYMORPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+  if(FUZZYMORPH_PYTHON)
+    add_subdirectory(test/python)
+  endif()
 endif()
 
 if(FUZZYMORPH_BUILD_BENCHMARKS)
