@@ -3,6 +3,7 @@
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/io/read_geojson_polygon.h>
+#include <fuzzymorph/io/read_outline.h>
 #include <fuzzymorph/io/read_svg_path_polygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
@@ -39,6 +40,17 @@ Parse_error parse_error_of(const std::function<void()>& read, const std::string&
   }
   BOOST_FAIL("no Parse_error for: " << label);
   return Parse_error("", 0, 0);
+}
+
+/// The Feature_selection_error that `read` raises (fails the test if none).
+Feature_selection_error selection_error_of(const std::function<void()>& read, const std::string& label) {
+  try {
+    read();
+  } catch (const Feature_selection_error& e) {
+    return e;
+  }
+  BOOST_FAIL("no Feature_selection_error for: " << label);
+  return Feature_selection_error(Feature_selection_error::Reason::none_given, 0, 0, "");
 }
 
 /// The vertices of `polygon` as doubles, in order.
@@ -220,6 +232,142 @@ BOOST_AUTO_TEST_CASE(echoed_input_is_cut_to_forty_characters) {
   BOOST_TEST(contains(type.reason(), "found type '" + std::string(40, 'Q') + "...'"), type.what());
 }
 
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(z_and_m_are_dropped_giving_the_polygon_of_the_2d_text, K, Kernels) {
+  const std::string plain = "POLYGON ((0 0, 4 0, 4 3, 0 3, 0 0))";
+  const auto expected = read_wkt_polygon<K>(plain);
+  struct Case {
+    std::string text;
+    bool z, m;
+  };
+  const std::vector<Case> cases = {
+      {"POLYGON Z ((0 0 1, 4 0 2, 4 3 3, 0 3 4, 0 0 1))", true, false},
+      {"polygon z((0 0 1,4 0 2,4 3 3,0 3 4,0 0 1))", true, false},
+      {"POLYGONZ ((0 0 1, 4 0 2, 4 3 3, 0 3 4, 0 0 1))", true, false},
+      // Untagged 3 or 4 numbers are Z and ZM (PostGIS, GEOS).
+      {"POLYGON ((0 0 1, 4 0 2, 4 3 3, 0 3 4, 0 0 1))", true, false},
+      {"POLYGON ((0 0 1 9, 4 0 2 9, 4 3 3 9, 0 3 4 9, 0 0 1 9))", true, true},
+      {"POLYGON ZM ((0 0 1 9, 4 0 2 9, 4 3 3 9, 0 3 4 9, 0 0 1 9))", true, true},
+      {"POLYGON M ((0 0 9, 4 0 9, 4 3 9, 0 3 9, 0 0 9))", false, true},
+      {"POLYGONM ((0 0 9, 4 0 9, 4 3 9, 0 3 9, 0 0 9))", false, true},
+      {"MULTIPOLYGON Z (((0 0 1, 4 0 2, 4 3 3, 0 3 4, 0 0 1)))", true, false},
+      {"MULTIPOLYGONZM (((0 0 1 9, 4 0 2 9, 4 3 3 9, 0 3 4 9, 0 0 1 9)))", true, true},
+      // Closed in 2D: the closing point may have another Z.
+      {"POLYGON Z ((0 0 1, 4 0 2, 4 3 3, 0 3 4, 0 0 -7.5))", true, false},
+  };
+  for (const Case& c : cases) {
+    Outline_metadata metadata;
+    metadata.srid = 99;  // overwritten
+    const auto polygon = read_wkt_polygon<K>(c.text, &metadata);
+    BOOST_TEST(same_vertices(polygon, expected), c.text);
+    BOOST_TEST(metadata.had_z == c.z, c.text);
+    BOOST_TEST(metadata.had_m == c.m, c.text);
+    BOOST_TEST(!metadata.srid, c.text);
+  }
+  Outline_metadata metadata;
+  metadata.had_z = true;
+  BOOST_TEST(same_vertices(read_wkt_polygon<K>(plain, &metadata), expected));
+  BOOST_TEST(!metadata.had_z);
+  BOOST_TEST(!metadata.had_m);
+  // The E glyph with a Z at every point is the E glyph.
+  const auto e = read_wkt_polygon_file<K>(data_path("glyph_sans_E.wkt"));
+  const auto e_z = read_wkt_polygon_file<K>(data_path("io/glyph_sans_E_z.wkt"), &metadata);
+  BOOST_TEST(e_z.size() == 12u);
+  BOOST_TEST(same_vertices(e_z, e));
+  BOOST_TEST(metadata.had_z);
+  // read_outline passes the metadata on.
+  const auto through_outline =
+      read_outline<K>("POLYGON Z ((0 0 1, 4 0 2, 4 3 3, 0 3 4, 0 0 1))", Outline_format::wkt, Feature_selection(),
+                      &metadata);
+  BOOST_TEST(same_vertices(through_outline, expected));
+  BOOST_TEST(metadata.had_z);
+}
+
+BOOST_AUTO_TEST_CASE(mixed_2d_and_3d_points_are_parse_errors_at_the_point) {
+  const std::vector<Error_case> cases = {
+      {"POLYGON ((0 0, 1 0 5, 1 1, 0 0))", 1, 20,
+       "expected ',' or ')' after a point: the polygon's first point has 2 coordinates (x y), and so has every "
+       "point (only 2D or only 3D points in a polygon, not both)"},
+      {"POLYGON ((0 0 5, 1 0 5, 1 1, 0 0 5))", 1, 28,
+       "expected a number: the polygon's first point has 3 coordinates (x y z), and so has every point (only 2D or "
+       "only 3D points in a polygon, not both); this one has 2"},
+      {"POLYGON Z ((0 0 0, 1 0, 1 1 0, 0 0 0))", 1, 23,
+       "expected a number: POLYGON Z points have 3 coordinates (x y z); this one has 2"},
+      {"POLYGON Z ((0 0 0, 1 0 0 0, 1 1 0, 0 0 0))", 1, 26,
+       "expected ',' or ')' after a point: POLYGON Z points have 3 coordinates (x y z)"},
+      {"MULTIPOLYGON M (((0 0 0, 1 0 0 0, 1 1 0, 0 0 0)))", 1, 32,
+       "expected ',' or ')' after a point: MULTIPOLYGON M points have 3 coordinates (x y m)"},
+      {"POLYGON ZM ((0 0 0 0, 1 0 0, 1 1 0 0, 0 0 0 0))", 1, 28,
+       "expected a number: POLYGON ZM points have 4 coordinates (x y z m); this one has 3"},
+      // A hole has the outer ring's dimension.
+      {"POLYGON Z ((0 0 0, 9 0 0, 9 9 0, 0 0 0),\n (1 1, 2 1, 2 2, 1 1))", 2, 6,
+       "expected a number: POLYGON Z points have 3 coordinates (x y z); this one has 2"},
+      {"POLYGON ((0 0 0 0 0, 1 0, 1 1, 0 0))", 1, 19,
+       "expected ',' or ')' after a point (a point has at most 4 coordinates, x y z m)"},
+      {"POLYGON Z EMPTY", 1, 11, "expected a polygon with vertices, found EMPTY"},
+      {"POLYGON ZZ ((0 0 0))", 1, 9, "expected '(' after POLYGON, found 'ZZ'"},
+  };
+  for (const Error_case& c : cases) {
+    const Parse_error e = parse_error_of([&] { read_wkt_polygon<Epick>(c.text); }, c.text);
+    BOOST_TEST(e.line() == c.line, c.text << " -> " << e.what());
+    BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
+    BOOST_TEST(e.reason() == c.says, c.text << " -> " << e.what());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_ewkt_srid_is_kept_in_the_metadata) {
+  const auto expected = read_wkt_polygon<Epick>("POLYGON ((0 0, 4 0, 4 3, 0 3, 0 0))");
+  struct Case {
+    std::string text;
+    long srid;
+    bool z;
+  };
+  const std::vector<Case> cases = {
+      {"SRID=4326;POLYGON ((0 0, 4 0, 4 3, 0 3, 0 0))", 4326, false},
+      {"srid = 3857 ;\nMULTIPOLYGON (((0 0, 4 0, 4 3, 0 3, 0 0)))", 3857, false},
+      {"\xEF\xBB\xBFSRID=0;POLYGON Z ((0 0 1, 4 0 1, 4 3 1, 0 3 1, 0 0 1))", 0, true},
+      {"SRID=900913;POLYGON ((0 0 1, 4 0 1, 4 3 1, 0 3 1, 0 0 1))", 900913, true},
+  };
+  for (const Case& c : cases) {
+    Outline_metadata metadata;
+    BOOST_TEST(same_vertices(read_wkt_polygon<Epick>(c.text, &metadata), expected), c.text);
+    BOOST_TEST(metadata.srid.has_value(), c.text);
+    BOOST_TEST(metadata.srid.value_or(-1) == c.srid, c.text);
+    BOOST_TEST(metadata.had_z == c.z, c.text);
+  }
+  Outline_metadata metadata;
+  const auto e = read_wkt_polygon_file<Epick>(data_path("io/glyph_sans_E_srid4326.wkt"), &metadata);
+  BOOST_TEST(same_vertices(e, read_wkt_polygon_file<Epick>(data_path("glyph_sans_E.wkt"))));
+  BOOST_TEST(metadata.srid.value_or(-1) == 4326);
+  // Without the out-parameter the SRID is read and not kept.
+  BOOST_TEST(read_wkt_polygon<Epick>("SRID=4326;POLYGON ((0 0, 4 0, 4 3, 0 3, 0 0))").size() == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(a_malformed_srid_is_a_parse_error_at_it) {
+  const std::vector<Error_case> cases = {
+      {"SRID=abc;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 6, "expected the SRID, a whole number, after 'SRID=' (found 'abc')"},
+      {"SRID=;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 6, "expected the SRID, a whole number, after 'SRID='"},
+      {"SRID=-1;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 6, "expected the SRID, a whole number, after 'SRID=' (found '-1')"},
+      {"SRID=43.26;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 6,
+       "expected the SRID, a whole number, after 'SRID=' (found '43.26')"},
+      {"SRID=EPSG:4326;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 6,
+       "expected the SRID, a whole number, after 'SRID=' (found 'EPSG')"},
+      {"SRID=99999999999999999999;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 6,
+       "expected an SRID within the range of a long integer (99999999999999999999 is not)"},
+      {"SRID 4326;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 6, "expected '=' after SRID"},
+      {"SRID=4326 POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 11, "expected ';' after the SRID"},
+      {"SRID=4326;", 1, 11, "expected a WKT POLYGON after the SRID (reached the end of the input)"},
+      {"\n  SRID=x;POLYGON ((0 0, 4 0, 4 3, 0 0))", 2, 8, "expected the SRID, a whole number, after 'SRID=' (found 'x')"},
+      {"SRID=4326;SRID=4326;POLYGON ((0 0, 4 0, 4 3, 0 0))", 1, 11, "expected POLYGON or MULTIPOLYGON, found 'SRID'"},
+  };
+  for (const Error_case& c : cases) {
+    const Parse_error e = parse_error_of([&] { read_wkt_polygon<Epick>(c.text); }, c.text);
+    BOOST_TEST(e.line() == c.line, c.text << " -> " << e.what());
+    BOOST_TEST(e.column() == c.column, c.text << " -> " << e.what());
+    BOOST_TEST(e.reason() == c.says, c.text << " -> " << e.what());
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(geojson)
@@ -274,8 +422,15 @@ BOOST_AUTO_TEST_CASE(feature_index_errors_name_the_count) {
     read_geojson_polygon_file<Epick>(collection);
     BOOST_FAIL("a collection of two features read without an index");
   } catch (const Invalid_argument_error& e) {
-    BOOST_TEST(contains(e.what(), "has 2 features"), e.what());
-    BOOST_TEST(contains(e.what(), "pass a feature index (0 to 1)"), e.what());
+    BOOST_TEST(std::string(e.what()) ==
+               "the FeatureCollection has 2 features; choose the one to read by its index (0 to 1) or by a property");
+    const auto* selection = dynamic_cast<const Feature_selection_error*>(&e);
+    BOOST_TEST(selection != nullptr);
+    if (selection) {
+      BOOST_TEST(static_cast<int>(selection->reason()) ==
+                 static_cast<int>(Feature_selection_error::Reason::none_given));
+      BOOST_TEST(selection->feature_count() == 2u);
+    }
   }
   try {
     read_geojson_polygon_file<Epick>(collection, 2);
@@ -350,7 +505,18 @@ BOOST_AUTO_TEST_CASE(wrong_structure_is_rejected_naming_the_json_path) {
       {polygon_json("[[[0, 0], 5]]"), "expected a position [x, y] at coordinates[0][1], found a number"},
       {polygon_json("[[[0, 0], [1]]]"), "expected a position [x, y] at coordinates[0][1], found 1 value"},
       {polygon_json("[[[0, 0], [1, 0], [1, 1, 7]]]"),
-       "expected 2D coordinates at coordinates[0][2], found 3 values"},
+       "expected 2 values (as in the polygon's first position, coordinates[0][0]: a ring does not mix 2D and 3D "
+       "positions) at coordinates[0][2], found 3 values"},
+      {polygon_json("[[[0, 0, 1], [1, 0, 1], [1, 1], [0, 0, 1]]]"),
+       "expected 3 values (as in the polygon's first position, coordinates[0][0]: a ring does not mix 2D and 3D "
+       "positions) at coordinates[0][2], found 2 values"},
+      {polygon_json("[[[0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 0, 1]], [[0, 0], [1, 0], [0, 1], [0, 0]]]"),
+       "expected 3 values (as in the polygon's first position, coordinates[0][0]: a ring does not mix 2D and 3D "
+       "positions) at coordinates[1][0], found 2 values"},
+      {polygon_json("[[[0, 0, 1], [1, 0, \"z\"], [1, 1, 1], [0, 0, 1]]]"),
+       "expected a number at coordinates[0][1][2], found a string"},
+      {polygon_json("[[[0, 0, 1, 2], [1, 0, 1, null], [1, 1, 1, 2], [0, 0, 1, 2]]]"),
+       "expected a number at coordinates[0][1][3], found null"},
       {polygon_json("[[[0, 0], [1, \"0\"], [1, 1]]]"),
        "expected a number at coordinates[0][1][1], found a string"},
       {polygon_json("[[[0, 0], [1, true], [1, 1]]]"),
@@ -373,7 +539,8 @@ BOOST_AUTO_TEST_CASE(wrong_structure_is_rejected_naming_the_json_path) {
        "expected a Feature at features[0], found type 'Polygon'"},
       {collection_of + "3]}", "expected a Feature object at features[0], found a number"},
       {collection_of + feature_json(polygon_json("[[[0, 0], [1, 0], [1, 1], [0, 1, \"z\"]]]")) + "]}",
-       "expected 2D coordinates at features[0].geometry.coordinates[0][3], found 3 values"},
+       "expected 2 values (as in the polygon's first position, features[0].geometry.coordinates[0][0]: a ring "
+       "does not mix 2D and 3D positions) at features[0].geometry.coordinates[0][3], found 3 values"},
       {collection_of + feature_json(polygon_json("[[[0, 0], [1, 0], [1, 1], [0, []]]]")) + "]}",
        "expected a number at features[0].geometry.coordinates[0][3][1], found an array"},
   };
@@ -472,6 +639,165 @@ BOOST_AUTO_TEST_CASE(numbers_beyond_the_range_of_a_double_follow_the_rule_of_wkt
   BOOST_TEST(read_geojson_polygon<Epick>(polygon_json("[[[0, 0], [123456789012345678901234567890, 0], [0, 1], "
                                                       "[0, 0]]]"))[1]
                  .x() == 1.2345678901234568e29);
+}
+
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(positions_with_z_are_read_dropping_z, K, Kernels) {
+  const auto expected = read_geojson_polygon<K>(polygon_json(unit_square));
+  Outline_metadata metadata;
+  metadata.had_z = true;  // overwritten
+  BOOST_TEST(same_vertices(read_geojson_polygon<K>(polygon_json(unit_square), Feature_selection(), &metadata),
+                           expected));
+  BOOST_TEST(!metadata.had_z);
+  // RFC 7946 3.1.1: a third number is the altitude, more are allowed.
+  const std::vector<std::string> with_z = {
+      "[[[0, 0, 10], [4, 0, 11.5], [4, 3, -2], [0, 3, 1e3], [0, 0, 10]]]",
+      "[[[0, 0, 10, 1], [4, 0, 11.5, 2], [4, 3, -2, 3], [0, 3, 1e3, 4], [0, 0, 10, 5]]]",
+      "[[[0, 0, 10], [4, 0, 11.5], [4, 3, -2], [0, 3, 1e3], [0, 0, 99]]]",  // closed in 2D
+  };
+  for (const std::string& coordinates : with_z) {
+    metadata = Outline_metadata();
+    const auto polygon = read_geojson_polygon<K>(feature_json(polygon_json(coordinates)), Feature_selection(), &metadata);
+    BOOST_TEST(same_vertices(polygon, expected), coordinates);
+    BOOST_TEST(metadata.had_z, coordinates);
+    BOOST_TEST(!metadata.srid, coordinates);
+  }
+  const auto f = read_wkt_polygon_file<K>(data_path("glyph_sans_F.wkt"));
+  metadata = Outline_metadata();
+  const auto f_z = read_geojson_polygon_file<K>(data_path("io/glyph_sans_F_z.geojson"), Feature_selection(), &metadata);
+  BOOST_TEST(f_z.size() == 10u);
+  BOOST_TEST(same_vertices(f_z, f));
+  BOOST_TEST(metadata.had_z);
+  metadata = Outline_metadata();
+  BOOST_TEST(same_vertices(read_outline_file<K>(data_path("io/glyph_sans_F_z.geojson"), std::nullopt,
+                                                Feature_selection(), &metadata),
+                           f));
+  BOOST_TEST(metadata.had_z);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(features_are_chosen_by_property, K, Kernels) {
+  const std::string by_name = data_path("io/glyphs_by_name.geojson");
+  const auto e = read_wkt_polygon_file<K>(data_path("glyph_sans_E.wkt"));
+  const auto f = read_wkt_polygon_file<K>(data_path("glyph_sans_F.wkt"));
+  const auto triangle = read_wkt_polygon_file<K>(data_path("prim_triangle.wkt"));
+  BOOST_TEST(e.size() == 12u);
+  BOOST_TEST(f.size() == 10u);
+  BOOST_TEST(triangle.size() == 3u);
+  const auto read = [&](const std::string& key, const std::string& value) {
+    return read_geojson_polygon_file<K>(by_name, Feature_selection::by_property(key, value));
+  };
+  BOOST_TEST(same_vertices(read("name", "E"), e));
+  BOOST_TEST(same_vertices(read("name", "F"), f));
+  BOOST_TEST(same_vertices(read("name", "triangle"), triangle));
+  BOOST_TEST(same_vertices(read("kind", "shape"), triangle));
+  // Numbers, booleans and null by their JSON text.
+  BOOST_TEST(same_vertices(read("sides", "12"), e));
+  BOOST_TEST(same_vertices(read("sides", "3"), triangle));
+  BOOST_TEST(same_vertices(read("serif", "null"), triangle));
+  // By index as before, through every entry point.
+  BOOST_TEST(same_vertices(read_geojson_polygon_file<K>(by_name, Feature_selection::by_index(1)), f));
+  BOOST_TEST(same_vertices(read_geojson_polygon_file<K>(by_name, 1), f));
+  BOOST_TEST(same_vertices(read_outline_file<K>(by_name, std::nullopt, 2), triangle));
+  BOOST_TEST(same_vertices(read_outline_file<K>(by_name, Outline_format::geojson,
+                                                Feature_selection::by_property("name", "F")),
+                           f));
+  BOOST_TEST(same_vertices(read_geojson_polygon_file<K>(by_name, Feature_selection::from_index(0)), e));
+
+  // Strings compare their text, other values their compact JSON text: the
+  // string "5" and the number 5 are both "5"; the number 5.0 is "5.0".
+  const std::string collection =
+      R"({"type": "FeatureCollection", "features": [)"
+      R"({"type": "Feature", "properties": {"code": 5, "size": 5.0, "tags": [1, "a"], "ok": true},)"
+      R"( "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1], [0, 0]]]}},)"
+      R"({"type": "Feature", "properties": {"code": "7", "size": 1e3, "tags": {"b": 2}, "ok": false, "name": "Zürich"},)"
+      R"( "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [2, 0], [2, 2], [0, 2], [0, 0]]]}},)"
+      R"(7, {"type": "Feature", "properties": null, "geometry": null}]})";
+  const auto size_of = [&](const std::string& key, const std::string& value) {
+    return read_geojson_polygon<K>(collection, Feature_selection::by_property(key, value)).size();
+  };
+  BOOST_TEST(size_of("code", "5") == 3u);
+  BOOST_TEST(size_of("code", "7") == 4u);
+  BOOST_TEST(size_of("size", "5.0") == 3u);
+  BOOST_TEST(size_of("size", "1000.0") == 4u);
+  BOOST_TEST(size_of("tags", "[1,\"a\"]") == 3u);
+  BOOST_TEST(size_of("tags", "{\"b\":2}") == 4u);
+  BOOST_TEST(size_of("ok", "true") == 3u);
+  BOOST_TEST(size_of("ok", "false") == 4u);
+  BOOST_TEST(size_of("name", "Zürich") == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(property_selection_errors_say_how_many_matched) {
+  const std::string by_name = data_path("io/glyphs_by_name.geojson");
+  const auto error_of = [&](const std::string& text, const Feature_selection& selection) {
+    return selection_error_of([&] { read_geojson_polygon<Epick>(text, selection); },
+                              selection.key() + "=" + selection.value());
+  };
+  const std::string text = internal::read_text_file(by_name);
+  const auto none = error_of(text, Feature_selection::by_property("name", "G"));
+  BOOST_TEST(std::string(none.what()) ==
+             "no feature has the property name = 'G' (0 of 3 match); the values of name are 'E', 'F', 'triangle'");
+  BOOST_TEST(static_cast<int>(none.reason()) == static_cast<int>(Feature_selection_error::Reason::no_match));
+  BOOST_TEST(none.feature_count() == 3u);
+  BOOST_TEST(none.match_count() == 0u);
+  // Values are not converted: the number 12 is not "12.0".
+  BOOST_TEST(std::string(error_of(text, Feature_selection::by_property("sides", "12.0")).what()) ==
+             "no feature has the property sides = '12.0' (0 of 3 match); the values of sides are '12', '10', '3'");
+  BOOST_TEST(std::string(error_of(text, Feature_selection::by_property("colour", "red")).what()) ==
+             "no feature has the property colour = 'red' (0 of 3 match); no feature has a property 'colour', the "
+             "properties are 'kind', 'name', 'serif', 'sides'");
+  const auto several = error_of(text, Feature_selection::by_property("kind", "letter"));
+  BOOST_TEST(std::string(several.what()) ==
+             "2 of the 3 features have the property kind = 'letter' (features 0, 1); choose by a property whose "
+             "value is unique, or by index");
+  BOOST_TEST(static_cast<int>(several.reason()) ==
+             static_cast<int>(Feature_selection_error::Reason::several_matches));
+  BOOST_TEST(several.match_count() == 2u);
+  BOOST_TEST(several.feature_count() == 3u);
+
+  // A few values are shown, then how many more there are; a few indices.
+  std::string many = R"({"type": "FeatureCollection", "features": [)";
+  for (int k = 0; k < 8; ++k)
+    many += std::string(k ? "," : "") + R"({"type": "Feature", "properties": {"id": )" + std::to_string(k % 7) +
+            R"(, "same": 1}, "geometry": null})";
+  many += "]}";
+  BOOST_TEST(std::string(error_of(many, Feature_selection::by_property("id", "9")).what()) ==
+             "no feature has the property id = '9' (0 of 8 match); the values of id are '0', '1', '2', '3', '4' "
+             "and 2 more");
+  BOOST_TEST(std::string(error_of(many, Feature_selection::by_property("same", "1")).what()) ==
+             "8 of the 8 features have the property same = '1' (features 0, 1, 2, 3, 4, ...); choose by a property "
+             "whose value is unique, or by index");
+  const std::string empty = R"({"type": "FeatureCollection", "features": []})";
+  BOOST_TEST(std::string(error_of(empty, Feature_selection::by_property("a", "b")).what()) ==
+             "no feature has the property a = 'b' (0 of 0 match): the FeatureCollection has no features");
+  const std::string bare = R"({"type": "FeatureCollection", "features": [)" +
+                           feature_json(polygon_json(unit_square)) + "]}";
+  BOOST_TEST(std::string(error_of(bare, Feature_selection::by_property("a", "b")).what()) ==
+             "no feature has the property a = 'b' (0 of 1 match); the features have no properties");
+  // A Feature is a collection of one; a bare geometry has no properties.
+  const std::string feature = R"({"type": "Feature", "properties": {"a": "c"}, "geometry": )" +
+                              polygon_json(unit_square) + "}";
+  BOOST_TEST(read_geojson_polygon<Epick>(feature, Feature_selection::by_property("a", "c")).size() == 4u);
+  BOOST_TEST(std::string(error_of(feature, Feature_selection::by_property("a", "b")).what()) ==
+             "no feature has the property a = 'b' (0 of 1 match); the values of a are 'c'");
+  const auto geometry = error_of(polygon_json(unit_square), Feature_selection::by_property("a", "b"));
+  BOOST_TEST(std::string(geometry.what()) ==
+             "a property (a = 'b') was given to choose a feature, but the GeoJSON document is a Polygon, which has "
+             "no properties");
+  BOOST_TEST(static_cast<int>(geometry.reason()) ==
+             static_cast<int>(Feature_selection_error::Reason::not_a_collection));
+  // Echoed keys and values are cut.
+  const std::string long_value(100, 'v');
+  BOOST_TEST(contains(error_of(text, Feature_selection::by_property("name", long_value)).what(),
+                      "name = '" + std::string(40, 'v') + "...'"));
+  // The index errors are Feature_selection_errors too, and still Invalid_argument_errors.
+  const auto out_of_range = error_of(text, Feature_selection::by_index(3));
+  BOOST_TEST(std::string(out_of_range.what()) == "feature index 3 is out of range: the FeatureCollection has 3 features");
+  BOOST_TEST(static_cast<int>(out_of_range.reason()) ==
+             static_cast<int>(Feature_selection_error::Reason::index_out_of_range));
+  BOOST_TEST(static_cast<int>(error_of(text, Feature_selection()).reason()) ==
+             static_cast<int>(Feature_selection_error::Reason::none_given));
+  BOOST_CHECK_THROW(read_geojson_polygon<Epick>(text, Feature_selection::by_property("kind", "letter")),
+                    Invalid_argument_error);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -158,6 +158,27 @@ void Correspondence_arguments::add_to(CLI::App& command) {
       ->check(feature_index);
   command.add_option("--source-feature", source_feature, "GeoJSON: the same for SRC only")->check(feature_index);
   command.add_option("--target-feature", target_feature, "GeoJSON: the same for DST only")->check(feature_index);
+  const CLI::Validator key_value(
+      [](std::string& text) -> std::string {
+        const auto equals = text.find('=');
+        if (equals != std::string::npos && equals > 0) return {};
+        return "expected KEY=VALUE (a property of the GeoJSON features and the value of the one to read), got '" +
+               internal::abbreviate_input(text) + "'";
+      },
+      "");  // no description: the type name says KEY=VALUE
+  command
+      .add_option("--where", where,
+                  "GeoJSON: read the one feature whose property KEY has VALUE, both files; a string property\n"
+                  "compares its text, a number, boolean or null its JSON text (--where pop=5, --where capital=true;\n"
+                  "a number written 5.0 is 5.0)")
+      ->check(key_value)
+      ->type_name("KEY=VALUE");
+  command.add_option("--source-where", source_where, "GeoJSON: the same for SRC only")
+      ->check(key_value)
+      ->type_name("KEY=VALUE");
+  command.add_option("--target-where", target_where, "GeoJSON: the same for DST only")
+      ->check(key_value)
+      ->type_name("KEY=VALUE");
   command.add_option("--hint", hint, "a known pair I:J (source vertex I corresponds to target vertex J)");
   command.add_option("--solver", solver,
                      "correspondence search: dc (all starts by divide and conquer, O(mn log n)), dp (one banded\n"
@@ -194,26 +215,97 @@ void Correspondence_arguments::check_feature_options() const {
                             "; leave it out",
                         exit_usage_error);
   };
+  const auto both = [](const std::string& index, const std::string& property, const std::string& files) {
+    throw Command_error(index + " and " + property + " both choose the feature of " + files + "; give one of them",
+                        exit_usage_error);
+  };
+  if (feature && where) both("--feature", "--where", "SRC and DST");
+  if (source_feature && source_where) both("--source-feature", "--source-where", "SRC");
+  if (target_feature && target_where) both("--target-feature", "--target-where", "DST");
   if (source_feature && !is_geojson(source_path)) refuse("--source-feature", "SRC is not GeoJSON");
   if (target_feature && !is_geojson(target_path)) refuse("--target-feature", "DST is not GeoJSON");
+  if (source_where && !is_geojson(source_path)) refuse("--source-where", "SRC is not GeoJSON");
+  if (target_where && !is_geojson(target_path)) refuse("--target-where", "DST is not GeoJSON");
   if (feature && !is_geojson(source_path) && !is_geojson(target_path))
     refuse("--feature", "neither SRC nor DST is GeoJSON");
+  if (where && !is_geojson(source_path) && !is_geojson(target_path))
+    refuse("--where", "neither SRC nor DST is GeoJSON");
 }
+
+Feature_choice Correspondence_arguments::feature_choice(bool source) const {
+  const std::optional<std::size_t>& own_index = source ? source_feature : target_feature;
+  const std::optional<std::string>& own_where = source ? source_where : target_where;
+  const std::string own = source ? "--source-" : "--target-";
+  Feature_choice choice;
+  choice.side = source ? "source" : "target";
+  // The option for one file first, as --source-feature overrides --feature.
+  if (own_index) {
+    choice.selection = Feature_selection::by_index(*own_index);
+    choice.option = own + "feature " + std::to_string(*own_index);
+  } else if (own_where) {
+    choice.selection = parse_property_selection(*own_where, own + "where");
+    choice.option = own + "where " + internal::abbreviate_input(*own_where);
+  } else if (feature) {
+    choice.selection = Feature_selection::by_index(*feature);
+    choice.option = "--feature " + std::to_string(*feature);
+  } else if (where) {
+    choice.selection = parse_property_selection(*where, "--where");
+    choice.option = "--where " + internal::abbreviate_input(*where);
+  }
+  return choice;
+}
+
+namespace {
+
+/// The polygon of `input`; a curved outline is an error (this command takes polygons).
+CGAL::Polygon_2<Kernel> polygon_of(const Outline_input& input, const std::string& path) {
+  if (input.is_curved())
+    throw Command_error((path == "-" ? std::string("standard input") : path) +
+                            ": the outline has curves; this command takes polygons ('fuzzymorph morph' takes curves)",
+                        exit_input_error);
+  return input.polygon;
+}
+
+}  // namespace
 
 std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_arguments::read_outlines() const {
   check_feature_options();
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
-  return {read_outline(source_path, input_format, source_feature ? source_feature : feature, max_input_bytes),
-          read_outline(target_path, input_format, target_feature ? target_feature : feature, max_input_bytes)};
+  Outline_input source = read_outline_input(source_path, input_format, feature_choice(true), max_input_bytes);
+  CGAL::Polygon_2<Kernel> source_polygon = polygon_of(source, source_path);
+  Outline_input target = read_outline_input(target_path, input_format, feature_choice(false), max_input_bytes);
+  CGAL::Polygon_2<Kernel> target_polygon = polygon_of(target, target_path);
+  reconcile_srids(source, target);
+  return {std::move(source_polygon), std::move(target_polygon)};
 }
 
 std::pair<Outline_input, Outline_input> Correspondence_arguments::read_outline_inputs() const {
   check_feature_options();
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
-  return {read_outline_input(source_path, input_format, source_feature ? source_feature : feature, max_input_bytes),
-          read_outline_input(target_path, input_format, target_feature ? target_feature : feature, max_input_bytes)};
+  Outline_input source = read_outline_input(source_path, input_format, feature_choice(true), max_input_bytes);
+  Outline_input target = read_outline_input(target_path, input_format, feature_choice(false), max_input_bytes);
+  reconcile_srids(source, target);
+  return {std::move(source), std::move(target)};
+}
+
+void reconcile_srids(Outline_input& source, Outline_input& target) {
+  if (source.srid && target.srid && *source.srid != *target.srid)
+    throw Command_error("SRC has SRID " + std::to_string(*source.srid) + " and DST SRID " +
+                            std::to_string(*target.srid) + ": reproject one of them first",
+                        exit_usage_error);
+  if (!source.srid) source.srid = target.srid;
+  if (!target.srid) target.srid = source.srid;
+}
+
+Feature_selection parse_property_selection(const std::string& text, const std::string& option) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw Command_error(option + ": expected KEY=VALUE (a property of the GeoJSON features and the value of the one "
+                                 "to read), got '" + internal::abbreviate_input(text) + "'",
+                        exit_usage_error);
+  return Feature_selection::by_property(text.substr(0, equals), text.substr(equals + 1));
 }
 
 Curved_outline_2 Outline_input::as_curve() const {
@@ -241,8 +333,31 @@ void add_max_input_size_option(CLI::App& command, std::size_t& max_bytes) {
       ->type_name("SIZE");
 }
 
+namespace {
+
+/// A failed feature selection as the CLI says it: with the option that made
+/// it, or with the options that would make one.
+std::string feature_selection_message(const Feature_selection_error& e, const Feature_choice& feature) {
+  if (e.reason() == Feature_selection_error::Reason::none_given && !feature.side.empty()) {
+    const std::string own = feature.side == "source" ? "--source-" : "--target-";
+    return "the FeatureCollection has " + std::to_string(e.feature_count()) +
+           " features; pass a feature index (--feature K or " + own + "feature K, K from 0 to " +
+           std::to_string(e.feature_count() - 1) + ") or a property (--where KEY=VALUE or " + own +
+           "where KEY=VALUE) to choose the one to read";
+  }
+  return (feature.option.empty() ? std::string() : feature.option + ": ") + e.what();
+}
+
+}  // namespace
+
 Outline_input read_outline_input(const std::string& path, const std::string& format,
                                  std::optional<std::size_t> feature, std::size_t max_input_bytes) {
+  return read_outline_input(path, format, Feature_choice{Feature_selection::from_index(feature), "", ""},
+                            max_input_bytes);
+}
+
+Outline_input read_outline_input(const std::string& path, const std::string& format, const Feature_choice& feature,
+                                 std::size_t max_input_bytes) {
   const std::string name = path == "-" ? "standard input" : path;
   try {
     std::string text;
@@ -269,8 +384,19 @@ Outline_input read_outline_input(const std::string& path, const std::string& for
       }
     }
     // Polygons are read by the polygon readers, so vertex numbers are as written.
-    input.polygon = fuzzymorph::read_outline<Kernel>(text, chosen, feature);
+    Outline_metadata metadata;
+    input.polygon = fuzzymorph::read_outline<Kernel>(text, chosen, feature.selection, &metadata);
+    input.srid = metadata.srid;
+    input.had_z = metadata.had_z;
+    if (metadata.had_z || metadata.had_m)
+      std::cerr << "fuzzymorph: warning: " << name << ": "
+                << (metadata.had_z && metadata.had_m ? "Z coordinates and M values"
+                    : metadata.had_z                 ? "Z coordinates"
+                                                     : "M values")
+                << " dropped (fuzzymorph morphs in 2D)\n";
     return input;
+  } catch (const Feature_selection_error& e) {
+    throw Command_error(name + ": " + feature_selection_message(e, feature), exit_usage_error);
   } catch (const Invalid_argument_error& e) {
     throw Command_error(name + ": " + e.what(), exit_usage_error);
   } catch (const Input_too_large_error& e) {
@@ -282,12 +408,7 @@ Outline_input read_outline_input(const std::string& path, const std::string& for
 
 CGAL::Polygon_2<Kernel> read_outline(const std::string& path, const std::string& format,
                                      std::optional<std::size_t> feature, std::size_t max_input_bytes) {
-  Outline_input input = read_outline_input(path, format, feature, max_input_bytes);
-  if (input.is_curved())
-    throw Command_error((path == "-" ? std::string("standard input") : path) +
-                            ": the outline has curves; this command takes polygons ('fuzzymorph morph' takes curves)",
-                        exit_input_error);
-  return input.polygon;
+  return polygon_of(read_outline_input(path, format, feature, max_input_bytes), path);
 }
 
 void run_reporting_files(const std::function<void()>& compute, const std::string& source_path,

@@ -10,6 +10,7 @@
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/io/internal/bounded_read.h>
+#include <fuzzymorph/io/read_geojson_polygon.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
@@ -27,8 +28,19 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 struct Outline_input;
 
+/// How to choose the feature of a GeoJSON FeatureCollection in one file, and
+/// the options that did, for messages.
+struct Feature_choice {
+  Feature_selection selection;
+  std::string option;  ///< the option that gave `selection` as typed ("--where name=E"); empty: none
+  /// "source" or "target": a collection of several features without a
+  /// selection names that file's options; empty: the command has none.
+  std::string side;
+};
+
 /// The arguments every subcommand that corresponds two outlines takes:
-/// SRC DST [--hint I:J] [--solver dc|dp|dijkstra] [--weights W1,W2] [--input-format F] [--feature K].
+/// SRC DST [--hint I:J] [--solver dc|dp|dijkstra] [--weights W1,W2] [--input-format F]
+/// [--feature K | --where KEY=VALUE] (and their --source- and --target- forms).
 struct Correspondence_arguments {
   std::string source_path;
   std::string target_path;
@@ -39,17 +51,27 @@ struct Correspondence_arguments {
   std::optional<std::size_t> feature;         ///< GeoJSON FeatureCollection member, both files
   std::optional<std::size_t> source_feature;  ///< ... of SRC only
   std::optional<std::size_t> target_feature;  ///< ... of DST only
+  std::optional<std::string> where;           ///< KEY=VALUE: the feature with that property, both files
+  std::optional<std::string> source_where;    ///< ... of SRC only
+  std::optional<std::string> target_where;    ///< ... of DST only
   std::size_t max_input_bytes = default_max_input_bytes;  ///< --max-input-size
 
   /// Registers them on `command`.
   void add_to(CLI::App& command);
   /// Parses them into library options (a Command_error on bad values).
   Correspondence_options options() const;
-  /// A usage error when a feature option names a file that is not GeoJSON.
+  /// A usage error when a feature option names a file that is not GeoJSON, or
+  /// when an index and a property both choose the feature of the same files
+  /// (--feature with --where, or the --source- or --target- pair; a
+  /// --source- or --target- option overrides the one for both files).
   void check_feature_options() const;
-  /// Reads SRC and DST (either may be "-", standard input) as polygons.
+  /// The feature options that apply to SRC (`source`) or DST.
+  Feature_choice feature_choice(bool source) const;
+  /// Reads SRC and DST (either may be "-", standard input) as polygons; a
+  /// usage error when their SRIDs differ (see `reconcile_srids`).
   std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> read_outlines() const;
-  /// The same, keeping curves (SVG inputs with curve commands).
+  /// The same, keeping curves (SVG inputs with curve commands); both carry the
+  /// pair's SRID (`reconcile_srids`).
   std::pair<Outline_input, Outline_input> read_outline_inputs() const;
 };
 
@@ -58,6 +80,10 @@ struct Correspondence_arguments {
 struct Outline_input {
   CGAL::Polygon_2<Kernel> polygon;
   std::optional<Curved_outline_2> curve;
+  /// The SRID of an EWKT input (`SRID=4326;POLYGON ...`), for the outputs to
+  /// write; after `reconcile_srids` the pair's.
+  std::optional<long> srid;
+  bool had_z = false;  ///< the input had Z coordinates, dropped (a warning said so)
 
   bool is_curved() const { return curve.has_value(); }
   /// The outline as segments (a polygon's are lines).
@@ -65,11 +91,28 @@ struct Outline_input {
 };
 
 /// Reads a polygon or a curved outline; notes on standard error when an SVG
-/// path has more subpaths than the first (which is the outline). Inputs
-/// beyond `max_input_bytes` are refused (exit 3) before they are read whole.
+/// path has more subpaths than the first (which is the outline), and warns
+/// when Z coordinates or M values were dropped ("fuzzymorph: warning: FILE:
+/// Z coordinates dropped (fuzzymorph morphs in 2D)"). Inputs beyond
+/// `max_input_bytes` are refused (exit 3) before they are read whole. A
+/// feature selection that fails is a usage error naming the option (and, for
+/// a collection of several features without one, the options of `side`).
+Outline_input read_outline_input(const std::string& path, const std::string& format, const Feature_choice& feature,
+                                 std::size_t max_input_bytes = default_max_input_bytes);
+
+/// As above, with the feature by index (or none) and no options to name.
 Outline_input read_outline_input(const std::string& path, const std::string& format = "",
                                  std::optional<std::size_t> feature = std::nullopt,
                                  std::size_t max_input_bytes = default_max_input_bytes);
+
+/// One SRID for the pair: a usage error when SRC and DST have different ones
+/// ("SRC has SRID 4326 and DST SRID 3857: reproject one of them first");
+/// when only one has an SRID, both get it.
+void reconcile_srids(Outline_input& source, Outline_input& target);
+
+/// "KEY=VALUE" (split at the first '=', KEY not empty) -> a property
+/// selection; `option` names the flag in messages.
+Feature_selection parse_property_selection(const std::string& text, const std::string& option);
 
 /// The whole file at `path` ("-": standard input), at most `max_bytes`;
 /// throws the library's `Error`s (`Input_too_large_error` past the cap).

@@ -4,14 +4,27 @@
 // - a `Polygon` geometry object;
 // - a `MultiPolygon` geometry object with exactly one polygon;
 // - a `Feature` whose geometry is one of the two above;
-// - a `FeatureCollection`: with a feature index, that feature (0-based);
-//   without one, the collection must hold exactly one feature.
-// Only the selected feature is examined, so the other features of a
-// collection may be of any kind. Members other than `type`, `features`,
-// `geometry` and `coordinates` (`properties`, `bbox`, `id`, ...) are ignored.
+// - a `FeatureCollection`: the feature a `Feature_selection` names, by its
+//   0-based index or by a property; without one, the collection must hold
+//   exactly one feature.
+// A property selection (key, value) reads the one feature whose `properties`
+// has `key` with that value: a string property compares its text with the
+// value, any other (number, boolean, null, array, object) its JSON text as
+// nlohmann-json writes it, compact (`5`, `-2.5`, `true`, `null`; a number
+// written 5.0 or 1e3 is the double 5.0 or 1000.0, whose text is "5.0",
+// "1000.0"). None or several matches are errors that say how many matched
+// and, for none, some of the values there are. It also applies to a single
+// `Feature` (a collection of one), not to a bare geometry.
+// Apart from the properties a selection compares, only the selected feature is
+// examined, so the other features of a collection may be of any kind. Members
+// other than `type`, `features`, `geometry`, `coordinates` and those
+// properties (`bbox`, `id`, ...) are ignored.
 //
-// Positions must be `[x, y]`: two numbers, read as the nearest double (a
-// third coordinate is rejected). The outer ring comes first; further rings are
+// Positions are `[x, y]` or, with Z (RFC 7946 section 3.1.1), `[x, y, z]`
+// and more numbers: read as the nearest double, x and y kept, the rest
+// dropped (`Outline_metadata::had_z`). Every position of a polygon has as
+// many numbers as its first: a ring mixing 2D and 3D positions is a
+// `Parse_error`. The outer ring comes first; further rings are
 // holes and are rejected. Every ring is closed, as RFC 7946 section 3.1.6
 // requires (its last position repeats the first); the closing position is
 // dropped, so vertex k of the result is position k of the ring. A leading
@@ -33,9 +46,11 @@
 //   "expected a number at features[0].geometry.coordinates[0][3][1], found a
 //   string";
 // - `Invalid_outline_error` (defect `has_holes`) for interior rings;
-// - `Invalid_argument_error` when the feature index is out of range, is given
-//   for a document that is not a FeatureCollection, or is missing for a
-//   collection of several features.
+// - `Feature_selection_error` (an `Invalid_argument_error`, with the reason
+//   as a code for callers that name their own options) when the feature index
+//   is out of range, is given for a document that is not a FeatureCollection,
+//   or no selection is given for a collection of several features; when no
+//   feature or several have the property sought.
 //
 // Kernel requirements: `K::Point_2` constructible from two doubles.
 // Depends on nlohmann-json 3.
@@ -50,6 +65,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cstddef>
@@ -66,6 +82,72 @@
 #include <vector>
 
 namespace fuzzymorph {
+
+/// Which feature of a GeoJSON FeatureCollection to read: none (the collection
+/// must hold one), the one at a 0-based index, or the one whose property
+/// `key` has `value` (compared as the file comment says).
+class Feature_selection {
+public:
+  enum class Kind { none, index, property };
+
+  /// No selection.
+  Feature_selection() = default;
+  static Feature_selection by_index(std::size_t index) {
+    Feature_selection selection;
+    selection.kind_ = Kind::index;
+    selection.index_ = index;
+    return selection;
+  }
+  static Feature_selection by_property(std::string key, std::string value) {
+    Feature_selection selection;
+    selection.kind_ = Kind::property;
+    selection.key_ = std::move(key);
+    selection.value_ = std::move(value);
+    return selection;
+  }
+  /// By index when `index` is given, otherwise none (the older signatures' form).
+  static Feature_selection from_index(std::optional<std::size_t> index) {
+    return index ? by_index(*index) : Feature_selection();
+  }
+
+  Kind kind() const { return kind_; }
+  std::size_t index() const { return index_; }        ///< for `Kind::index`
+  const std::string& key() const { return key_; }     ///< for `Kind::property`
+  const std::string& value() const { return value_; }  ///< for `Kind::property`
+
+private:
+  Kind kind_ = Kind::none;
+  std::size_t index_ = 0;
+  std::string key_, value_;
+};
+
+/// A feature selection that does not give one feature. `reason()` says why,
+/// so that a caller can name its own options (the message names none).
+class Feature_selection_error : public Invalid_argument_error {
+public:
+  enum class Reason {
+    none_given,          ///< several features and no selection
+    index_out_of_range,  ///< the index is not below `feature_count()`
+    not_a_collection,    ///< a selection for a document without features to choose from
+    no_match,            ///< no feature has the property
+    several_matches      ///< `match_count()` features have it
+  };
+  Feature_selection_error(Reason reason, std::size_t feature_count, std::size_t match_count,
+                          const std::string& message)
+      : Invalid_argument_error(message), reason_(reason), feature_count_(feature_count), match_count_(match_count) {}
+
+  Reason reason() const noexcept { return reason_; }
+  /// The number of features in the collection (0 for `not_a_collection`).
+  std::size_t feature_count() const noexcept { return feature_count_; }
+  /// The number that have the property (`no_match`, `several_matches`).
+  std::size_t match_count() const noexcept { return match_count_; }
+
+private:
+  Reason reason_;
+  std::size_t feature_count_;
+  std::size_t match_count_;
+};
+
 namespace internal {
 
 /// A ring as read: the positions exactly as written, closing point included.
@@ -73,8 +155,8 @@ using Geojson_ring = Plain_ring;
 
 class Geojson_polygon_reader {
 public:
-  Geojson_polygon_reader(std::string_view text, std::optional<std::size_t> feature)
-      : text_(text), feature_(feature) {}
+  Geojson_polygon_reader(std::string_view text, Feature_selection feature)
+      : text_(text), feature_(std::move(feature)) {}
 
   /// Outer ring first, then the holes.
   std::vector<Geojson_ring> read() {
@@ -85,13 +167,26 @@ public:
     if (type != "Feature" && type != "Polygon" && type != "MultiPolygon")
       fail("a Polygon, MultiPolygon, Feature or FeatureCollection", "",
            "type '" + abbreviate_input(type) + "'");
-    if (feature_)
-      throw Invalid_argument_error("a feature index (" + std::to_string(*feature_) +
-                                   ") was given, but the GeoJSON document is a " + abbreviate_input(type) +
-                                   ", not a FeatureCollection");
+    if (feature_.kind() == Feature_selection::Kind::index)
+      throw Feature_selection_error(Feature_selection_error::Reason::not_a_collection, 0, 0,
+                                    "a feature index (" + std::to_string(feature_.index()) +
+                                        ") was given, but the GeoJSON document is a " + abbreviate_input(type) +
+                                        ", not a FeatureCollection");
+    if (feature_.kind() == Feature_selection::Kind::property) {
+      if (type != "Feature")
+        throw Feature_selection_error(Feature_selection_error::Reason::not_a_collection, 0, 0,
+                                      "a property (" + sought() + ") was given to choose a feature, but the GeoJSON "
+                                      "document is a " + abbreviate_input(type) + ", which has no properties");
+      // A single Feature is a collection of one.
+      const Json features = Json::array({document});
+      select_by_property(features);
+    }
     if (type == "Feature") return read_feature(document, "");
     return read_geometry(document, type, "");
   }
+
+  /// What `read()` found beside the rings (Z dropped).
+  const Outline_metadata& metadata() const { return metadata_; }
 
 private:
   using Json = nlohmann::json;
@@ -263,23 +358,26 @@ private:
     return Json::parse(text_.begin(), text_.end());
   }
 
-  std::vector<Geojson_ring> read_collection(const Json& collection) const {
+  std::vector<Geojson_ring> read_collection(const Json& collection) {
     const Json& features = member(collection, "features", "");
     if (!features.is_array()) fail("an array", "features", describe(features));
     const std::size_t count = features.size();
     std::size_t index = 0;
-    if (feature_) {
-      if (*feature_ >= count)
-        throw Invalid_argument_error("feature index " + std::to_string(*feature_) +
-                                     " is out of range: the FeatureCollection has " +
-                                     feature_count(count));
-      index = *feature_;
+    if (feature_.kind() == Feature_selection::Kind::index) {
+      if (feature_.index() >= count)
+        throw Feature_selection_error(Feature_selection_error::Reason::index_out_of_range, count, 0,
+                                      "feature index " + std::to_string(feature_.index()) +
+                                          " is out of range: the FeatureCollection has " + feature_count(count));
+      index = feature_.index();
+    } else if (feature_.kind() == Feature_selection::Kind::property) {
+      index = select_by_property(features);
     } else if (count == 0) {
       fail("a FeatureCollection with a feature", "features", "an empty array");
     } else if (count > 1) {
-      throw Invalid_argument_error("the FeatureCollection has " + feature_count(count) +
-                                   "; pass a feature index (0 to " + std::to_string(count - 1) +
-                                   ") to choose the one to read");
+      throw Feature_selection_error(Feature_selection_error::Reason::none_given, count, 0,
+                                    "the FeatureCollection has " + feature_count(count) +
+                                        "; choose the one to read by its index (0 to " + std::to_string(count - 1) +
+                                        ") or by a property");
     }
     const std::string path = "features[" + std::to_string(index) + "]";
     const Json& feature = features[index];
@@ -289,7 +387,80 @@ private:
     return read_feature(feature, path);
   }
 
-  std::vector<Geojson_ring> read_feature(const Json& feature, const std::string& path) const {
+  /// "name = 'Italy'", as messages show the selection.
+  std::string sought() const {
+    return abbreviate_input(feature_.key()) + " = '" + abbreviate_input(feature_.value()) + "'";
+  }
+
+  /// The property `key` of `feature` as the selection compares it (the text
+  /// of a string, the JSON text of anything else); none when it has none.
+  static std::optional<std::string> property_text(const Json& feature, const std::string& key) {
+    if (!feature.is_object()) return std::nullopt;
+    const auto properties = feature.find("properties");
+    if (properties == feature.end() || !properties->is_object()) return std::nullopt;
+    const auto value = properties->find(key);
+    if (value == properties->end()) return std::nullopt;
+    return value->is_string() ? value->get<std::string>() : value->dump();
+  }
+
+  /// Texts seen, the first few in order: "'E', 'F' and 3 more".
+  struct Distinct_texts {
+    std::set<std::string> all;
+    std::vector<std::string> first;
+    void add(const std::string& text) {
+      if (all.insert(text).second && first.size() < 5) first.push_back(text);
+    }
+    std::string listed() const {
+      std::string list;
+      for (std::size_t k = 0; k < first.size(); ++k) list += (k ? ", '" : "'") + abbreviate_input(first[k]) + "'";
+      if (all.size() > first.size()) list += " and " + std::to_string(all.size() - first.size()) + " more";
+      return list;
+    }
+  };
+
+  /// The index of the one feature of `features` with the property sought.
+  std::size_t select_by_property(const Json& features) const {
+    const std::size_t count = features.size();
+    std::vector<std::size_t> matches;
+    Distinct_texts values;  // a few are shown when none matches
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto text = property_text(features[k], feature_.key());
+      if (!text) continue;
+      if (*text == feature_.value()) matches.push_back(k);
+      values.add(*text);
+    }
+    if (matches.size() == 1) return matches.front();
+    if (matches.empty()) {
+      std::string message = "no feature has the property " + sought() + " (0 of " + std::to_string(count) + " match)";
+      if (count == 0) {
+        message += ": the FeatureCollection has no features";
+      } else if (!values.all.empty()) {
+        message += "; the values of " + abbreviate_input(feature_.key()) + " are " + values.listed();
+      } else {
+        // No feature has the key: show the keys there are.
+        Distinct_texts keys;
+        for (const Json& feature : features) {
+          if (!feature.is_object()) continue;
+          const auto properties = feature.find("properties");
+          if (properties == feature.end() || !properties->is_object()) continue;
+          for (const auto& item : properties->items()) keys.add(item.key());
+        }
+        message += keys.all.empty() ? "; the features have no properties"
+                                    : "; no feature has a property '" + abbreviate_input(feature_.key()) +
+                                          "', the properties are " + keys.listed();
+      }
+      throw Feature_selection_error(Feature_selection_error::Reason::no_match, count, 0, message);
+    }
+    std::string indices;
+    for (std::size_t k = 0; k < matches.size() && k < 5; ++k) indices += (k ? ", " : "") + std::to_string(matches[k]);
+    if (matches.size() > 5) indices += ", ...";
+    throw Feature_selection_error(Feature_selection_error::Reason::several_matches, count, matches.size(),
+                                  std::to_string(matches.size()) + " of the " + feature_count(count) +
+                                      " have the property " + sought() + " (features " + indices +
+                                      "); choose by a property whose value is unique, or by index");
+  }
+
+  std::vector<Geojson_ring> read_feature(const Json& feature, const std::string& path) {
     const std::string geometry_path = join(path, "geometry");
     const Json& geometry = member(feature, "geometry", path);
     if (geometry.is_null())
@@ -302,7 +473,7 @@ private:
   }
 
   std::vector<Geojson_ring> read_geometry(const Json& geometry, const std::string& type,
-                                          const std::string& path) const {
+                                          const std::string& path) {
     const std::string coordinates_path = join(path, "coordinates");
     const Json& coordinates = member(geometry, "coordinates", path);
     if (type == "Polygon") return read_rings(coordinates, coordinates_path);
@@ -316,16 +487,17 @@ private:
     return read_rings(coordinates[0], coordinates_path + "[0]");
   }
 
-  std::vector<Geojson_ring> read_rings(const Json& rings, const std::string& path) const {
+  std::vector<Geojson_ring> read_rings(const Json& rings, const std::string& path) {
     if (!rings.is_array()) fail("an array of linear rings", path, describe(rings));
     if (rings.empty()) fail("a polygon with at least one linear ring", path, "an empty array");
+    first_position_.reset();
     std::vector<Geojson_ring> result;
     for (std::size_t i = 0; i < rings.size(); ++i)
       result.push_back(read_ring(rings[i], path + "[" + std::to_string(i) + "]"));
     return result;
   }
 
-  Geojson_ring read_ring(const Json& ring, const std::string& path) const {
+  Geojson_ring read_ring(const Json& ring, const std::string& path) {
     if (!ring.is_array()) fail("a linear ring (an array of positions)", path, describe(ring));
     if (ring.empty()) fail("a linear ring with positions", path, "an empty array");
     Geojson_ring result;
@@ -344,20 +516,27 @@ private:
     return result;
   }
 
-  std::array<double, 2> read_position(const Json& position, const std::string& path) const {
+  /// x and y of a position; a Z (and any further number) is checked and dropped.
+  std::array<double, 2> read_position(const Json& position, const std::string& path) {
     if (!position.is_array()) fail("a position [x, y]", path, describe(position));
-    if (position.size() > 2)
-      fail("2D coordinates", path,
-           std::to_string(position.size()) + " values (a third coordinate is not supported)");
-    if (position.size() < 2)
-      fail("a position [x, y]", path, position.empty() ? "an empty array" : "1 value");
+    const std::size_t size = position.size();
+    if (size < 2) fail("a position [x, y]", path, position.empty() ? "an empty array" : "1 value");
+    if (!first_position_) {
+      first_position_.emplace(size, path);
+    } else if (size != first_position_->first) {
+      const std::size_t first = first_position_->first;
+      fail(std::to_string(first) + " values (as in the polygon's first position, " + first_position_->second +
+               ": a ring does not mix 2D and 3D positions)",
+           path, std::to_string(size) + " values");
+    }
     std::array<double, 2> point{};
-    for (std::size_t j = 0; j < 2; ++j) {
+    for (std::size_t j = 0; j < size; ++j) {
       const Json& value = position[j];
       if (!value.is_number())
         fail("a number", path + "[" + std::to_string(j) + "]", describe(value));
-      point[j] = value.get<double>();
+      if (j < 2) point[j] = value.get<double>();
     }
+    if (size > 2) metadata_.had_z = true;
     return point;
   }
 
@@ -411,27 +590,48 @@ private:
   }
 
   std::string_view text_;
-  std::optional<std::size_t> feature_;
+  Feature_selection feature_;
+  Outline_metadata metadata_;
+  /// The number of values of the current polygon's first position, and its path.
+  std::optional<std::pair<std::size_t, std::string>> first_position_;
 };
 
 }  // namespace internal
 
 /// Reads the GeoJSON text `text` (see the file comment for what is accepted);
-/// `feature` selects a feature of a FeatureCollection. Throws `Parse_error`,
-/// `Invalid_outline_error` (holes) or `Invalid_argument_error` (feature
-/// index). The result is not validated: pass it to `check_outline()`.
+/// `feature` selects a feature of a FeatureCollection. With `metadata`,
+/// stores there whether Z coordinates were dropped. Throws `Parse_error`,
+/// `Invalid_outline_error` (holes) or `Feature_selection_error` (the
+/// selection). The result is not validated: pass it to `check_outline()`.
+template <class Kernel>
+CGAL::Polygon_2<Kernel> read_geojson_polygon(std::string_view text, const Feature_selection& feature,
+                                             Outline_metadata* metadata = nullptr) {
+  internal::Geojson_polygon_reader reader(text, feature);
+  CGAL::Polygon_2<Kernel> polygon = internal::polygon_from_rings<Kernel>(reader.read());
+  if (metadata) *metadata = reader.metadata();
+  return polygon;
+}
+
+/// As above, with the feature by index (or none).
 template <class Kernel>
 CGAL::Polygon_2<Kernel> read_geojson_polygon(std::string_view text,
                                              std::optional<std::size_t> feature = std::nullopt) {
-  return internal::polygon_from_rings<Kernel>(internal::Geojson_polygon_reader(text, feature).read());
+  return read_geojson_polygon<Kernel>(text, Feature_selection::from_index(feature));
 }
 
 /// Reads a GeoJSON polygon from the file at `path`. Throws `Error` when the
 /// file cannot be read, and as `read_geojson_polygon` otherwise.
 template <class Kernel>
+CGAL::Polygon_2<Kernel> read_geojson_polygon_file(const std::string& path, const Feature_selection& feature,
+                                                  Outline_metadata* metadata = nullptr) {
+  return read_geojson_polygon<Kernel>(internal::read_text_file(path), feature, metadata);
+}
+
+/// As above, with the feature by index (or none).
+template <class Kernel>
 CGAL::Polygon_2<Kernel> read_geojson_polygon_file(
     const std::string& path, std::optional<std::size_t> feature = std::nullopt) {
-  return read_geojson_polygon<Kernel>(internal::read_text_file(path), feature);
+  return read_geojson_polygon_file<Kernel>(path, Feature_selection::from_index(feature));
 }
 
 }  // namespace fuzzymorph

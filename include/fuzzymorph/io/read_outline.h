@@ -56,26 +56,46 @@ inline Outline_format outline_format_of(const std::string& path) {
 }
 
 /// Reads an outline from `text` in `format`. `feature` selects a feature of
-/// a GeoJSON FeatureCollection (ignored otherwise).
+/// a GeoJSON FeatureCollection (ignored otherwise). With `metadata`, stores
+/// there what the reader found beside the outline (Z or M dropped, an EWKT
+/// SRID; nothing for SVG).
+template <class K>
+CGAL::Polygon_2<K> read_outline(std::string_view text, Outline_format format, const Feature_selection& feature,
+                                Outline_metadata* metadata = nullptr) {
+  Outline_metadata found;
+  CGAL::Polygon_2<K> polygon;
+  switch (format) {
+    case Outline_format::wkt: polygon = read_wkt_polygon<K>(text, &found); break;
+    case Outline_format::geojson: polygon = read_geojson_polygon<K>(text, feature, &found); break;
+    case Outline_format::svg: polygon = read_svg_polygon<K>(text); break;
+    case Outline_format::svg_path: polygon = read_svg_path_polygon<K>(text); break;
+    default: throw Invalid_argument_error("unknown outline format");
+  }
+  if (metadata) *metadata = found;
+  return polygon;
+}
+
+/// As above, with the feature by index (or none).
 template <class K>
 CGAL::Polygon_2<K> read_outline(std::string_view text, Outline_format format,
                                 std::optional<std::size_t> feature = std::nullopt) {
-  switch (format) {
-    case Outline_format::wkt: return read_wkt_polygon<K>(text);
-    case Outline_format::geojson: return read_geojson_polygon<K>(text, feature);
-    case Outline_format::svg: return read_svg_polygon<K>(text);
-    case Outline_format::svg_path: return read_svg_path_polygon<K>(text);
-  }
-  throw Invalid_argument_error("unknown outline format");
+  return read_outline<K>(text, format, Feature_selection::from_index(feature));
 }
 
 /// Reads the outline in the file at `path`, in `format` or, without one, in
 /// the format its extension names.
 template <class K>
+CGAL::Polygon_2<K> read_outline_file(const std::string& path, std::optional<Outline_format> format,
+                                     const Feature_selection& feature, Outline_metadata* metadata = nullptr) {
+  const std::string text = internal::read_text_file(path);  // a missing file is reported before its extension
+  return read_outline<K>(text, format ? *format : outline_format_of(path), feature, metadata);
+}
+
+/// As above, with the feature by index (or none).
+template <class K>
 CGAL::Polygon_2<K> read_outline_file(const std::string& path, std::optional<Outline_format> format = std::nullopt,
                                      std::optional<std::size_t> feature = std::nullopt) {
-  const std::string text = internal::read_text_file(path);  // a missing file is reported before its extension
-  return read_outline<K>(text, format ? *format : outline_format_of(path), feature);
+  return read_outline_file<K>(path, format, Feature_selection::from_index(feature));
 }
 
 }  // namespace fuzzymorph

@@ -12,12 +12,26 @@
 // exactly one part. Every ring ends with its first point, as OGC Simple
 // Features requires (06-103r4, 6.1.7.1: a LinearRing is closed; GEOS refuses
 // open rings too); that closing point is dropped, so vertex k of the result is
-// point k of the file. Rejected with `Parse_error`: anything else, a ring that
-// is not closed (the message gives its first and last point), Z/M
-// coordinates, text after the geometry, numbers beyond the range of a double
-// (std::from_chars' rule: overflow, and non-zero numbers that round to zero;
-// subnormal numbers are read), UTF-16 and UTF-32 text (named). Rejected with
-// `Invalid_outline_error` (defect `has_holes`): interior rings.
+// point k of the file.
+//
+// GIS forms, read into 2D and reported through `Outline_metadata`:
+// - `POLYGON Z ((x y z, ...))`, `POLYGON M ((x y m, ...))`, `POLYGON ZM ((x y z
+//   m, ...))` (ISO 13249-3; also glued, `POLYGONZ` as some writers spell it, and
+//   after MULTIPOLYGON), and untagged points of 3 or 4 numbers, which PostGIS
+//   and GEOS read as Z and ZM: Z and M are dropped (`had_z`, `had_m`). Every
+//   point of the polygon has as many numbers as its first, or as the tag says;
+//   a ring that mixes 2D and 3D points is a `Parse_error` at the point. A ring
+//   is closed when its first and last points agree in x and y (GEOS'
+//   isClosed compares in 2D too).
+// - EWKT `SRID=4326;POLYGON (...)`: the SRID, a whole number, is kept
+//   (`srid`); a malformed one is a `Parse_error` at it.
+//
+// Rejected with `Parse_error`: anything else, a ring that is not closed (the
+// message gives its first and last point), text after the geometry, numbers
+// beyond the range of a double (std::from_chars' rule: overflow, and non-zero
+// numbers that round to zero; subnormal numbers are read), UTF-16 and UTF-32
+// text (named). Rejected with `Invalid_outline_error` (defect `has_holes`):
+// interior rings.
 //
 // Kernel requirements: `K::Point_2` constructible from two doubles.
 #ifndef FUZZYMORPH_IO_READ_WKT_POLYGON_H
@@ -51,37 +65,110 @@ public:
     check_utf8_encoding(text_);
     if (has_utf8_byte_order_mark(text_)) pos_ = 3;
     skip_space();
-    const std::size_t keyword_pos = pos_;
-    const std::string keyword = read_keyword();
-    std::vector<Wkt_ring> rings;
-    if (keyword == "POLYGON") {
-      rings = parse_polygon_body();
-    } else if (keyword == "MULTIPOLYGON") {
-      expect('(', "'(' after MULTIPOLYGON");
-      rings = parse_polygon_body();
+    std::size_t keyword_pos = pos_;
+    std::string keyword = read_keyword();
+    if (keyword == "SRID") {
+      parse_srid();
       skip_space();
-      if (peek() == ',')
-        fail("a MULTIPOLYGON with one part (this one has more; pass the part to morph)");
-      expect(')', "')' closing the MULTIPOLYGON");
+      keyword_pos = pos_;
+      keyword = read_keyword();
+    }
+    // A tag glued to the keyword (POLYGONZ, MULTIPOLYGONZM) as PostGIS writes M.
+    std::string glued_tag;
+    for (const char* base : {"MULTIPOLYGON", "POLYGON"}) {
+      const std::string name = base;
+      if (keyword.size() > name.size() && keyword.compare(0, name.size(), name) == 0) {
+        const std::string tag = keyword.substr(name.size());
+        if (tag == "Z" || tag == "M" || tag == "ZM") {
+          glued_tag = tag;
+          keyword = name;
+        }
+        break;
+      }
+    }
+    std::vector<Wkt_ring> rings;
+    if (keyword == "POLYGON" || keyword == "MULTIPOLYGON") {
+      parse_tag(keyword, glued_tag);
+      if (keyword == "POLYGON") {
+        rings = parse_polygon_body();
+      } else {
+        expect('(', "'(' after MULTIPOLYGON");
+        rings = parse_polygon_body();
+        skip_space();
+        if (peek() == ',')
+          fail("a MULTIPOLYGON with one part (this one has more; pass the part to morph)");
+        expect(')', "')' closing the MULTIPOLYGON");
+      }
     } else if (keyword.empty()) {
-      fail(at_end() ? "a WKT POLYGON, found empty input" : "the keyword POLYGON");
+      fail(!at_end() ? "the keyword POLYGON"
+                     : metadata_.srid ? "a WKT POLYGON after the SRID" : "a WKT POLYGON, found empty input");
     } else {
       fail_at(keyword_pos, "POLYGON or MULTIPOLYGON, found '" + abbreviate_input(keyword) + "'");
     }
     skip_space();
     if (!at_end()) fail("end of input after the polygon");
+    metadata_.had_z = dimension_.z;
+    metadata_.had_m = dimension_.m;
     return rings;
   }
 
+  /// What `parse()` found beside the rings: Z or M dropped, the SRID.
+  const Outline_metadata& metadata() const { return metadata_; }
+
 private:
-  std::vector<Wkt_ring> parse_polygon_body() {
+  /// The numbers of a point: x y, then z and m as the tag or the first point says.
+  struct Dimension {
+    bool known = false;  ///< set by a tag, or by the first point
+    bool tagged = false;
+    bool z = false, m = false;
+    std::string tag;  ///< as messages name it, "POLYGON Z"
+    std::size_t count() const { return 2 + (z ? 1 : 0) + (m ? 1 : 0); }
+    std::string names() const { return std::string("x y") + (z ? " z" : "") + (m ? " m" : ""); }
+  };
+
+  /// `SRID=N;` after the keyword SRID (EWKT, as PostGIS writes it).
+  void parse_srid() {
+    expect('=', "'=' after SRID");
     skip_space();
-    const std::size_t keyword_pos = pos_;
-    const std::string modifier = read_keyword();
-    if (modifier == "EMPTY") fail_at(keyword_pos, "a polygon with vertices, found EMPTY");
-    if (modifier == "Z" || modifier == "M" || modifier == "ZM")
-      fail_at(keyword_pos, "2D coordinates (Z and M coordinates are not supported)");
-    if (!modifier.empty()) fail_at(keyword_pos, "'(' after POLYGON, found '" + abbreviate_input(modifier) + "'");
+    const std::size_t begin = pos_;
+    std::size_t p = pos_;
+    while (p < text_.size() && std::isdigit(static_cast<unsigned char>(text_[p]))) ++p;
+    std::size_t q = p;
+    while (q < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[q])) || text_[q] == '.' ||
+                                text_[q] == '-' || text_[q] == '+'))
+      ++q;
+    if (p == begin || q != p)
+      fail_at(begin, "the SRID, a whole number, after 'SRID='" +
+                         (q > begin ? " (found '" + abbreviate_input(text_.substr(begin, q - begin)) + "')"
+                                    : std::string()));
+    long srid = 0;
+    const auto [end, ec] = std::from_chars(text_.data() + begin, text_.data() + p, srid);
+    if (ec != std::errc() || end != text_.data() + p)
+      fail_at(begin, "an SRID within the range of a long integer (" + abbreviate_input(text_.substr(begin, p - begin)) +
+                         " is not)");
+    metadata_.srid = srid;
+    pos_ = p;
+    expect(';', "';' after the SRID");
+  }
+
+  /// The tag after POLYGON or MULTIPOLYGON: Z, M, ZM, or none (EMPTY refused).
+  void parse_tag(const std::string& keyword, const std::string& glued) {
+    skip_space();
+    const std::size_t tag_pos = pos_;
+    const std::string tag = glued.empty() ? read_keyword() : glued;
+    if (tag == "EMPTY") fail_at(tag_pos, "a polygon with vertices, found EMPTY");
+    if (tag == "Z" || tag == "M" || tag == "ZM") {
+      dimension_ = Dimension{true, true, tag != "M", tag != "Z", keyword + " " + tag};
+      skip_space();
+      const std::size_t empty_pos = pos_;
+      if (read_keyword() == "EMPTY") fail_at(empty_pos, "a polygon with vertices, found EMPTY");
+      pos_ = empty_pos;
+      return;
+    }
+    if (!tag.empty()) fail_at(tag_pos, "'(' after " + keyword + ", found '" + abbreviate_input(tag) + "'");
+  }
+
+  std::vector<Wkt_ring> parse_polygon_body() {
     expect('(', "'(' opening the polygon");
     std::vector<Wkt_ring> rings;
     rings.push_back(parse_ring());
@@ -99,9 +186,7 @@ private:
     expect('(', "'(' opening a ring");
     Wkt_ring ring;
     for (;;) {
-      const double x = parse_number();
-      const double y = parse_number();
-      ring.push_back({x, y});
+      ring.push_back(parse_point());
       skip_space();
       if (peek() == ',') {
         ++pos_;
@@ -119,10 +204,40 @@ private:
         ++pos_;
         return ring;
       }
-      if (is_number_start(peek()))
-        fail("',' or ')' after a point (only 2D coordinates are supported)");
       fail("',' or ')' after a point");
     }
+  }
+
+  /// x y and the Z and M the dimension has (dropped). The first point of an
+  /// untagged polygon sets the dimension: 3 numbers are x y z, 4 x y z m.
+  std::array<double, 2> parse_point() {
+    const double x = parse_number();
+    const double y = parse_number();
+    if (!dimension_.known) {
+      std::size_t extra = 0;
+      for (skip_space(); extra < 2 && is_number_start(peek()); skip_space()) parse_number(), ++extra;
+      if (is_number_start(peek()))
+        fail("',' or ')' after a point (a point has at most 4 coordinates, x y z m)");
+      dimension_ = Dimension{true, false, extra >= 1, extra == 2, ""};
+      return {x, y};
+    }
+    for (std::size_t k = 2; k < dimension_.count(); ++k) {
+      skip_space();
+      if (!is_number_start(peek())) fail("a number: " + described_dimension() + "; this one has " + std::to_string(k));
+      parse_number();
+    }
+    skip_space();
+    if (is_number_start(peek())) fail("',' or ')' after a point: " + described_dimension());
+    return {x, y};
+  }
+
+  /// Why every point has the same numbers, e.g. "POLYGON Z points have 3
+  /// coordinates (x y z)".
+  std::string described_dimension() const {
+    const std::string count = std::to_string(dimension_.count()) + " coordinates (" + dimension_.names() + ")";
+    if (dimension_.tagged) return dimension_.tag + " points have " + count;
+    return "the polygon's first point has " + count + ", and so has every point (only 2D or only 3D points in " +
+           "a polygon, not both)";
   }
 
   double parse_number() {
@@ -197,24 +312,30 @@ private:
 
   std::string_view text_;
   std::size_t pos_ = 0;
+  Dimension dimension_;
+  Outline_metadata metadata_;
 };
 
 }  // namespace internal
 
-/// Reads the WKT text `wkt` (see the file comment for the grammar).
+/// Reads the WKT or EWKT text `wkt` (see the file comment for the grammar).
 /// Throws `Parse_error` on malformed text and `Invalid_outline_error` on holes.
-/// The result is not validated: pass it to `check_outline()` or let
+/// With `metadata`, stores there whether Z or M values were dropped and the
+/// SRID. The result is not validated: pass it to `check_outline()` or let
 /// `compute_vertex_correspondence()` do so.
 template <class Kernel>
-CGAL::Polygon_2<Kernel> read_wkt_polygon(std::string_view wkt) {
-  return internal::polygon_from_rings<Kernel>(internal::Wkt_polygon_parser(wkt).parse());
+CGAL::Polygon_2<Kernel> read_wkt_polygon(std::string_view wkt, Outline_metadata* metadata = nullptr) {
+  internal::Wkt_polygon_parser parser(wkt);
+  CGAL::Polygon_2<Kernel> polygon = internal::polygon_from_rings<Kernel>(parser.parse());
+  if (metadata) *metadata = parser.metadata();
+  return polygon;
 }
 
 /// Reads a WKT polygon from the file at `path`. Throws `Error` when the file
 /// cannot be read, and as `read_wkt_polygon` otherwise.
 template <class Kernel>
-CGAL::Polygon_2<Kernel> read_wkt_polygon_file(const std::string& path) {
-  return read_wkt_polygon<Kernel>(internal::read_text_file(path));
+CGAL::Polygon_2<Kernel> read_wkt_polygon_file(const std::string& path, Outline_metadata* metadata = nullptr) {
+  return read_wkt_polygon<Kernel>(internal::read_text_file(path), metadata);
 }
 
 }  // namespace fuzzymorph

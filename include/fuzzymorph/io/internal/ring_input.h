@@ -10,12 +10,23 @@
 #include <CGAL/Polygon_2.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 namespace fuzzymorph {
+
+/// What a reader learned about the input beside the 2D outline, for the
+/// caller to report or carry on (the library never prints). Declared here
+/// because every polygon reader includes this header.
+struct Outline_metadata {
+  bool had_z = false;         ///< the input had Z coordinates, which were dropped
+  bool had_m = false;         ///< the input had M (measure) values, which were dropped (WKT)
+  std::optional<long> srid;   ///< the SRID of an EWKT input (`SRID=4326;POLYGON ...`)
+};
+
 namespace internal {
 
 /// A ring as read: the points exactly as written, closing point included if written.
