@@ -23,6 +23,7 @@ add_executable(fuzzymorph_cli
   cli/atomic_file.cpp
   cli/correspond_command.cpp
   cli/morph_command.cpp
+  cli/morph_settings.cpp
   cli/frames_output.cpp
   cli/demo_command.cpp
   cli/batch_command.cpp

@@ -92,7 +92,6 @@ BOOST_AUTO_TEST_CASE(malformed_text_is_rejected_with_its_position) {
       {"POLYGON ((0 0, 1 0,\n 1 1, 0 nan))", 2, 9, "a number"},
       {"POLYGON ((0 0, 1 0, 1 1e, 0 0))", 1, 25, "exponent"},
       {"POLYGON ((0 0, 1 0, 1 1, 0 0)) trailing", 1, 32, "end of input"},
-      {"POLYGON Z ((0 0 0, 1 0 0, 1 1 0, 0 0 0))", 1, 9, "Z and M"},
       {"POLYGON EMPTY", 1, 9, "EMPTY"},
       {"POLYGON ((0 0, 1e999 0, 1 1, 0 0))", 1, 16, "range of a double"},
       {"MULTIPOLYGON (((0 0, 1 0, 0 1, 0 0)), ((5 5, 6 5, 5 6, 5 5)))", 1, 37, "one part"},

@@ -399,6 +399,30 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_across_a_scale_ratio_of_1e156_is_finite_wi
   BOOST_TEST((width > 1e60 && width < 1e79), width);
 }
 
+BOOST_AUTO_TEST_CASE(the_automatic_correspondence_falls_back_to_multiresolution_beyond_the_exact_size) {
+  // 1300 x 500 vertices: beyond the physical search's size, so the automatic
+  // choice takes the fuzzy one; with the exact limit lowered below 1300 x 500
+  // cells it is searched by the multi-resolution solver instead of failing
+  // (at this size that solver runs exactly, so the pairs are the optimum's).
+  std::mt19937 random(11);
+  const Ring big = random_star_polygon(1300, random);
+  const Ring small = similarity_transform(random_star_polygon(500, random), 0.8, 0, 0.1, 0);
+  Morph_options options;
+  options.correspondence.max_exact_pairs = 1e5;
+  const Polygon_morpher_2<Epick> morph(to_polygon<Epick>(big), to_polygon<Epick>(small), options);
+  BOOST_TEST(morph.used_multiresolution_fallback());
+  BOOST_TEST((morph.correspondence_method() == Correspondence_method::fuzzy));
+  const Vertex_correspondence exact = compute_vertex_correspondence(to_polygon<Epick>(big), to_polygon<Epick>(small));
+  BOOST_TEST(std::abs(morph.correspondence().cost - exact.cost) <= 1e-9 * exact.cost);
+  // Asked for the fuzzy correspondence by name, the limit stands.
+  options.correspondence_method = Correspondence_method::fuzzy;
+  BOOST_CHECK_THROW(Polygon_morpher_2<Epick>(to_polygon<Epick>(big), to_polygon<Epick>(small), options),
+                    Invalid_argument_error);
+  // Within the limit nothing changes.
+  const Polygon_morpher_2<Epick> small_morph(load<Epick>("glyph_sans_E"), load<Epick>("glyph_sans_F"));
+  BOOST_TEST(!small_morph.used_multiresolution_fallback());
+}
+
 BOOST_AUTO_TEST_CASE(with_a_hint_frame_0_is_the_source_from_its_vertex_0) {
   // A known pair starts the search there; the frames still list the source
   // from its first vertex, as without a hint (once frame 0 began at vertex I).

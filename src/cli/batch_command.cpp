@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
+#include "morph_settings.h"
 #include "pairs_file.h"
 
 #include <fuzzymorph/exceptions.h>
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -31,7 +33,7 @@
 namespace fuzzymorph::cli {
 namespace {
 
-struct Batch_options {
+struct Batch_options : Morph_method_arguments {
   std::string pairs_path;
   std::string out_dir;
   unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
@@ -61,12 +63,24 @@ std::string extension_of(const std::string& format) {
   return ".wkt";
 }
 
+/// A row's source_feature or target_feature column: a GeoJSON feature index.
+std::optional<std::size_t> feature_of(const Batch_pair& pair, const std::string& column) {
+  if (column.empty()) return std::nullopt;
+  std::size_t index = 0;
+  const auto [end, error] = std::from_chars(column.data(), column.data() + column.size(), index);
+  if (error != std::errc() || end != column.data() + column.size())
+    throw Command_error("line " + std::to_string(pair.line) + ": a feature column holds a feature index (a whole "
+                            "number from 0), got '" + column.substr(0, 40) + "'",
+                        exit_input_error);
+  return index;
+}
+
 Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
   Batch_result result;
   const auto started = std::chrono::steady_clock::now();
   try {
-    const auto source = read_outline(pair.source, "", std::nullopt, options.max_input_bytes);
-    const auto target = read_outline(pair.target, "", std::nullopt, options.max_input_bytes);
+    const auto source = read_outline(pair.source, "", feature_of(pair, pair.source_feature), options.max_input_bytes);
+    const auto target = read_outline(pair.target, "", feature_of(pair, pair.target_feature), options.max_input_bytes);
     result.source_vertices = source.size();
     result.target_vertices = target.size();
     if (source.size() > options.max_vertices || target.size() > options.max_vertices) {
@@ -74,8 +88,9 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
       result.message = "more than --max-vertices " + std::to_string(options.max_vertices) + " vertices";
       return result;
     }
-    Morph_options settings;
-    if (!pair.hint.empty()) settings.correspondence.hint = parse_vertex_pair(pair.hint, "hint");
+    Correspondence_options correspondence;
+    if (!pair.hint.empty()) correspondence.hint = parse_vertex_pair(pair.hint, "hint");
+    const Morph_options settings = options.settings(false, correspondence);
     std::optional<Polygon_morpher_2<Kernel>> morpher;
     run_reporting_files([&] { morpher.emplace(source, target, settings); }, pair.source, pair.target);
     result.similarity = morpher->correspondence().similarity;
@@ -154,9 +169,16 @@ void run_batch(const Batch_options& options) {
     (r.status == Batch_result::ok ? ok : r.status == Batch_result::skipped ? skipped : failed) += 1;
     with_invalid_frames += r.invalid_frames > 0 ? 1 : 0;
     failed_by_strict += r.failed_by_strict ? 1 : 0;
-    char row[256];
-    std::snprintf(row, sizeof row, "| %s | %s | %zu to %zu | %.4f | %zu | %.2f | ", pairs[k].id.c_str(), status,
-                  r.source_vertices, r.target_vertices, r.similarity, r.invalid_frames, r.seconds);
+    // A pair that failed before its outlines were read has no vertex counts
+    // or similarity to show: a dash, not "0 to 0".
+    const bool read = r.source_vertices > 0 && r.target_vertices > 0;
+    const bool morphed = r.status == Batch_result::ok || r.failed_by_strict;
+    char vertices[64] = "-", similarity[32] = "-", invalid[32] = "-", row[256];
+    if (read) std::snprintf(vertices, sizeof vertices, "%zu to %zu", r.source_vertices, r.target_vertices);
+    if (morphed) std::snprintf(similarity, sizeof similarity, "%.4f", r.similarity);
+    if (morphed) std::snprintf(invalid, sizeof invalid, "%zu", r.invalid_frames);
+    std::snprintf(row, sizeof row, "| %s | %s | %s | %s | %s | %.2f | ", pairs[k].id.c_str(), status, vertices,
+                  similarity, invalid, r.seconds);
     table += row + r.message + " |\n";
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -181,8 +203,9 @@ void run_batch(const Batch_options& options) {
 Command_action add_batch_command(CLI::App& app) {
   auto options = std::make_shared<Batch_options>();
   CLI::App* command = app.add_subcommand(
-      "batch", "Morph every pair of a TSV file (columns pair_id, source_file, target_file, optional hint I:J;\n"
-               "paths relative to the file) into DIR/<pair_id>.<ext>, in parallel, and print a summary table.\n"
+      "batch", "Morph every pair of a TSV file (columns pair_id, source_file, target_file, optional hint I:J,\n"
+               "source_feature and target_feature for GeoJSON FeatureCollections; paths relative to the file),\n"
+               "with the morph options given (--method, --correspondence, ... as morph takes them), into DIR/<pair_id>.<ext>, in parallel, and print a summary table.\n"
                "A pair that fails is reported and does not stop the others; the exit code is then 3. Each\n"
                "pair_id must be a plain file name, used once, and no output may be an input: otherwise\n"
                "nothing is written. Files are replaced atomically (an interruption leaves what was there).");
@@ -204,6 +227,7 @@ Command_action add_batch_command(CLI::App& app) {
   command->add_flag("--strict", options->strict,
                     "a pair with a frame that is not a valid outline fails and writes nothing (exit 5 when no\n"
                     "pair failed otherwise); without it such a pair is written and counted in the summary");
+  options->Morph_method_arguments::add_to(*command);
   command->footer(exit_codes_help);
   return [options] { run_batch(*options); };
 }

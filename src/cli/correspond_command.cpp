@@ -2,6 +2,7 @@
 #include "arguments.h"
 #include "commands.h"
 #include "exit_codes.h"
+#include "frames_output.h"
 
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
 #include <fuzzymorph/exceptions.h>
@@ -32,6 +33,7 @@ void run_correspond(const Correspond_options& options) {
   // with the same options), which may be the physical correspondence.
   Vertex_correspondence result;
   std::string method = "fuzzy";
+  std::string solver = options.solver;
   run_reporting_files(
       [&] {
         if (options.correspondence == "fuzzy") {
@@ -45,6 +47,11 @@ void run_correspond(const Correspond_options& options) {
         const Polygon_morpher_2<Kernel> morpher(source, target, morph);
         result = morpher.correspondence();
         if (morpher.correspondence_method() == Correspondence_method::physical) method = "physical";
+        if (morpher.used_multiresolution_fallback()) {
+          note_multiresolution_fallback(result.source_vertices, result.target_vertices);
+          method = "fuzzy";
+          solver = "multires";
+        }
       },
       options.source_path, options.target_path);
 
@@ -60,7 +67,7 @@ void run_correspond(const Correspond_options& options) {
       {"correspondence", method},
   };
   // The solver searches the fuzzy correspondence; the physical one has its own.
-  if (method == "fuzzy") out["solver"] = options.solver;
+  if (method == "fuzzy") out["solver"] = solver;
   std::cout << out.dump() << '\n' << std::flush;
   if (!std::cout) throw Command_error("cannot write the result to standard output", exit_output_error);
 }

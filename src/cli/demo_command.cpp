@@ -175,8 +175,9 @@ void run_demo(const std::string& out_dir) {
       "<style>body{font-family:sans-serif;max-width:1400px;margin:2em auto;padding:0 1em}"
       ".filmstrip{overflow-x:auto}.animation svg{border:1px solid #ddd}section{margin-bottom:3em}</style>\n"
       "</head>\n<body>\n<h1>fuzzymorph " FUZZYMORPH_VERSION " demo</h1>\n"
-      "<p>Fuzzy morphs (Zhang 1996) of real outlines: each row shows the correspondence (first cell, source in "
-      "orange, target in green), the frames from t = 0 to 1, and a looping animation.</p>\n" +
+      "<p>The paper's experiments (Zhang 1996) on real outlines, morphed by fuzzymorph's default method (each row "
+      "says which correspondence it took): the correspondence (first cell, source in orange, target in green), "
+      "the frames from t = 0 to 1, and a looping animation.</p>\n" +
       sections +
       "<footer><p>Outlines: DejaVu fonts, game-icons.net (CC BY 3.0: Delapouite, Caro Asercion), Natural Earth. "
       "See <a href=\"SOURCES.md\">SOURCES.md</a>.</p></footer>\n</body>\n</html>\n";

@@ -51,6 +51,12 @@ std::string render_frames(const Morph_view& morpher, const std::string& format, 
                              ts, pairs, options.svg);
 }
 
+void note_multiresolution_fallback(std::size_t source_vertices, std::size_t target_vertices) {
+  std::cerr << "fuzzymorph: note: outlines of " << source_vertices << " and " << target_vertices
+            << " vertices are beyond the exact correspondence search; the multi-resolution one was used (as "
+               "--solver multires, approximate)\n";
+}
+
 void write_output(const std::string& text, const std::string& path) {
   if (path.empty() || path == "-") {
     std::cout << text << std::flush;

@@ -61,6 +61,10 @@ std::vector<double> frame_times(std::size_t count);
 /// `text` with &, <, > and " escaped for HTML.
 std::string html_escape(const std::string& text);
 
+/// The note on stderr when the automatic correspondence was too large for
+/// the exact search and the multi-resolution one was used instead.
+void note_multiresolution_fallback(std::size_t source_vertices, std::size_t target_vertices);
+
 /// Writes `text` to `path`, or to standard output when `path` is empty or
 /// "-"; a file is replaced atomically (write_file_atomically): a failure
 /// leaves what was there. A Command_error (exit 4) when it cannot.

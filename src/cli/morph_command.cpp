@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
+#include "morph_settings.h"
 
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/interpolation/check_frames.h>
@@ -29,13 +30,9 @@
 namespace fuzzymorph::cli {
 namespace {
 
-struct Morph_command_options : Correspondence_arguments {
+struct Morph_command_options : Correspondence_arguments, Morph_method_arguments {
   std::optional<std::size_t> frames;
   std::optional<double> t;
-  std::string blend = "shoemake-duff";
-  std::string pivot = "centroid";
-  std::optional<std::string> collapse;
-  std::string area_units = "normalized";
   std::string format = "wkt";
   std::string output;
   bool lines = false;
@@ -43,10 +40,6 @@ struct Morph_command_options : Correspondence_arguments {
   std::optional<std::string> keys;
   std::optional<double> tolerance;
   std::string pairing = "ordered";
-  std::optional<std::string> method;
-  std::optional<std::string> correspondence;
-  std::optional<std::string> transformation;
-  std::optional<std::string> intrinsic_closure;
   bool paired_endpoints = false;
   std::optional<int> precision;
   std::optional<double> size;
@@ -56,8 +49,6 @@ struct Morph_command_options : Correspondence_arguments {
   /// What was given on the command line, for the options that apply only
   /// to some formats or inputs.
   bool pairing_given = false, format_given = false;
-  bool paper = false;
-  bool no_fallback = false;
   bool strict = false;
 };
 
@@ -98,13 +89,6 @@ nlohmann::json fallback_names(const std::vector<Interpolation_method>& methods) 
   nlohmann::json names = nlohmann::json::array();
   for (const Interpolation_method m : methods) names.push_back(method_name(m));
   return names;
-}
-
-Interpolation_method method_named(const std::string& name) {
-  if (name == "linear") return Interpolation_method::linear;
-  if (name == "intrinsic") return Interpolation_method::intrinsic;
-  if (name == "fuzzy-intrinsic") return Interpolation_method::fuzzy_intrinsic;
-  return Interpolation_method::fuzzy;
 }
 
 const char* rule_name(Control_triple_rule rule) {
@@ -270,11 +254,14 @@ void run_morph(const Morph_command_options& options) {
   if (!options.explain && options.frames.has_value() == options.t.has_value())
     throw Command_error("morph: give exactly one of --frames N and --t T (or --explain)", exit_usage_error);
   check_output_options(options);
-  const Render_options render = render_options(options, std::nullopt);
+  Render_options render = render_options(options, std::nullopt);
   if (options.t && !(*options.t >= 0.0 && *options.t <= 1.0))
     throw Command_error("--t: expected a number in [0, 1]", exit_usage_error);
 
   const auto inputs = options.read_outline_inputs();
+  // An SRID read (EWKT) is written back (EWKT, GeoJSON crs); the inputs
+  // agree on it or the read refused them.
+  render.text.srid = inputs.first.srid ? inputs.first.srid : inputs.second.srid;
   const std::vector<double> ts = options.t ? std::vector<double>{*options.t}
                                  : options.frames ? frame_times(*options.frames)
                                                   : std::vector<double>{};
@@ -291,31 +278,15 @@ void run_morph(const Morph_command_options& options) {
                         exit_usage_error);
   // The library's defaults (the paper's for curves, as Curve_morph_options),
   // or the paper's; then what was given.
-  Morph_options settings = options.paper || curved ? Morph_options::paper() : Morph_options{};
-  settings.correspondence = options.options();
-  settings.blend = options.blend == "paper" ? Matrix_blend::paper : Matrix_blend::shoemake_duff;
-  settings.pivot = options.pivot == "origin" ? Interpolation_pivot::origin : Interpolation_pivot::source_centroid;
-  if (options.collapse)
-    settings.collapse = *options.collapse == "spread" ? Collapse_rule::spread : Collapse_rule::converge;
-  settings.smoothness.area_units = options.area_units == "input" ? Area_units::input : Area_units::normalized;
-  if (options.method) settings.method = method_named(*options.method);
-  if (options.transformation)
-    settings.transformation = *options.transformation == "affine"       ? Transformation_rule::least_squares_affine
-                              : *options.transformation == "similarity" ? Transformation_rule::least_squares_similarity
-                                                                        : Transformation_rule::control_triple;
-  if (options.correspondence)
-    settings.correspondence_method = *options.correspondence == "physical" ? Correspondence_method::physical
-                                     : *options.correspondence == "fuzzy"  ? Correspondence_method::fuzzy
-                                                                           : Correspondence_method::automatic;
-  if (options.intrinsic_closure)
-    settings.intrinsic_closure = *options.intrinsic_closure == "lengths" ? Intrinsic_closure::lengths
-                                                                         : Intrinsic_closure::lengths_and_angles;
-  if (options.no_fallback) settings.fallback.clear();
+  Morph_options settings = options.settings(curved, options.options());
 
   if (!curved) {
     std::optional<Polygon_morpher_2<Kernel>> morpher;
     run_reporting_files([&] { morpher.emplace(inputs.first.polygon, inputs.second.polygon, settings); },
                         options.source_path, options.target_path);
+    if (morpher->used_multiresolution_fallback())
+      note_multiresolution_fallback(morpher->correspondence().source_vertices,
+                                    morpher->correspondence().target_vertices);
     if (options.explain) {
       write_output(explanation(*morpher, options).dump(2) + "\n", options.output);
       return;
@@ -365,26 +336,12 @@ Command_action add_morph_command(CLI::App& app) {
       "exactly; in between there is one vertex per corresponding pair. SVG inputs with curves are\n"
       "morphed through key points (see --keys); their frames are the outlines flattened within\n"
       "--tolerance.");
-  options->add_to(*command);
+  options->Correspondence_arguments::add_to(*command);
   auto* frames = command->add_option("--frames", options->frames, "number of frames N")
                      ->check(whole_number_in(2, max_frames));
   auto* t = command->add_option("--t", options->t, "a single frame at T in [0, 1]");
   frames->excludes(t);
-  command->add_option("--matrix-blend", options->blend,
-                      "shoemake-duff: R(t theta)((1-t)I + tC), rigid stays rigid; paper: (1-t)I + R(t theta)(tC)")
-      ->check(CLI::IsMember({"shoemake-duff", "paper"}))
-      ->capture_default_str();
-  command->add_option("--pivot", options->pivot,
-                      "centroid: turn about the source's area centroid; origin: about (0, 0), as in the paper")
-      ->check(CLI::IsMember({"centroid", "origin"}))
-      ->capture_default_str();
-  command->add_option("--collapse", options->collapse,
-                      "vertices sharing a partner: converge on it (the paper), or spread along its edges (default)")
-      ->check(CLI::IsMember({"converge", "spread"}));
-  command->add_option("--area-units", options->area_units,
-                      "smooth_a area term: normalized (scale invariant) or input (the paper's literal units)")
-      ->check(CLI::IsMember({"normalized", "input"}))
-      ->capture_default_str();
+  options->Morph_method_arguments::add_to(*command);
   command->add_option("--format", options->format,
                       "wkt (a POLYGON per line), geojson (a FeatureCollection, property t), svg (a filmstrip),\n"
                       "svg-anim (an animated SVG, looping)")
@@ -420,31 +377,6 @@ Command_action add_morph_command(CLI::App& app) {
                       "nearest (each source point with its nearest target point, as in the paper)")
       ->check(CLI::IsMember({"ordered", "nearest"}))
       ->capture_default_str();
-  command->add_option("--method", options->method,
-                      "in-betweens: fuzzy (the paper, default), linear (straight vertex paths), intrinsic (edge\n"
-                      "lengths and turning angles blended, Sederberg et al. 1993), fuzzy-intrinsic (the fuzzy\n"
-                      "frame, the shapes inside it blended intrinsically); all take the same correspondence")
-      ->check(CLI::IsMember({"fuzzy", "linear", "intrinsic", "fuzzy-intrinsic"}));
-  command->add_option("--intrinsic-closure", options->intrinsic_closure,
-                      "what intrinsic frames correct to close: lengths-and-angles (default: each as much as it\n"
-                      "changes between the outlines) or lengths (Sederberg et al. 1993 as published; --paper)")
-      ->check(CLI::IsMember({"lengths", "lengths-and-angles"}));
-  command->add_option("--correspondence", options->correspondence,
-                      "auto (default: physical up to 5e8 cells of search, also through vertices at the same place\n"
-                      "of both outlines where that turns the morph at least 20 degrees less; fuzzy beyond, or\n"
-                      "where its morph has fewer invalid frames), fuzzy (the paper: maximal sim_p) or physical\n"
-                      "(least stretching and bending work over all starts, Sederberg and Greenwood 1992)")
-      ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
-  command->add_option("--transformation", options->transformation,
-                      "T: affine (default: least squares over every pair), similarity (least squares,\n"
-                      "rotation and uniform scale only), triple (the paper: exact on the control triple)")
-      ->check(CLI::IsMember({"triple", "affine", "similarity"}));
-  command->add_flag("--no-fallback", options->no_fallback,
-                    "keep every frame of --method even where it is not a valid outline (by default such a\n"
-                    "frame is replaced by the first valid one of intrinsic, fuzzy-intrinsic, linear)");
-  command->add_flag("--paper", options->paper,
-                    "Zhang 1996 as printed: fuzzy correspondence, control triple, converging collapse, no\n"
-                    "fallback (options given as well still apply)");
   command->add_flag("--strict", options->strict,
                     "fail (exit 5, nothing written) when an in-between is not a valid outline; without it a\n"
                     "warning on stderr says how many frames are not (every frame is checked exactly)");

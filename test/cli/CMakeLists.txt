@@ -373,3 +373,24 @@ cli_test(morph_easing_without_animation EXIT 2 ARGS morph ${E} ${F} --frames 3 -
   STDERR "--easing times the svg-anim animation, and --format is wkt")
 cli_test(morph_precision_with_svg EXIT 2 ARGS morph ${E} ${F} --frames 3 --format svg --precision 3
   STDERR "--precision sets the digits of wkt and geojson coordinates, and --format is svg")
+
+# The README and the manual name only options the program has, and the
+# README's headline figure is the quality benchmark's.
+add_test(NAME cli.docs_say_what_the_program_does
+  COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:fuzzymorph_cli>" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_docs.cmake")
+set_tests_properties(cli.docs_say_what_the_program_does PROPERTIES LABELS cli)
+
+# batch takes the morph options (here --paper: F's last frame starts at its
+# vertex 9, as morph --paper writes it) and per-row GeoJSON features.
+cli_test(batch_takes_the_morph_options EXIT 0 ARGS batch ${data}/batch/ok.tsv --out ${out}/paper --paper --frames 3
+  --max-vertices 100
+  FILE ${out}/paper/e_to_f.wkt FILE_CONTENT "^${e_wkt}\nPOLYGON \\(\\([^\n]+\\)\\)\n${f_wkt_from_9}\n$")
+cli_test(batch_feature_columns EXIT 3 ARGS batch ${data}/batch/features.tsv --out ${out}/features
+  STDOUT "\\| e_from_collection \\| ok \\| 12 to 10 \\|.*\\| bad_feature \\| failed \\| - \\| - \\| - \\|[^\n]*line 3: a feature column holds a feature index"
+  FILE ${out}/features/e_from_collection.wkt FILE_CONTENT "^${e_wkt}\n")
+# An SRID read is written back.
+cli_test(morph_keeps_the_srid EXIT 0 ARGS morph ${io}/glyph_sans_E_srid4326.wkt ${io}/glyph_sans_F_srid4326.wkt --t 0
+  STDOUT "^SRID=4326;POLYGON \\(\\(201 0, ")
+cli_test(morph_keeps_the_srid_in_geojson EXIT 0 ARGS morph ${io}/glyph_sans_E_srid4326.wkt ${F} --t 0 --format geojson
+  STDOUT "\"crs\":{\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::4326\"},\"type\":\"name\"}")

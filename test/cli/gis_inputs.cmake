@@ -55,7 +55,7 @@ cli_test(z_in_wkt_and_geojson_one_warning_each EXIT 0 ARGS correspond ${io}/glyp
 # EWKT: the SRID is read; two different SRIDs are refused.
 cli_test(ewkt_is_read EXIT 0 ARGS correspond ${io}/glyph_sans_E_srid4326.wkt ${io}/glyph_sans_F_srid4326.wkt
   STDOUT "${e_and_f}")
-cli_test(ewkt_with_plain_wkt EXIT 0 ARGS morph ${io}/glyph_sans_E_srid4326.wkt ${F} --t 0 STDOUT "^${e_wkt}\n$")
+cli_test(ewkt_with_plain_wkt EXIT 0 ARGS morph ${io}/glyph_sans_E_srid4326.wkt ${F} --t 0 STDOUT "^SRID=4326;${e_wkt}\n$")
 cli_test(different_srids_are_refused EXIT 2 ARGS correspond ${io}/glyph_sans_E_srid4326.wkt ${io}/glyph_sans_F_srid3857.wkt
   STDERR "^fuzzymorph: SRC has SRID 4326 and DST SRID 3857: reproject one of them first\n" FORBID_STDOUT ".")
 cli_test(different_srids_are_refused_by_morph EXIT 2

@@ -259,7 +259,17 @@ public:
       const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
       source_ = problem.source();
       target_ = problem.target();
-      correspondence_ = problem.solve(options.correspondence);
+      // Automatic, beyond the exact search's size: the multi-resolution
+      // search (reported by `used_multiresolution_fallback`) instead of an
+      // error, since the caller chose no solver in particular.
+      Correspondence_options search = options.correspondence;
+      const double cells = static_cast<double>(source_.size()) * static_cast<double>(target_.size());
+      if (options.correspondence_method == Correspondence_method::automatic && !search.hint &&
+          search.solver != Correspondence_solver::multiresolution && cells > search.max_exact_pairs) {
+        search.solver = Correspondence_solver::multiresolution;
+        multiresolution_fallback_ = true;
+      }
+      correspondence_ = problem.solve(search);
     }
     // A search through a known pair (the caller's hint, a positional anchor)
     // lists its pairs from that pair; frame 0 lists the source from its
@@ -315,6 +325,11 @@ public:
 
   const Vertex_correspondence& correspondence() const noexcept { return correspondence_; }
   /// Which correspondence was computed: physical or fuzzy (given pairs: fuzzy).
+  /// True where the automatic correspondence was too large for the exact
+  /// search (`Correspondence_options::max_exact_pairs`) and the
+  /// multi-resolution solver found it instead.
+  bool used_multiresolution_fallback() const noexcept { return multiresolution_fallback_; }
+
   Correspondence_method correspondence_method() const noexcept {
     return physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
   }
@@ -705,6 +720,7 @@ private:
 
   Morph_options options_;
   bool physical_ = false;
+  bool multiresolution_fallback_ = false;
   Normalized_outline<K> source_;
   Normalized_outline<K> target_;
   Vertex_correspondence correspondence_;

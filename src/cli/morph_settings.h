@@ -1,0 +1,41 @@
+// The options that choose how a morph is made (correspondence,
+// transformation, in-between method, blend), shared by morph and batch.
+#ifndef FUZZYMORPH_CLI_MORPH_SETTINGS_H
+#define FUZZYMORPH_CLI_MORPH_SETTINGS_H
+
+#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace fuzzymorph::cli {
+
+struct Morph_method_arguments {
+  std::string blend = "shoemake-duff";
+  std::string pivot = "centroid";
+  std::optional<std::string> collapse;
+  std::string area_units = "normalized";
+  std::optional<std::string> method;
+  std::optional<std::string> correspondence_method;
+  std::optional<std::string> transformation;
+  std::optional<std::string> intrinsic_closure;
+  bool paper = false;
+  bool no_fallback = false;
+
+  /// Registers --matrix-blend, --pivot, --collapse, --area-units, --method,
+  /// --intrinsic-closure, --correspondence, --transformation, --no-fallback
+  /// and --paper on `command`.
+  void add_to(CLI::App& command);
+  /// The library's options: its defaults (the paper's for curves, as
+  /// Curve_morph_options has them, or with --paper), then what was given.
+  Morph_options settings(bool curved, const Correspondence_options& correspondence_options) const;
+};
+
+/// "linear" -> Interpolation_method::linear, ... (names as --method takes them).
+Interpolation_method method_named(const std::string& name);
+
+}  // namespace fuzzymorph::cli
+
+#endif  // FUZZYMORPH_CLI_MORPH_SETTINGS_H

@@ -1,0 +1,66 @@
+# The README and the manual say what the program does: every option they
+# name exists in some subcommand's --help (or is one of the build tools'
+# options listed below), every `fuzzymorph X` names a subcommand, and the
+# README's headline figure is the quality benchmark's (doc/quality.md).
+# Variables (-D): PROGRAM, SOURCE_DIR.
+cmake_policy(SET CMP0057 NEW)
+set(subcommands correspond morph demo batch bench-quality)
+set(help "")
+foreach(command IN LISTS subcommands)
+  execute_process(COMMAND "${PROGRAM}" ${command} --help OUTPUT_VARIABLE text RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "fuzzymorph ${command} --help failed")
+  endif()
+  string(APPEND help "${text}")
+endforeach()
+execute_process(COMMAND "${PROGRAM}" --help OUTPUT_VARIABLE text)
+string(APPEND help "${text}")
+string(REGEX MATCHALL "--[a-z][a-z0-9-]*" known "${help}")
+# Options of cmake, ctest, the benchmarks and the install script that the docs quote.
+list(APPEND known --preset --workflow --build --target --install --test-dir --dev --benchmark --run --log)
+list(REMOVE_DUPLICATES known)
+
+file(GLOB pages "${SOURCE_DIR}/doc/*.md")
+set(problems "")
+foreach(page "${SOURCE_DIR}/README.md" ${pages})
+  file(READ "${page}" text)
+  get_filename_component(name "${page}" NAME)
+  string(REGEX MATCHALL "--[a-z][a-z0-9-]*" used "${text}")
+  list(REMOVE_DUPLICATES used)
+  foreach(option IN LISTS used)
+    if(NOT option IN_LIST known)
+      string(APPEND problems "${name} names ${option}, which no subcommand has\n")
+    endif()
+  endforeach()
+  # Command lines: `fuzzymorph X` in backticks, or a line of a code block
+  # starting with it (prose such as "fuzzymorph morphs" is neither).
+  string(REGEX MATCHALL "```[a-z]*\n[^`]*```" blocks "${text}")
+  string(REGEX MATCHALL "\nfuzzymorph [a-z][a-z-]*" commands "${blocks}")
+  string(REGEX MATCHALL "`fuzzymorph [a-z][a-z-]*" quoted "${text}")
+  list(APPEND commands ${quoted})
+  list(REMOVE_DUPLICATES commands)
+  foreach(command IN LISTS commands)
+    string(REGEX REPLACE "^.fuzzymorph " "" word "${command}")
+    if(NOT word IN_LIST subcommands)
+      string(APPEND problems "${name} runs 'fuzzymorph ${word}', which is no subcommand\n")
+    endif()
+  endforeach()
+endforeach()
+
+# The headline: "every frame valid on N of them" against the default's row.
+file(READ "${SOURCE_DIR}/README.md" readme)
+file(READ "${SOURCE_DIR}/doc/quality.md" quality)
+string(REGEX MATCH "every frame valid on ([0-9]+) of them" claim "${readme}")
+set(claimed "${CMAKE_MATCH_1}")
+string(REGEX MATCH "\n\\| default \\| ([0-9]+) \\| ([0-9]+) \\|" row "${quality}")
+set(measured "${CMAKE_MATCH_2}")
+if(NOT claimed OR NOT measured)
+  string(APPEND problems "the README's headline or doc/quality.md's default row is not where this check looks\n")
+elseif(NOT claimed EQUAL measured)
+  string(APPEND problems "README.md says every frame valid on ${claimed} pairs, doc/quality.md measured ${measured}\n")
+endif()
+
+if(problems)
+  message(FATAL_ERROR "the docs do not say what the program does:\n${problems}")
+endif()
+message(STATUS "docs: every option named exists; the headline matches doc/quality.md (${measured} pairs)")
