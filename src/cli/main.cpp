@@ -12,7 +12,37 @@
 #include <exception>
 #include <iostream>
 #include <new>
+#include <regex>
 #include <string>
+
+namespace {
+
+/// CLI11's messages as sentences that say what to give instead; our own
+/// checks (the validators of arguments.h) already read so and pass through.
+std::string sentence_of(const CLI::ParseError& error) {
+  const std::string text = error.what();
+  std::smatch m;
+  if (dynamic_cast<const CLI::ExtrasError*>(&error)) {
+    const auto colon = text.find(": ");
+    const std::string extras = colon == std::string::npos ? text : text.substr(colon + 2);
+    return "unknown option or extra argument: " + extras.substr(0, 80);
+  }
+  if (std::regex_match(text, m, std::regex("(.+) is required")))
+    return "the argument " + m[1].str() + " is missing";
+  if (std::regex_match(text, m, std::regex("(--?[A-Za-z0-9-]+): [0-9]+ required [A-Z]+ missing")))
+    return m[1].str() + " needs a value";
+  if (std::regex_match(text, m, std::regex("(--?[A-Za-z0-9-]+): (.*) not in \\{(.*)\\}"))) {
+    const std::string choices = std::regex_replace(m[3].str(), std::regex(","), ", ");
+    return m[1].str() + ": expected one of " + choices + ", got '" + m[2].str().substr(0, 40) + "'";
+  }
+  if (std::regex_match(text, m, std::regex("Could not convert: (--?[A-Za-z0-9-]+) = (.*)")))
+    return m[1].str() + ": expected a number, got '" + m[2].str().substr(0, 40) + "'";
+  if (std::regex_match(text, m, std::regex("(--?[A-Za-z0-9-]+) excludes (--?[A-Za-z0-9-]+)")))
+    return m[1].str() + " and " + m[2].str() + " exclude each other: give one of them";
+  return text;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace fuzzymorph::cli;
@@ -48,7 +78,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "fuzzymorph: " << e.what() << "\n(run 'fuzzymorph --help' for usage)\n";
+    const std::string command = argc > 1 && argv[1][0] != '-' ? std::string(" ") + argv[1] : std::string();
+    std::cerr << "fuzzymorph: " << sentence_of(e) << "\n(run 'fuzzymorph" << command << " --help' for usage)\n";
     return exit_usage_error;
   }
 

@@ -76,10 +76,12 @@ cli_test(version EXIT 0 ARGS --version STDOUT "^fuzzymorph ${PROJECT_VERSION}\n$
 
 # Usage errors: exit 2, one line naming the problem.
 cli_test(no_subcommand EXIT 2 ARGS STDERR "subcommand")
-cli_test(unknown_option EXIT 2 ARGS correspond ${E} ${F} --frobnicate STDERR "frobnicate")
+cli_test(unknown_option EXIT 2 ARGS correspond ${E} ${F} --frobnicate
+  STDERR "^fuzzymorph: unknown option or extra argument: --frobnicate\n\\(run 'fuzzymorph correspond --help' for usage\\)")
 cli_test(unknown_subcommand EXIT 2 ARGS transmogrify STDERR "unknown subcommand 'transmogrify'")
-cli_test(missing_argument EXIT 2 ARGS correspond ${E} STDERR "DST")
-cli_test(bad_solver EXIT 2 ARGS correspond ${E} ${F} --solver astar STDERR "astar")
+cli_test(missing_argument EXIT 2 ARGS correspond ${E} STDERR "^fuzzymorph: the argument DST is missing\n")
+cli_test(bad_solver EXIT 2 ARGS correspond ${E} ${F} --solver astar
+  STDERR "^fuzzymorph: --solver: expected one of dc, dp, dijkstra, multires, got 'astar'\n")
 cli_test(malformed_hint EXIT 2 ARGS correspond ${E} ${F} --hint 3-4 STDERR "--hint: expected I:J")
 cli_test(negative_hint EXIT 2 ARGS correspond ${E} ${F} --hint -1:2 STDERR "--hint: expected I:J")
 cli_test(hint_out_of_range EXIT 2 ARGS correspond ${E} ${F} --hint 0:10
@@ -126,10 +128,11 @@ cli_test(morph_explain_paper_with_a_change EXIT 0 ARGS morph ${E} ${F} --explain
   STDOUT "\"correspondence\": \"fuzzy\".*\"method\": \"fuzzy-intrinsic\".*\"transformation\": \"triple\"")
 cli_test(morph_help EXIT 0 ARGS morph --help STDOUT "--frames.*--matrix-blend.*--explain")
 cli_test(morph_needs_frames_or_t EXIT 2 ARGS morph ${E} ${F} STDERR "exactly one of --frames N and --t T")
-cli_test(morph_frames_and_t EXIT 2 ARGS morph ${E} ${F} --frames 3 --t 0.5 STDERR "excludes")
+cli_test(morph_frames_and_t EXIT 2 ARGS morph ${E} ${F} --frames 3 --t 0.5
+  STDERR "--frames and --t exclude each other: give one of them")
 cli_test(morph_one_frame EXIT 2 ARGS morph ${E} ${F} --frames 1 STDERR "--frames: expected a whole number from 2 to 100000, got '1'")
 cli_test(morph_t_out_of_range EXIT 2 ARGS morph ${E} ${F} --t 1.5 STDERR "--t: expected a number in \\[0, 1\\]")
-cli_test(morph_t_not_a_number EXIT 2 ARGS morph ${E} ${F} --t half STDERR "--t")
+cli_test(morph_t_not_a_number EXIT 2 ARGS morph ${E} ${F} --t half STDERR "^fuzzymorph: --t: expected a number, got 'half'\n")
 cli_test(morph_bad_blend EXIT 2 ARGS morph ${E} ${F} --frames 3 --matrix-blend linear STDERR "linear")
 cli_test(morph_bad_input EXIT 3 ARGS morph ${E} ${data}/bad/bow_tie.wkt --frames 3
   STDERR "bad/bow_tie\\.wkt: the ring is not simple" FORBID_STDOUT ".")
