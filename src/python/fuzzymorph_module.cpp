@@ -99,11 +99,15 @@ Vertex_pair hint_of(const py::handle& value) {
   if (items.size() != 2) fail();
   std::array<std::size_t, 2> indices{};
   for (std::size_t k = 0; k < 2; ++k) {
-    const py::handle item = items[k];
-    if (!py::isinstance<py::int_>(item) || py::isinstance<py::bool_>(item)) fail();
-    const long long index = item.cast<long long>();
-    if (index < 0) fail();
-    indices[k] = static_cast<std::size_t>(index);
+    const py::object item = items[k];
+    // Whole numbers, numpy's included (anything with __index__), not True.
+    if (py::isinstance<py::bool_>(item) || !PyIndex_Check(item.ptr())) fail();
+    const auto index = py::reinterpret_steal<py::int_>(PyNumber_Index(item.ptr()));
+    if (!index) throw py::error_already_set();
+    int overflow = 0;
+    const long long number = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    if (overflow != 0 || number < 0) fail();
+    indices[k] = static_cast<std::size_t>(number);
   }
   return {indices[0], indices[1]};
 }
@@ -113,7 +117,12 @@ Similarity_weights weights_of(const py::handle& value) {
   if (!py::isinstance<py::sequence>(value) || py::isinstance<py::str>(value)) fail();
   const auto items = py::reinterpret_borrow<py::sequence>(value);
   if (items.size() != 2) fail();
-  Similarity_weights weights{items[0].cast<double>(), items[1].cast<double>()};
+  Similarity_weights weights;
+  try {
+    weights = {items[0].cast<double>(), items[1].cast<double>()};
+  } catch (const py::cast_error&) {
+    fail();
+  }
   check_similarity_weights(weights);  // Invalid_argument_error: a ValueError naming the rule
   return weights;
 }

@@ -70,8 +70,14 @@ def test_bad_option_values_are_value_errors():
         fuzzymorph.morph(e, f, hint=(-1, 2))
     with pytest.raises(ValueError):  # the library's range check
         fuzzymorph.morph(e, f, hint=(40, 2))
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="hint"):
+        fuzzymorph.morph(e, f, hint=(10**30, 2))
+    with pytest.raises(ValueError, match="hint"):
+        fuzzymorph.morph(e, f, hint=(True, 2))
+    with pytest.raises(ValueError, match="weights"):
         fuzzymorph.correspond(e, f, weights=(0.7, 0.7))
+    with pytest.raises(ValueError, match="weights"):
+        fuzzymorph.correspond(e, f, weights=("a", 0.5))
     with pytest.raises(TypeError):
         fuzzymorph.morph(e, f, paper="yes")
     with pytest.raises(ValueError, match=r"shape \(n, 2\)"):

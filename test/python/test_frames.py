@@ -92,6 +92,9 @@ def test_a_hint_is_kept_among_the_pairs():
     m = fuzzymorph.morph(wkt("glyph_sans_E"), wkt("glyph_sans_F"), hint=(3, 2), correspondence="fuzzy")
     assert (3, 2) in m.correspondence["pairs"]
     assert m.correspondence["pairs"][0][0] == 0
+    # numpy's integers are indices too.
+    other = fuzzymorph.morph(wkt("glyph_sans_E"), wkt("glyph_sans_F"), hint=np.array([3, 2]), correspondence="fuzzy")
+    assert other.correspondence == m.correspondence
 
 
 def test_morphs_in_threads_give_the_same_frames(cow_deer):
