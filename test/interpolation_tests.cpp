@@ -11,6 +11,7 @@
 #include <fuzzymorph/interpolation/choose_control_triple.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
+#include <fuzzymorph/interpolation/morph_interpolator.h>
 #include <fuzzymorph/quality/morph_quality.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
@@ -421,6 +422,27 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_falls_back_to_multiresolution_
   // Within the limit nothing changes.
   const Polygon_morpher_2<Epick> small_morph(load<Epick>("glyph_sans_E"), load<Epick>("glyph_sans_F"));
   BOOST_TEST(!small_morph.used_multiresolution_fallback());
+}
+
+BOOST_AUTO_TEST_CASE(the_interpolator_is_the_morph_as_a_function_of_t) {
+  // flubber-style: one vertex count at every t, the morph's paired vertices
+  // exactly, t outside [0, 1] only when asked for.
+  const auto e = load<Epick>("glyph_sans_E"), f = load<Epick>("glyph_sans_F");
+  const Polygon_morpher_2<Epick> morph(e, f);
+  const Morph_interpolator frame = morph_interpolator(e, f);
+  for (const double t : {0.0, 0.3, 0.5, 1.0}) {
+    const auto expected = morph.vertices_at(t), got = frame(t);
+    BOOST_TEST_REQUIRE(got.size() == expected.size());
+    BOOST_TEST(got.size() == morph.correspondence().pairs.size());
+    for (std::size_t k = 0; k < got.size(); ++k) BOOST_TEST((got[k] == expected[k]), "t = " << t);
+  }
+  BOOST_CHECK_THROW(frame(1.2), Invalid_argument_error);
+  const Morph_interpolator overshooting = morph_interpolator(e, f, Morph_options{}, Extrapolation::continued);
+  const auto past = overshooting(1.2);
+  BOOST_TEST(past.size() == morph.correspondence().pairs.size());
+  for (const auto& p : past) BOOST_TEST((std::isfinite(p[0]) && std::isfinite(p[1])));
+  const Morph_interpolator copy = frame;  // shares the morph
+  BOOST_TEST((copy(0.5) == frame(0.5)));
 }
 
 BOOST_AUTO_TEST_CASE(with_a_hint_frame_0_is_the_source_from_its_vertex_0) {

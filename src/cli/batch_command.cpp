@@ -63,24 +63,49 @@ std::string extension_of(const std::string& format) {
   return ".wkt";
 }
 
-/// A row's source_feature or target_feature column: a GeoJSON feature index.
-std::optional<std::size_t> feature_of(const Batch_pair& pair, const std::string& column) {
-  if (column.empty()) return std::nullopt;
-  std::size_t index = 0;
-  const auto [end, error] = std::from_chars(column.data(), column.data() + column.size(), index);
-  if (error != std::errc() || end != column.data() + column.size())
-    throw Command_error("line " + std::to_string(pair.line) + ": a feature column holds a feature index (a whole "
-                            "number from 0), got '" + column.substr(0, 40) + "'",
-                        exit_input_error);
-  return index;
+/// A row's feature columns for one side: source_feature (a GeoJSON feature
+/// index) or source_where (KEY=VALUE), at most one of them.
+Feature_choice feature_of(const Batch_pair& pair, const std::string& index_column, const std::string& where_column,
+                          const char* side) {
+  const std::string line = "line " + std::to_string(pair.line) + ": ";
+  Feature_choice choice;
+  if (!index_column.empty() && !where_column.empty())
+    throw Command_error(line + "give " + side + "_feature or " + side + "_where, not both", exit_input_error);
+  if (!index_column.empty()) {
+    std::size_t index = 0;
+    const auto [end, error] = std::from_chars(index_column.data(), index_column.data() + index_column.size(), index);
+    if (error != std::errc() || end != index_column.data() + index_column.size())
+      throw Command_error(line + "a feature column holds a feature index (a whole number from 0), got '" +
+                              index_column.substr(0, 40) + "'",
+                          exit_input_error);
+    choice.selection = Feature_selection::by_index(index);
+    choice.option = std::string(side) + "_feature " + index_column;
+  } else if (!where_column.empty()) {
+    try {
+      choice.selection = parse_property_selection(where_column, std::string(side) + "_where");
+    } catch (const Command_error& e) {
+      throw Command_error(line + e.what(), exit_input_error);
+    }
+    choice.option = std::string(side) + "_where " + where_column.substr(0, 40);
+  }
+  return choice;
 }
 
 Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
   Batch_result result;
   const auto started = std::chrono::steady_clock::now();
   try {
-    const auto source = read_outline(pair.source, "", feature_of(pair, pair.source_feature), options.max_input_bytes);
-    const auto target = read_outline(pair.target, "", feature_of(pair, pair.target_feature), options.max_input_bytes);
+    const auto polygon_of = [&](const std::string& path, const Feature_choice& feature) {
+      Outline_input input = read_outline_input(path, "", feature, options.max_input_bytes);
+      if (input.is_curved())
+        throw Command_error(path + ": the outline has curves; batch takes polygons ('fuzzymorph morph' takes curves)",
+                            exit_input_error);
+      return input.polygon;
+    };
+    const auto source =
+        polygon_of(pair.source, feature_of(pair, pair.source_feature, pair.source_where, "source"));
+    const auto target =
+        polygon_of(pair.target, feature_of(pair, pair.target_feature, pair.target_where, "target"));
     result.source_vertices = source.size();
     result.target_vertices = target.size();
     if (source.size() > options.max_vertices || target.size() > options.max_vertices) {
@@ -204,7 +229,8 @@ Command_action add_batch_command(CLI::App& app) {
   auto options = std::make_shared<Batch_options>();
   CLI::App* command = app.add_subcommand(
       "batch", "Morph every pair of a TSV file (columns pair_id, source_file, target_file, optional hint I:J,\n"
-               "source_feature and target_feature for GeoJSON FeatureCollections; paths relative to the file),\n"
+               "source_feature/target_feature (an index) or source_where/target_where (KEY=VALUE) for GeoJSON\n"
+               "FeatureCollections; paths relative to the file),\n"
                "with the morph options given (--method, --correspondence, ... as morph takes them), into DIR/<pair_id>.<ext>, in parallel, and print a summary table.\n"
                "A pair that fails is reported and does not stop the others; the exit code is then 3. Each\n"
                "pair_id must be a plain file name, used once, and no output may be an input: otherwise\n"

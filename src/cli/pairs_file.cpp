@@ -105,6 +105,7 @@ std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
   const long id = column("pair_id"), source = column("source_file"), target = column("target_file");
   const long hint = column("hint"), note = column("note");
   const long source_feature = column("source_feature"), target_feature = column("target_feature");
+  const long source_where = column("source_where"), target_where = column("target_where");
   if (id < 0 || source < 0 || target < 0)
     throw Command_error(path + ": line 1: expected the columns pair_id, source_file and target_file", exit_input_error);
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
@@ -122,7 +123,8 @@ std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
       throw Command_error(path + ": line " + std::to_string(number) + ": pair_id '" + shown(field(id)) + "' " + problem,
                           exit_input_error);
     pairs.push_back({number, field(id), (base / field(source)).string(), (base / field(target)).string(), field(hint),
-                     field(note), field(source_feature), field(target_feature)});
+                     field(note), field(source_feature), field(target_feature), field(source_where),
+                     field(target_where)});
   }
   // Two rows with one id would write one file, the second over the first.
   std::map<std::string, std::vector<std::size_t>> lines_of;

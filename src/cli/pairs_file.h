@@ -1,7 +1,7 @@
 // Pairs files (tab-separated, a header line naming the columns pair_id,
-// source_file, target_file and optionally hint, note, source_feature and
-// target_feature; file names relative to the pairs file), read by batch and
-// bench-quality.
+// source_file, target_file and optionally hint, note, source_feature,
+// target_feature, source_where and target_where; file names relative to the
+// pairs file), read by batch and bench-quality.
 #ifndef FUZZYMORPH_CLI_PAIRS_FILE_H
 #define FUZZYMORPH_CLI_PAIRS_FILE_H
 
@@ -15,6 +15,7 @@ struct Pairs_file_entry {
   std::size_t line = 0;
   std::string id, source, target, hint, note;
   std::string source_feature, target_feature;  ///< GeoJSON feature indices, empty when not given
+  std::string source_where, target_where;      ///< GeoJSON features by property KEY=VALUE, empty when not given
 };
 
 /// The entries of `path` (blank lines and lines starting with # skipped, a

@@ -390,8 +390,8 @@ cli_test(batch_takes_the_morph_options EXIT 0 ARGS batch ${data}/batch/ok.tsv --
   --max-vertices 100
   FILE ${out}/paper/e_to_f.wkt FILE_CONTENT "^${e_wkt}\nPOLYGON \\(\\([^\n]+\\)\\)\n${f_wkt_from_9}\n$")
 cli_test(batch_feature_columns EXIT 3 ARGS batch ${data}/batch/features.tsv --out ${out}/features
-  STDOUT "\\| e_from_collection \\| ok \\| 12 to 10 \\|.*\\| bad_feature \\| failed \\| - \\| - \\| - \\|[^\n]*line 3: a feature column holds a feature index"
-  FILE ${out}/features/e_from_collection.wkt FILE_CONTENT "^${e_wkt}\n")
+  STDOUT "\\| e_from_collection \\| ok \\| 12 to 10 \\|.*\\| e_by_name \\| ok \\| 12 to 10 \\|.*\\| bad_feature \\| failed \\| - \\| - \\| - \\|[^\n]*line 4: a feature column holds a feature index.*\\| no_such_name \\| failed \\|[^\n]*no feature has the property name = 'Q'"
+  FILE ${out}/features/e_by_name.wkt FILE_CONTENT "^${e_wkt}\n")
 # An SRID read is written back.
 cli_test(morph_keeps_the_srid EXIT 0 ARGS morph ${io}/glyph_sans_E_srid4326.wkt ${io}/glyph_sans_F_srid4326.wkt --t 0
   STDOUT "^SRID=4326;POLYGON \\(\\(201 0, ")
