@@ -33,6 +33,7 @@
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/morph_interpolator.h>
+#include <fuzzymorph/interpolation/option_names.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 
 #include <fuzzymorph/quality/morph_quality.h>

@@ -9,6 +9,7 @@
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/interpolation/option_names.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -66,45 +67,16 @@ void check_rendered_frames(const Morpher& morpher, const std::vector<double>& ts
   std::cerr << "fuzzymorph: warning: " << message.str() << " (--strict makes this an error)\n";
 }
 
-const char* method_name(Interpolation_method method) {
-  switch (method) {
-    case Interpolation_method::fuzzy: return "fuzzy";
-    case Interpolation_method::linear: return "linear";
-    case Interpolation_method::intrinsic: return "intrinsic";
-    case Interpolation_method::fuzzy_intrinsic: return "fuzzy-intrinsic";
-  }
-  return "";
-}
-
-const char* transformation_name(Transformation_rule rule) {
-  switch (rule) {
-    case Transformation_rule::control_triple: return "triple";
-    case Transformation_rule::least_squares_affine: return "affine";
-    case Transformation_rule::least_squares_similarity: return "similarity";
-  }
-  return "";
-}
-
 nlohmann::json fallback_names(const std::vector<Interpolation_method>& methods) {
   nlohmann::json names = nlohmann::json::array();
   for (const Interpolation_method m : methods) names.push_back(method_name(m));
   return names;
 }
 
-const char* rule_name(Control_triple_rule rule) {
-  switch (rule) {
-    case Control_triple_rule::smoothness: return "smoothness";
-    case Control_triple_rule::largest_frame: return "largest-frame fallback (no valid triple had smooth_t > 0)";
-    case Control_triple_rule::given: return "given";
-    case Control_triple_rule::none: return "none (T fitted to all pairs)";
-  }
-  return "";
-}
-
 nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph_command_options& options) {
   const Control_triple& triple = morpher.control_triple();
   // A control triple only where T comes from one; a fitted T has none.
-  nlohmann::json control = {{"rule", rule_name(triple.rule)}};
+  nlohmann::json control = {{"rule", control_triple_rule_name(triple.rule)}};
   if (triple.rule != Control_triple_rule::none) {
     nlohmann::json control_pairs = nlohmann::json::array();
     for (int k = 0; k < 3; ++k)

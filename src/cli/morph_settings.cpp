@@ -1,13 +1,8 @@
 #include "morph_settings.h"
 
-namespace fuzzymorph::cli {
+#include <fuzzymorph/interpolation/option_names.h>
 
-Interpolation_method method_named(const std::string& name) {
-  if (name == "linear") return Interpolation_method::linear;
-  if (name == "intrinsic") return Interpolation_method::intrinsic;
-  if (name == "fuzzy-intrinsic") return Interpolation_method::fuzzy_intrinsic;
-  return Interpolation_method::fuzzy;
-}
+namespace fuzzymorph::cli {
 
 void Morph_method_arguments::add_to(CLI::App& command) {
   command.add_option("--matrix-blend", blend,

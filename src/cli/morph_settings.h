@@ -33,9 +33,6 @@ struct Morph_method_arguments {
   Morph_options settings(bool curved, const Correspondence_options& correspondence_options) const;
 };
 
-/// "linear" -> Interpolation_method::linear, ... (names as --method takes them).
-Interpolation_method method_named(const std::string& name);
-
 }  // namespace fuzzymorph::cli
 
 #endif  // FUZZYMORPH_CLI_MORPH_SETTINGS_H

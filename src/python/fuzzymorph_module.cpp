@@ -10,6 +10,7 @@
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/interpolation/option_names.h>
 #include <fuzzymorph/io/read_outline.h>
 #include <fuzzymorph/version.h>
 
@@ -178,13 +179,6 @@ Correspondence_settings correspondence_settings(const py::kwargs& kwargs) {
   return s;
 }
 
-Interpolation_method method_named(const std::string& name) {
-  return name == "linear"            ? Interpolation_method::linear
-         : name == "intrinsic"       ? Interpolation_method::intrinsic
-         : name == "fuzzy-intrinsic" ? Interpolation_method::fuzzy_intrinsic
-                                     : Interpolation_method::fuzzy;
-}
-
 /// Morph_options from the keywords, as `fuzzymorph morph` maps its options:
 /// the library's defaults (or the paper's with paper=True), then each given.
 Morph_options morph_options(const py::kwargs& kwargs) {
@@ -253,35 +247,6 @@ py::dict correspondence_dict(const Vertex_correspondence& c, bool physical, cons
   return d;
 }
 
-const char* method_name(Interpolation_method method) {
-  switch (method) {
-    case Interpolation_method::fuzzy: return "fuzzy";
-    case Interpolation_method::linear: return "linear";
-    case Interpolation_method::intrinsic: return "intrinsic";
-    case Interpolation_method::fuzzy_intrinsic: return "fuzzy-intrinsic";
-  }
-  return "";
-}
-
-const char* transformation_name(Transformation_rule rule) {
-  switch (rule) {
-    case Transformation_rule::control_triple: return "triple";
-    case Transformation_rule::least_squares_affine: return "affine";
-    case Transformation_rule::least_squares_similarity: return "similarity";
-  }
-  return "";
-}
-
-const char* rule_name(Control_triple_rule rule) {
-  switch (rule) {
-    case Control_triple_rule::smoothness: return "smoothness";
-    case Control_triple_rule::largest_frame: return "largest-frame fallback (no valid triple had smooth_t > 0)";
-    case Control_triple_rule::given: return "given";
-    case Control_triple_rule::none: return "none (T fitted to all pairs)";
-  }
-  return "";
-}
-
 py::list matrix_list(const Matrix_2& m) {
   py::list rows;
   for (const auto& row : m) rows.append(py::make_tuple(row[0], row[1]));
@@ -293,7 +258,7 @@ py::dict explanation(const Morpher& m) {
   const Control_triple& triple = m.control_triple();
   // A control triple only where T comes from one; a fitted T has none.
   py::dict control;
-  control["rule"] = rule_name(triple.rule);
+  control["rule"] = control_triple_rule_name(triple.rule);
   if (triple.rule != Control_triple_rule::none) {
     py::list triple_pairs;
     for (int k = 0; k < 3; ++k) {
