@@ -3,6 +3,7 @@
 #include "exit_codes.h"
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/io/read_outline.h>
 #include <fuzzymorph/io/read_svg_path_curve.h>
 
@@ -50,9 +51,6 @@ Key_point parse_key_point(const std::string& text, const std::string& whole) {
   return Key_point::near({x, y});
 }
 
-std::string shown(const std::string& text) {
-  return text.size() <= 40 ? text : text.substr(0, 37) + "...";
-}
 
 /// "300M", "2G", "1048576", "64KiB" -> bytes; nullopt when malformed or
 /// beyond 2^64.
@@ -86,7 +84,7 @@ CLI::Validator whole_number_in(std::size_t low, std::size_t high) {
         const auto value = digits ? parse_index(text) : std::nullopt;  // nullopt past 2^64 too
         if (value && *value >= low && *value <= high) return {};
         return "expected a whole number from " + std::to_string(low) + " to " + std::to_string(high) + ", got '" +
-               shown(text) + "'";
+               internal::abbreviate_input(text) + "'";
       },
       "[" + std::to_string(low) + ", " + std::to_string(high) + "]");
 }
@@ -95,7 +93,7 @@ std::vector<Key_point_pair> parse_key_pairs(const std::string& text) {
   // Pairs are separated by ';' or white space.
   std::vector<Key_point_pair> pairs;
   if (text.find_first_not_of("; \t\n") == std::string::npos)
-    throw Command_error("--keys: no key pairs in '" + shown(text) +
+    throw Command_error("--keys: no key pairs in '" + internal::abbreviate_input(text) +
                             "'; expected pairs A:B separated by ';' or spaces (leave --keys out to choose them "
                             "automatically)",
                         exit_usage_error);
@@ -325,7 +323,7 @@ void add_max_input_size_option(CLI::App& command, std::size_t& max_bytes) {
             const auto bytes = parse_byte_size(text);
             if (!bytes)
               throw CLI::ValidationError("--max-input-size",
-                                         "expected a size such as 300M, 2G or 1048576 (bytes), got '" + shown(text) +
+                                         "expected a size such as 300M, 2G or 1048576 (bytes), got '" + internal::abbreviate_input(text) +
                                              "'");
             max_bytes = *bytes;
           },

@@ -8,6 +8,7 @@
 #include "pairs_file.h"
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/interpolation/check_frames.h>
 
@@ -76,7 +77,7 @@ Feature_choice feature_of(const Batch_pair& pair, const std::string& index_colum
     const auto [end, error] = std::from_chars(index_column.data(), index_column.data() + index_column.size(), index);
     if (error != std::errc() || end != index_column.data() + index_column.size())
       throw Command_error(line + "a feature column holds a feature index (a whole number from 0), got '" +
-                              index_column.substr(0, 40) + "'",
+                              internal::abbreviate_input(index_column) + "'",
                           exit_input_error);
     choice.selection = Feature_selection::by_index(index);
     choice.option = std::string(side) + "_feature " + index_column;
@@ -86,7 +87,7 @@ Feature_choice feature_of(const Batch_pair& pair, const std::string& index_colum
     } catch (const Command_error& e) {
       throw Command_error(line + e.what(), exit_input_error);
     }
-    choice.option = std::string(side) + "_where " + where_column.substr(0, 40);
+    choice.option = std::string(side) + "_where " + internal::abbreviate_input(where_column);
   }
   return choice;
 }

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/version.h>
 
 #include <CLI/CLI.hpp>
@@ -25,7 +26,7 @@ std::string sentence_of(const CLI::ParseError& error) {
   if (dynamic_cast<const CLI::ExtrasError*>(&error)) {
     const auto colon = text.find(": ");
     const std::string extras = colon == std::string::npos ? text : text.substr(colon + 2);
-    return "unknown option or extra argument: " + extras.substr(0, 80);
+    return "unknown option or extra argument: " + fuzzymorph::internal::abbreviate_input(extras, 80);
   }
   if (std::regex_match(text, m, std::regex("(.+) is required")))
     return "the argument " + m[1].str() + " is missing";
@@ -33,10 +34,10 @@ std::string sentence_of(const CLI::ParseError& error) {
     return m[1].str() + " needs a value";
   if (std::regex_match(text, m, std::regex("(--?[A-Za-z0-9-]+): (.*) not in \\{(.*)\\}"))) {
     const std::string choices = std::regex_replace(m[3].str(), std::regex(","), ", ");
-    return m[1].str() + ": expected one of " + choices + ", got '" + m[2].str().substr(0, 40) + "'";
+    return m[1].str() + ": expected one of " + choices + ", got '" + fuzzymorph::internal::abbreviate_input(m[2].str()) + "'";
   }
   if (std::regex_match(text, m, std::regex("Could not convert: (--?[A-Za-z0-9-]+) = (.*)")))
-    return m[1].str() + ": expected a number, got '" + m[2].str().substr(0, 40) + "'";
+    return m[1].str() + ": expected a number, got '" + fuzzymorph::internal::abbreviate_input(m[2].str()) + "'";
   if (std::regex_match(text, m, std::regex("(--?[A-Za-z0-9-]+) excludes (--?[A-Za-z0-9-]+)")))
     return m[1].str() + " and " + m[2].str() + " exclude each other: give one of them";
   return text;

@@ -7,6 +7,7 @@
 #include "morph_settings.h"
 
 #include <fuzzymorph/curve/Curve_morpher_2.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/interpolation/option_names.h>
@@ -176,7 +177,7 @@ std::string colour_argument(const std::string& option, const std::string& value)
   });
   if (!plain)
     throw Command_error(option + ": expected a colour (a name such as teal, #rrggbb or rgb(r, g, b)), got '" +
-                            value.substr(0, 40) + "'",
+                            internal::abbreviate_input(value) + "'",
                         exit_usage_error);
   return value;
 }
@@ -214,7 +215,7 @@ Render_options render_options(const Morph_command_options& options, const std::o
       if (std::sscanf(text.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &extra) != 4 ||
           !std::all_of(std::begin(v), std::end(v), [](double x) { return x >= 0 && x <= 1; }))
         throw Command_error("--easing: expected a name or X1,Y1,X2,Y2 (a cubic Bezier as CSS's cubic-bezier, each "
-                            "value in [0, 1] as SMIL requires), got '" + text.substr(0, 40) + "'",
+                            "value in [0, 1] as SMIL requires), got '" + internal::abbreviate_input(text) + "'",
                             exit_usage_error);
       render.svg.easing = {v[0], v[1], v[2], v[3]};
     }

@@ -4,14 +4,15 @@
 #include "exit_codes.h"
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/io/internal/bounded_read.h>
+#include <fuzzymorph/io/internal/ring_input.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <string_view>
 
 namespace fuzzymorph::cli {
 namespace {
@@ -37,9 +38,6 @@ std::string pair_id_problem(const std::string& id) {
   return {};
 }
 
-std::string shown(const std::string& text) {
-  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
-}
 
 /// Where `path` leads (links resolved as far as the path exists), to compare
 /// two paths that may name one file.
@@ -82,9 +80,15 @@ void check_outputs_are_not_inputs(const std::vector<Pairs_file_entry>& pairs, co
 std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw Command_error(path + ": cannot open for reading", exit_input_error);
+  // The whole file, bounded, in UTF-8 (the readers' rules: a UTF-16 or
+  // UTF-32 file is named as such).
   std::istringstream in = [&] {
     try {
-      return std::istringstream(internal::read_stream_bounded(file, default_max_input_bytes, path));
+      std::string text = internal::read_stream_bounded(file, default_max_input_bytes, path);
+      internal::check_utf8_encoding(text);
+      return std::istringstream(std::move(text));
+    } catch (const Parse_error& e) {
+      throw Command_error(path + ": " + e.reason(), exit_input_error);
     } catch (const Error& e) {
       throw Command_error(path + ": " + e.what(), exit_input_error);
     }
@@ -92,11 +96,7 @@ std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw Command_error(path + ": empty file, expected a header line", exit_input_error);
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::string_view start(line);
-  if (start.substr(0, 2) == "\xFF\xFE" || start.substr(0, 2) == "\xFE\xFF" ||
-      (start.size() >= 2 && (start[0] == '\0' || start[1] == '\0')))
-    throw Command_error(path + ": the file is UTF-16 or UTF-32; save it as UTF-8", exit_input_error);
-  if (start.substr(0, 3) == "\xEF\xBB\xBF") line.erase(0, 3);  // a UTF-8 byte order mark is no column name
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte order mark is no column name
   const std::vector<std::string> header = split_tabs(line);
   const auto column = [&](const std::string& name) -> long {
     const auto it = std::find(header.begin(), header.end(), name);
@@ -120,7 +120,7 @@ std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
                           exit_input_error);
     const std::string problem = pair_id_problem(field(id));
     if (!problem.empty())
-      throw Command_error(path + ": line " + std::to_string(number) + ": pair_id '" + shown(field(id)) + "' " + problem,
+      throw Command_error(path + ": line " + std::to_string(number) + ": pair_id '" + internal::abbreviate_input(field(id)) + "' " + problem,
                           exit_input_error);
     pairs.push_back({number, field(id), (base / field(source)).string(), (base / field(target)).string(), field(hint),
                      field(note), field(source_feature), field(target_feature), field(source_where),
@@ -134,7 +134,7 @@ std::vector<Pairs_file_entry> read_pairs_file(const std::string& path) {
   for (const auto& [name, lines] : lines_of) {
     if (lines.size() < 2) continue;
     if (++duplicated > 5) continue;
-    duplicates += (duplicates.empty() ? "'" : ", '") + shown(name) + "' (lines";
+    duplicates += (duplicates.empty() ? "'" : ", '") + internal::abbreviate_input(name) + "' (lines";
     for (std::size_t k = 0; k < lines.size(); ++k) duplicates += (k ? ", " : " ") + std::to_string(lines[k]);
     duplicates += ")";
   }

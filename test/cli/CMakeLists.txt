@@ -250,7 +250,7 @@ cli_test(batch_refuses_duplicate_ids EXIT 3 ARGS batch ${data}/batch/duplicate_i
 cli_test(batch_reads_a_byte_order_mark EXIT 0 ARGS batch ${data}/batch/byte_order_mark.tsv --out ${out}/bom
   STDOUT "\\| e_to_f \\| ok \\|" FILE ${out}/bom/e_to_f.wkt FILE_CONTENT "^${e_wkt}\n")
 cli_test(batch_names_utf16 EXIT 3 ARGS batch ${data}/batch/utf16.tsv --out ${out}/utf16
-  STDERR "utf16\\.tsv: the file is UTF-16 or UTF-32; save it as UTF-8")
+  STDERR "utf16\\.tsv: the input is UTF-16 \\(little-endian, with a byte order mark\\); save it as UTF-8")
 # Z to S has invalid frames under the default method (2 of 11 at the time of
 # writing); the row and the summary say so, --strict fails the pair alone.
 cli_test(batch_reports_invalid_frames EXIT 0 ARGS batch ${data}/batch/invalid_frames.tsv --out ${out}/invalid
@@ -355,8 +355,11 @@ string(REPEAT "[-0-9.e]+ [-0-9.e]+, " 12 twelve_points)
 string(REPEAT "[-0-9.e]+ [-0-9.e]+, " 11 eleven_points)
 cli_test(morph_paired_endpoints_one_vertex_count EXIT 0 ARGS morph ${E} ${F} --frames 3 --paired-endpoints
   STDOUT "^POLYGON \\(\\(201 0, ${eleven_points}201 0\\)\\)\nPOLYGON \\(\\(${twelve_points}[-0-9.e]+ [-0-9.e]+\\)\\)\nPOLYGON \\(\\(${twelve_points}[-0-9.e]+ [-0-9.e]+\\)\\)\n$")
+# Every coordinate of the frame has at most 2 significant digits (the
+# unrounded frame has numbers such as 218.73504).
+set(two_digits "-?([1-9][0-9]?0*|[1-9]\\.[0-9]|0\\.0*[1-9][0-9]?|0)(e[-+][0-9]+)?")
 cli_test(morph_precision EXIT 0 ARGS morph ${E} ${F} --t 0.5 --precision 2
-  STDOUT "^POLYGON \\(\\(([-0-9]\\.?[0-9]?e\\+[0-9]+|[-0-9][0-9]?|0) ")
+  STDOUT "^POLYGON \\(\\((${two_digits} ${two_digits}, )+${two_digits} ${two_digits}\\)\\)\n$")
 cli_test(morph_precision_out_of_range EXIT 2 ARGS morph ${E} ${F} --t 0.5 --precision 30
   STDERR "--precision: expected a number of significant digits from 1 to 17")
 cli_test(morph_svg_animation_once_with_easing EXIT 0
