@@ -15,6 +15,7 @@
 #include <fuzzymorph/exceptions.h>
 
 #include <CGAL/Aff_transformation_2.h>
+#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
