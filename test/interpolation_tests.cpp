@@ -12,6 +12,7 @@
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/morph_interpolator.h>
+#include <fuzzymorph/quality/hausdorff_distance.h>
 #include <fuzzymorph/quality/morph_quality.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
@@ -1368,6 +1369,87 @@ BOOST_AUTO_TEST_CASE(bad_frames_are_rejected) {
   BOOST_CHECK_THROW(morph_quality({a, a}, {0.0, 0.5}), Invalid_argument_error);
   BOOST_CHECK_THROW(morph_quality({a, {{0, 0}, {1, 0}}}, {0.0, 1.0}), Invalid_argument_error);
   BOOST_TEST(morph_quality({a, a}, {0.0, 1.0}).area_deviation == 0.0);
+}
+
+// boundary_hausdorff_distance: the boundaries as curves, against values worked
+// out by hand.
+const std::vector<Point> unit_square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+
+BOOST_AUTO_TEST_CASE(hausdorff_distance_of_a_shifted_and_of_a_scaled_square) {
+  const std::vector<Point> shifted = {{0.3, 0}, {1.3, 0}, {1.3, 1}, {0.3, 1}};
+  BOOST_TEST(boundary_hausdorff_distance(unit_square, shifted) == 0.3, tt::tolerance(1e-12));
+  BOOST_TEST(directed_boundary_hausdorff_distance(unit_square, shifted) == 0.3, tt::tolerance(1e-12));
+  BOOST_TEST(directed_boundary_hausdorff_distance(shifted, unit_square) == 0.3, tt::tolerance(1e-12));
+  // Scaled 2x about the corner (0, 0): the small square's far corner (1, 1)
+  // is 1 from the big one's far edges; the big one's far corner (2, 2) is
+  // sqrt(2) from (1, 1). Not symmetric directed, symmetric undirected.
+  const std::vector<Point> doubled = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  BOOST_TEST(directed_boundary_hausdorff_distance(unit_square, doubled) == 1.0, tt::tolerance(1e-12));
+  BOOST_TEST(directed_boundary_hausdorff_distance(doubled, unit_square) == std::sqrt(2.0), tt::tolerance(1e-12));
+  BOOST_TEST(boundary_hausdorff_distance(unit_square, doubled) == std::sqrt(2.0), tt::tolerance(1e-12));
+  BOOST_TEST(boundary_hausdorff_distance(doubled, unit_square) == std::sqrt(2.0), tt::tolerance(1e-12));
+  // Boundaries, not regions: a ring inside another is not at distance 0.
+  const std::vector<Point> inner = {{0.25, 0.25}, {0.75, 0.25}, {0.75, 0.75}, {0.25, 0.75}};
+  BOOST_TEST(directed_boundary_hausdorff_distance(inner, unit_square) == 0.25, tt::tolerance(1e-12));
+  // One point is a ring: its distance to the square's boundary.
+  BOOST_TEST(directed_boundary_hausdorff_distance({{0.5, 0.4}}, unit_square) == 0.4, tt::tolerance(1e-12));
+  BOOST_TEST(boundary_hausdorff_distance({{0.5, 0.4}}, unit_square) == std::hypot(0.5, 0.6), tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(hausdorff_distance_can_be_attained_inside_an_edge) {
+  // b: a thin chevron over a; from below its two lower arms are what is near,
+  // the left on the line 4x - 6y + 6 = 0, the right on x + y - 11 = 0. a: a
+  // flat triangle whose bottom edge y = 0 runs under the chevron; its farthest
+  // point from b is where that edge is equally far from both arms (inside the
+  // edge, not at x = 5), and every vertex of a is much nearer to b.
+  const std::vector<Point> chevron = {{0, 1}, {6, 5}, {10, 1}, {6, 5.5}};
+  const std::vector<Point> flat = {{0, 0}, {10, 0}, {6, 0.5}};
+  const double r2 = std::sqrt(2.0), r13 = std::sqrt(13.0);
+  // (4x + 6) / sqrt(52) = (11 - x) / sqrt(2)
+  const double x = (11 * r13 - 3 * r2) / (2 * r2 + r13);
+  const double expected = (11 - x) / r2;  // 3.8856...
+  BOOST_TEST(directed_boundary_hausdorff_distance(flat, chevron) == expected, tt::tolerance(1e-6));
+  double at_vertices = 0;
+  for (const Point& v : flat) at_vertices = std::max(at_vertices, directed_boundary_hausdorff_distance({v}, chevron));
+  BOOST_TEST(at_vertices < 0.9 * expected);  // vertex sampling would give 3.18
+  // The chevron's own farthest point from the flat triangle is its upper apex.
+  BOOST_TEST(boundary_hausdorff_distance(chevron, flat) ==
+                 std::max(expected, directed_boundary_hausdorff_distance(chevron, flat)),
+             tt::tolerance(1e-12));
+  BOOST_TEST(boundary_hausdorff_distance(chevron, flat) == boundary_hausdorff_distance(flat, chevron),
+             tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(hausdorff_distance_between_one_boundary_in_two_vertex_lists_is_zero) {
+  BOOST_TEST(boundary_hausdorff_distance(unit_square, unit_square) < 1e-12);
+  // Every edge split, another first vertex, the other orientation: the same
+  // curve, so the split vertices (not vertices of the square) are on it too.
+  const std::vector<Point> split = {{1, 0.5}, {1, 0}, {0.5, 0}, {0, 0}, {0, 0.3}, {0, 1}, {0.9, 1}, {1, 1}};
+  BOOST_TEST(boundary_hausdorff_distance(unit_square, split) < 1e-12);
+  BOOST_TEST(boundary_hausdorff_distance(split, unit_square) < 1e-12);
+  // Repeated vertices (as in a morph's paired frames) change nothing.
+  const std::vector<Point> repeated = {{0, 0}, {0, 0}, {1, 0}, {1, 1}, {1, 1}, {0, 1}};
+  BOOST_TEST(boundary_hausdorff_distance(unit_square, repeated) < 1e-12);
+  // A real outline against itself with every edge split.
+  const Ring rooster = load_ring("icon_rooster");
+  std::vector<Point> halves;
+  for (std::size_t k = 0; k < rooster.size(); ++k) {
+    const Point &p = rooster[k], &q = rooster[(k + 1) % rooster.size()];
+    halves.push_back(p);
+    halves.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2});
+  }
+  BOOST_TEST(boundary_hausdorff_distance(rooster, halves) < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(hausdorff_distance_rejects_empty_and_non_finite_rings) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  BOOST_CHECK_THROW(boundary_hausdorff_distance({}, unit_square), Invalid_argument_error);
+  BOOST_CHECK_THROW(boundary_hausdorff_distance(unit_square, {}), Invalid_argument_error);
+  BOOST_CHECK_THROW(directed_boundary_hausdorff_distance({}, unit_square), Invalid_argument_error);
+  BOOST_CHECK_THROW(directed_boundary_hausdorff_distance(unit_square, {}), Invalid_argument_error);
+  BOOST_CHECK_THROW(boundary_hausdorff_distance({{0, 0}, {nan, 1}, {1, 1}}, unit_square), Invalid_argument_error);
+  BOOST_CHECK_THROW(directed_boundary_hausdorff_distance(unit_square, {{0, 0}, {1, inf}, {1, 1}}),
+                    Invalid_argument_error);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
