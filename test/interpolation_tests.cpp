@@ -1337,6 +1337,7 @@ BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shri
   BOOST_TEST(still.angle_distortion_degrees < 1e-9);
   BOOST_TEST(still.path_roughness < 1e-12);
   BOOST_TEST(still.turn_degrees < 1e-9);
+  BOOST_TEST(still.detour == 1.0, tt::tolerance(1e-9));  // H(E, E + v) = |v| at every frame
 
   const Polygon_morpher_2<Epick> half_turn(to_polygon<Epick>(e),
                                            to_polygon<Epick>(similarity_transform(e, 1, 180, 0, 0)), options);
@@ -1450,6 +1451,40 @@ BOOST_AUTO_TEST_CASE(hausdorff_distance_rejects_empty_and_non_finite_rings) {
   BOOST_CHECK_THROW(boundary_hausdorff_distance({{0, 0}, {nan, 1}, {1, 1}}, unit_square), Invalid_argument_error);
   BOOST_CHECK_THROW(directed_boundary_hausdorff_distance(unit_square, {{0, 0}, {1, inf}, {1, 1}}),
                     Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE(detour_of_a_straight_and_of_a_swelling_morph) {
+  const std::vector<Point> shifted = {{0.3, 0}, {1.3, 0}, {1.3, 1}, {0.3, 1}};
+  // Straight: the square slides by (0.3, 0); H(F_t, S) + H(F_t, T) = 0.3 t +
+  // 0.3 (1 - t) = H(S, T).
+  std::vector<std::vector<Point>> sliding;
+  for (double t : eleven) {
+    std::vector<Point> frame;
+    for (const Point& p : unit_square) frame.push_back({p[0] + 0.3 * t, p[1]});
+    sliding.push_back(frame);
+  }
+  BOOST_TEST(morph_detour(sliding) == 1.0, tt::tolerance(1e-9));
+  BOOST_TEST(morph_quality(sliding, eleven).detour == 1.0, tt::tolerance(1e-9));
+  // Swelling: the middle frame is [-1, 2]^2. Its corner (2, 2) is sqrt(2)
+  // from S's (1, 1) (and S's boundary at most 1 from its own); its corners
+  // (-1, -1) and (-1, 2) are hypot(1.3, 1) from T's (0.3, 0) and (0.3, 1)
+  // (and T's boundary at most 1.3 from its own); H(S, T) = 0.3.
+  const std::vector<Point> swollen = {{-1, -1}, {2, -1}, {2, 2}, {-1, 2}};
+  const double expected = (std::sqrt(2.0) + std::hypot(1.3, 1.0)) / 0.3;  // 10.18
+  BOOST_TEST(morph_detour({unit_square, swollen, shifted}) == expected, tt::tolerance(1e-9));
+  // The maximum over the in-betweens.
+  BOOST_TEST(morph_detour({unit_square, sliding[3], swollen, sliding[8], shifted}) == expected, tt::tolerance(1e-9));
+  // Point counts may differ from frame to frame: the same with the middle
+  // frame's edges split.
+  const std::vector<Point> swollen_split = {{-1, -1}, {0.5, -1}, {2, -1}, {2, 2}, {1, 2}, {-1, 2}, {-1, 0}};
+  BOOST_TEST(morph_detour({unit_square, swollen_split, shifted}) == expected, tt::tolerance(1e-9));
+  // No in-betweens: 1. The same outline at both ends: the floor, 1e-3 of the
+  // diagonal, is the denominator.
+  BOOST_TEST(morph_detour({unit_square, shifted}) == 1.0);
+  BOOST_TEST(morph_detour({unit_square, shifted, unit_square}) == 0.6 / (1e-3 * std::sqrt(2.0)), tt::tolerance(1e-9));
+  BOOST_CHECK_THROW(morph_detour({}), Invalid_argument_error);
+  BOOST_CHECK_THROW(morph_detour({unit_square}), Invalid_argument_error);
+  BOOST_CHECK_THROW(morph_detour({unit_square, {}, shifted}), Invalid_argument_error);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -2,7 +2,9 @@
 //   [--peer FRAMES.json] [--out DIR]: every method on every pair, judged by
 // the same measures (morph_quality.h) and exact validity (check_frames.h).
 // Prints a markdown report; --out also writes it with a CSV and an HTML page
-// of the methods' filmstrips side by side.
+// of the methods' filmstrips side by side. The CSV's columns only ever grow
+// at the end (detour came last), so scripts that read them by position keep
+// working.
 #include "arguments.h"
 #include "atomic_file.h"
 #include "commands.h"
@@ -102,6 +104,19 @@ struct Result {
   std::vector<bool> strip_valid;
 };
 
+/// The measures of `frames`. The ones that compare corresponding points need
+/// one point count in every frame; a peer that resamples its frames has not,
+/// and gets only the detour (the others NaN, left out of the medians).
+Morph_quality measure(const std::vector<Points>& frames, const std::vector<double>& ts) {
+  const bool paired = std::all_of(frames.begin(), frames.end(),
+                                  [&](const Points& f) { return f.size() == frames.front().size(); });
+  if (paired) return morph_quality(frames, ts);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  Morph_quality q{nan, nan, nan, nan, nan, nan, nan};
+  q.detour = morph_detour(frames);
+  return q;
+}
+
 Result judge(const std::string& pair, const std::string& method, const std::vector<Points>& frames,
              const std::vector<CGAL::Polygon_2<Kernel>>& polygons, const std::vector<double>& ts, double seconds) {
   Result r;
@@ -115,7 +130,7 @@ Result judge(const std::string& pair, const std::string& method, const std::vect
     r.invalid += valid ? 0 : 1;
     r.strip_valid.push_back(valid);
   }
-  r.quality = morph_quality(frames, ts);
+  r.quality = measure(frames, ts);
   for (const auto& polygon : polygons) r.strip.push_back(frame_points(polygon));
   return r;
 }
@@ -212,7 +227,10 @@ std::string number(double value, int digits = 4) {
   return out.str();
 }
 
+/// The median of the numbers among `values` (a NaN is a measure that does
+/// not apply).
 double median(std::vector<double> values) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return std::isnan(v); }), values.end());
   if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();
@@ -225,12 +243,12 @@ std::string markdown_report(const std::vector<std::string>& methods, const std::
   out << "### Summary over " << pair_count << " pairs, " << frames << " frames each\n\n"
       << "| method | pairs run | pairs with every frame valid | invalid frames | median area deviation | "
          "median least area ratio | median edge-length distortion | median angle distortion (deg) | "
-         "median path roughness | median turn (deg) | total time (s) |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "median path roughness | median turn (deg) | median detour | total time (s) |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& method : methods) {
     std::size_t run = 0, clean = 0, invalid = 0;
     double seconds = 0;
-    std::vector<double> area, ratio, edge, angle, rough, turn;
+    std::vector<double> area, ratio, edge, angle, rough, turn, detour;
     for (const Result& r : results) {
       if (r.method != method || r.error) continue;
       ++run;
@@ -243,28 +261,30 @@ std::string markdown_report(const std::vector<std::string>& methods, const std::
       angle.push_back(r.quality.angle_distortion_degrees);
       rough.push_back(r.quality.path_roughness);
       turn.push_back(r.quality.turn_degrees);
+      detour.push_back(r.quality.detour);
     }
     out << "| " << method << " | " << run << " | " << clean << " | " << invalid << " | " << number(median(area))
         << " | " << number(median(ratio)) << " | " << number(median(edge)) << " | " << number(median(angle), 3)
-        << " | " << number(median(rough)) << " | " << number(median(turn), 3) << " | " << number(seconds, 3)
-        << " |\n";
+        << " | " << number(median(rough)) << " | " << number(median(turn), 3) << " | " << number(median(detour))
+        << " | " << number(seconds, 3) << " |\n";
   }
   out << "\n### Per pair\n\n"
       << "| pair | method | invalid frames | area deviation | least area ratio | edge-length distortion | "
-         "angle distortion (deg) | path roughness | turn (deg) | time (ms) |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|\n";
+         "angle distortion (deg) | path roughness | turn (deg) | detour | time (ms) |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Result& r : results) {
     out << "| " << r.pair << " | " << r.method << " | ";
     if (r.error) {
       std::string reason = *r.error;
       std::replace(reason.begin(), reason.end(), '|', '/');
-      out << "failed: " << reason << " | | | | | | | |\n";
+      out << "failed: " << reason << " | | | | | | | | |\n";
       continue;
     }
     out << r.invalid << " of " << r.frames << " | " << number(r.quality.area_deviation) << " | "
         << number(r.quality.least_area_ratio) << " | " << number(r.quality.edge_length_distortion) << " | "
         << number(r.quality.angle_distortion_degrees, 3) << " | " << number(r.quality.path_roughness) << " | "
-        << number(r.quality.turn_degrees, 3) << " | " << number(r.seconds * 1e3, 3) << " |\n";
+        << number(r.quality.turn_degrees, 3) << " | " << number(r.quality.detour) << " | "
+        << number(r.seconds * 1e3, 3) << " |\n";
   }
   return out.str();
 }
@@ -278,18 +298,18 @@ std::string csv_quote(const std::string& text) {
 std::string csv_report(const std::vector<Result>& results) {
   std::ostringstream out;
   out << "pair_id,method,status,frames,points,invalid_frames,area_deviation,least_area_ratio,"
-         "edge_length_distortion,angle_distortion_degrees,path_roughness,turn_degrees,seconds,error\n";
+         "edge_length_distortion,angle_distortion_degrees,path_roughness,turn_degrees,seconds,error,detour\n";
   out << std::setprecision(9);
   for (const Result& r : results) {
     out << csv_quote(r.pair) << ',' << csv_quote(r.method) << ',';
     if (r.error) {
-      out << "failed,,,,,,,,,,," << csv_quote(*r.error) << '\n';
+      out << "failed,,,,,,,,,,," << csv_quote(*r.error) << ",\n";
       continue;
     }
     out << "ok," << r.frames << ',' << r.points << ',' << r.invalid << ',' << r.quality.area_deviation << ','
         << r.quality.least_area_ratio << ',' << r.quality.edge_length_distortion << ','
         << r.quality.angle_distortion_degrees << ',' << r.quality.path_roughness << ','
-        << r.quality.turn_degrees << ',' << r.seconds << ",\n";
+        << r.quality.turn_degrees << ',' << r.seconds << ",," << r.quality.detour << '\n';
   }
   return out.str();
 }
@@ -330,7 +350,8 @@ std::string html_pair(const std::string& pair, const std::vector<const Result*>&
       out << "\"/></svg></td>";
     }
     out << "<td class=\"numbers\">" << r->invalid << " invalid; area dev " << number(r->quality.area_deviation, 3)
-        << "; edge dist " << number(r->quality.edge_length_distortion, 3) << "</td></tr>\n";
+        << "; edge dist " << number(r->quality.edge_length_distortion, 3) << "; detour " << number(r->quality.detour, 3)
+        << "</td></tr>\n";
   }
   out << "</table></section>\n";
   return out.str();
@@ -413,7 +434,8 @@ Command_action add_bench_quality_command(CLI::App& app) {
       "Run every method (fuzzy, physical correspondence; fuzzy, linear, intrinsic in-betweens) on every\n"
       "pair of PAIRS.tsv and report, per pair and method: invalid frames (decided exactly), area\n"
       "deviation from the blend of the end areas, least area ratio, edge-length and turning-angle\n"
-      "distortion against their blends, path roughness, turn and time; then medians per method.");
+      "distortion against their blends, path roughness, turn, detour (how far the frames stray from the\n"
+      "two outlines, by Hausdorff distance) and time; then medians per method.");
   command->add_option("pairs", options->pairs_path, "pairs file (pair_id, source_file, target_file, note)")
       ->capture_default_str();
   command->add_option("--frames", options->frames, "frames per morph, t = k / (N - 1)")

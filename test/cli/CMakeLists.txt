@@ -167,6 +167,13 @@ set(bench_out "${CMAKE_CURRENT_BINARY_DIR}/bench_quality")
 cli_test(bench_quality_report EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 5 --out ${bench_out}
   STDOUT "### Summary over 3 pairs, 5 frames each.*\\| default \\| 3 \\|.*\\| physical/intrinsic \\| 3 \\|.*half_turn \\| default \\| 0 of 5 \\|.*half_turn \\| fuzzy/linear \\| 1 of 5 \\| 1 \\| 0 \\| 1 \\|.*1 large pairs skipped"
   FILE ${bench_out}/quality.csv FILE_CONTENT "^pair_id,method,status,frames.*\n\"half_turn\",\"fuzzy/linear\",ok,5,3,1,")
+# detour: the half turn's linear frames pass through a point, 100 from every
+# vertex of both triangles, which are 50 apart: (100 + 100) / 50 = 4. The CSV
+# has it as its last column.
+cli_test(bench_quality_detour EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 5 --only half_turn --out ${bench_out}_detour
+  STDOUT "\\| median detour \\|.*\\| half_turn \\| fuzzy/linear \\| 1 of 5 \\|[^\n]*\\| (4|3\\.9999[0-9]*) \\| [0-9.e+-]+ \\|\n"
+  FILE ${bench_out}_detour/quality.csv
+  FILE_CONTENT "^pair_id,[^\n]*,turn_degrees,seconds,error,detour\n(\"half_turn\",[^\n]*,ok,[^\n]*,,[0-9][0-9.e+-]*\n)+$")
 cli_test(bench_quality_html EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 3 --only half_turn --out ${bench_out}_html
   STDOUT "Summary over 1 pairs" FILE ${bench_out}_html/quality.html FILE_CONTENT "<h2>half_turn</h2>.*<polygon class=\"invalid\"")
 cli_test(bench_quality_all_runs_large_pairs EXIT 0 ARGS bench-quality ${quality}/pairs.tsv --frames 3 --all

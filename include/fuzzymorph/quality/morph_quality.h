@@ -26,7 +26,16 @@
 //   squares about their centroids), in degrees; 0 for linear in-betweens.
 //   Between outlines drawn in one frame (maps, glyphs) it is how far the
 //   in-betweens spin; between a shape and a copy turned on purpose it is that
-//   turn, as it should be.
+//   turn, as it should be;
+// - detour: for each in-between F (not the first frame S, not the last T),
+//   (H(F, S) + H(F, T)) / H(S, T), H the Hausdorff distance between the
+//   boundaries (hausdorff_distance.h), the denominator at least 1e-3 of the
+//   outlines' size; the max over the in-betweens, 1 when there are none. By
+//   the triangle inequality it is at least 1 (up to that floor and H's 1e-3
+//   tolerance): a morph that goes straight from one outline to the other
+//   stays near 1, one that spins, swells or folds on the way is far above.
+//   It needs no correspondence, so `morph_detour` takes frames of any point
+//   counts (another library's).
 //
 // Validity is not measured here: `check_frames` decides it exactly.
 #ifndef FUZZYMORPH_QUALITY_MORPH_QUALITY_H
@@ -35,6 +44,7 @@
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
+#include <fuzzymorph/quality/hausdorff_distance.h>
 
 #include <algorithm>
 #include <array>
@@ -53,6 +63,7 @@ struct Morph_quality {
   double angle_distortion_degrees = 0;
   double path_roughness = 0;
   double turn_degrees = 0;
+  double detour = 1;
 };
 
 namespace internal {
@@ -64,6 +75,32 @@ inline double bounding_diagonal(const std::vector<std::array<double, 2>>& p) {
 }
 
 }  // namespace internal
+
+/// The detour above of `frames` (at least 2, the first at t = 0 and the last
+/// at t = 1, each a closed ring of at least one point; the point counts may
+/// differ). If S and T are one and the same point the denominator is 0: the
+/// ratio is then infinite, or 0 for a frame at that point too.
+inline double morph_detour(const std::vector<std::vector<std::array<double, 2>>>& frames) {
+  if (frames.size() < 2) throw Invalid_argument_error("morph_detour: needs a first and a last frame");
+  const auto& first = frames.front();
+  const auto& last = frames.back();
+  const internal::Ring_distance_2 to_first(first, "morph_detour: the first frame");
+  const internal::Ring_distance_2 to_last(last, "morph_detour: the last frame");
+  if (frames.size() == 2) return 1;
+  // The floor keeps a morph between nearly equal outlines from dividing by
+  // almost nothing.
+  const double apart = std::max(internal::boundary_hausdorff_distance(to_first, first, to_last, last),
+                                1e-3 * std::max(to_first.diagonal(), to_last.diagonal()));
+  double detour = -std::numeric_limits<double>::infinity();
+  for (std::size_t f = 1; f + 1 < frames.size(); ++f) {
+    const internal::Ring_distance_2 to_frame(frames[f], "morph_detour: frame " + std::to_string(f));
+    const double way = internal::boundary_hausdorff_distance(to_frame, frames[f], to_first, first) +
+                       internal::boundary_hausdorff_distance(to_frame, frames[f], to_last, last);
+    const double ratio = apart > 0 ? way / apart : (way > 0 ? std::numeric_limits<double>::infinity() : 0.0);
+    detour = std::max(detour, ratio);
+  }
+  return detour;
+}
 
 /// The measures above for `frames` at `ts` (same sizes; ts increasing from 0
 /// to 1; every frame with the same number >= 3 of points).
@@ -118,6 +155,7 @@ inline Morph_quality morph_quality(const std::vector<std::vector<std::array<doub
     }
   }
   if (!std::isfinite(q.least_area_ratio)) q.least_area_ratio = std::numeric_limits<double>::quiet_NaN();
+  q.detour = morph_detour(frames);
   return q;
 }
 
