@@ -1,0 +1,1326 @@
+// Convex_combination_morph: a morph of two outlines whose every frame is a
+// valid triangulation, so no frame folds and every frame's ring is a simple
+// polygon. It is the convex-combination morph of M. Floater and C. Gotsman,
+// "How to morph tilings injectively" (J. Comput. Appl. Math. 101, 1999) and
+// V. Surazhsky and C. Gotsman, "Controllable morphing of compatible planar
+// triangulations" (ACM TOG 20, 2001), resting on the Tutte / Floater
+// embedding theorem (W. Tutte 1963; M. Floater, "One-to-one piecewise linear
+// mappings over triangulations", Math. Comp. 72, 2003), with mean value
+// weights (M. Floater, "Mean value coordinates", CAGD 20, 2003).
+//
+// The construction, as built here:
+//
+//  1. One box, the same for source and target, around both rings (and the
+//     collars' circles, see 2) grown by `margin` times its diagonal. Its
+//     corners c0 (lower left), c1, c2, c3 (counter-clockwise) never move.
+//  2. The region between ring and box is one annulus (ring to box) or two
+//     (ring to collar, collar to box). The collar is a regular polygon of
+//     `collar_points` vertices around each ring's centroid, its inscribed
+//     circle 10% clear of the ring, the target's turned against the
+//     source's by the least-squares rotation of the centred rings plus 0,
+//     45, ..., 315 degrees. Why: when the ring turns against the box, every
+//     ring vertex joined to the box must cross the other embedding's such
+//     edges, Theta(n^2) Steiner points; a collar takes the turn on its few
+//     vertices. Of "no collar" and the eight turns, the one whose overlays
+//     (step 4b) would add the fewest points is taken (counted exactly, before
+//     any overlay is built).
+//  3. Each annulus (inner polygon, outer convex polygon) is cut into a disk
+//     along a path from inner vertex k to outer vertex o (for the box: a
+//     point e added on its right side; for the collar: its vertex 0), in
+//     both. Straight in both when some k allows (of the 64 best placed, the
+//     one whose segments keep farthest from the rings); else straight in the
+//     source from its vertex farthest in the path's direction (every other
+//     point of that segment is farther still, so it misses the ring) and, in
+//     the target, through the dual graph of the constrained Delaunay
+//     triangulation of both polygons (CGAL, Epick): triangle centroids and
+//     shared-edge midpoints of a shortest chain of triangles, each piece in
+//     one open triangle, so the path is simple and touches the boundary only
+//     at its ends. The path with fewer points gets more (cut evenly, or its
+//     longest piece halved) so both have m pieces.
+//  4. The cut annulus is a weakly simple polygon of N = n + K + 2m vertices
+//     (the path's points, inner k and outer o twice, once for each side).
+//     Two compatible triangulations of the pair are tried:
+//     a. `compatible_triangulation` (CDT fast paths, common diagonals,
+//        compatible ears, ...) on the cut opened into a simple polygon, each
+//        copy of a path point moved into its own side by a thousandth of the
+//        path's clearance, then the copies merged back. Taken when it adds
+//        fewer points than b and every triangle is positive in both after
+//        the merge (exact check).
+//     b. The overlay of B. Aronov, R. Seidel and D. Souvaine, "On compatible
+//        triangulations of simple polygons" (CGTA 3, 1993): each cut annulus
+//        triangulated without new points (CDT of both polygons and the path;
+//        a triangle's path vertices take the copy of its side), both drawn on
+//        a convex N-gon, a vertex at every crossing of their diagonals, the
+//        convex faces cut into fans, each crossing mapped back to each
+//        embedding along the diagonal it lies on in that embedding (the maps
+//        from the convex image are affine and orientation preserving on each
+//        triangle, so every triangle is positive in both, in real
+//        arithmetic). The combinatorics is exact without arithmetic: two
+//        diagonals of a convex polygon cross iff their endpoints interleave,
+//        and the crossings along a diagonal are ordered by the other
+//        diagonals' endpoints, since diagonals of one triangulation do not
+//        cross (`internal::convex_combination::overlay_polygon_triangulations`).
+//        Only the crossings' positions are rounded.
+//     The two copies of each path point then merge into one vertex.
+//  5. With the interior compatible triangulation (its first n points the
+//     rings) this is one compatible triangulation of the box: boundary c0,
+//     c1, e, c2, c3; ring points, interior, collar and annulus Steiner
+//     points all interior vertices. Checked exactly on the stored doubles:
+//     every triangle positive in both (CGAL::orientation, Epick), every
+//     interior edge in two triangles in opposite directions and the box's
+//     five sides in one, Euler characteristic 1, no edge c1-c2.
+//  6. Each interior vertex gets mean value weights with respect to its
+//     neighbours, W0 in the source and W1 in the target: positive, because
+//     an embedded vertex's 1-ring is star-shaped about it, and summing to 1.
+//     At t the weights are (1 - t) W0 + t W1 (positive, summing to 1), the
+//     corners stay, e moves along the right side, and the interior vertices
+//     solve x_i = sum_j w_ij(t) x_j (Eigen SparseLU).
+//
+// What is proven. The checks of step 5 make the stored source and target an
+// exact compatible triangulation of the box (a triangulated disk whose
+// triangles are all positive, over a simple boundary, is an embedding:
+// summed winding numbers cover each point once). In real arithmetic, at
+// every t in [0, 1] the boundary is a convex polygon traversed once whose
+// only collinear boundary vertices c1, e, c2 share no interior edge, and
+// every interior vertex is a convex combination with positive weights of its
+// neighbours; by Floater's theorem (2003, Theorem 6.1) the map is one-to-one
+// and every triangle is positive. So every frame is an embedding, its ring
+// (a cycle of it) is a simple polygon, and the interior stays inside it.
+// Mean value coordinates reproduce linear functions, so the frames at t = 0
+// and t = 1 are the source and the target.
+//
+// What holds only up to rounding: the weights and the linear solve, so a
+// frame is an embedding up to rounding; it is not certified here (check the
+// triangles of `positions_at(t)` with exact orientation where it matters;
+// the tests do at t = 0.05, 0.1, ..., 0.95); the reproduction of the inputs
+// at t = 0 and t = 1 (measured within 1e-12 of the box's size). A
+// construction that rounds a triangle to a non-positive one is refused
+// (Invalid_argument_error), never returned.
+//
+// Cost: choosing the cut and the collar, O(n) CDTs and O(n^2) integer tests
+// at most; the overlay (4b) O(n^2) crossings in the worst case, the usual
+// path (4a) tens of Steiner points; a frame, one sparse LU factorisation
+// (COLAMD) of the interior vertices' system.
+#ifndef FUZZYMORPH_INTERPOLATION_CONVEX_COMBINATION_MORPH_H
+#define FUZZYMORPH_INTERPOLATION_CONVEX_COMBINATION_MORPH_H
+
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/triangulation/compatible_triangulation.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <optional>
+#include <queue>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace fuzzymorph {
+
+struct Convex_combination_morph_options {
+  /// The box around both rings is their bounding rectangle grown by this
+  /// fraction of its diagonal on every side; positive and finite.
+  double margin = 0.1;
+  /// Points of the collar, a regular polygon between ring and box that takes
+  /// up a turn of the ring against the box (see step 2 at the top of this
+  /// file); used only where it adds fewer points than none. 0: never; else
+  /// at least 3.
+  std::size_t collar_points = 8;
+  /// Triangulate each cut annulus by `compatible_triangulation` where that
+  /// adds fewer points than the overlay (see the top of this file); false:
+  /// always the overlay.
+  bool use_compatible_triangulation = true;
+};
+
+namespace internal {
+namespace convex_combination {
+
+using Point = std::array<double, 2>;
+using Triangle = std::array<std::size_t, 3>;
+using Edge = std::array<std::size_t, 2>;
+
+/// The overlay of two triangulations (without interior vertices) of one
+/// N-gon. Vertices below N are the polygon's; vertex N + c is crossing c, at
+/// parameter `s_param` along the first triangulation's diagonal `s_edge`
+/// (from s_edge[0]) and `t_param` along the second's `t_edge`.
+struct Polygon_overlay {
+  struct Crossing {
+    Edge s_edge;
+    double s_param;
+    Edge t_edge;
+    double t_param;
+  };
+  std::vector<Crossing> crossings;
+  std::vector<Triangle> triangles;  // counter-clockwise
+};
+
+/// The diagonals (a < b) of a triangulation of the N-gon 0, ..., N - 1;
+/// throws unless every polygon edge is in one triangle, as i -> i + 1, and
+/// every other edge in two, in opposite directions.
+inline std::vector<Edge> polygon_diagonals(std::size_t n, const std::vector<Triangle>& triangles, const char* which) {
+  if (triangles.size() + 2 != n)
+    throw Invalid_argument_error(std::string("convex combination morph: the ") + which + " triangulation has " +
+                                 std::to_string(triangles.size()) + " triangles for a polygon of " + std::to_string(n) +
+                                 " vertices");
+  std::map<Edge, int> directed;  // +1 per a -> b with a < b, -1 per b -> a
+  for (const Triangle& t : triangles)
+    for (int q = 0; q < 3; ++q) {
+      const std::size_t a = t[q], b = t[(q + 1) % 3];
+      if (a >= n || b >= n || a == b)
+        throw Invalid_argument_error(std::string("convex combination morph: the ") + which +
+                                     " triangulation has a bad triangle");
+      directed[{std::min(a, b), std::max(a, b)}] += a < b ? 1 : 2;
+    }
+  std::vector<Edge> diagonals;
+  for (const auto& [edge, count] : directed) {
+    const bool boundary = edge[1] == edge[0] + 1 || (edge[0] == 0 && edge[1] == n - 1);
+    // A boundary edge i -> i + 1 once; n - 1 -> 0 is the pair (0, n - 1) taken downwards.
+    const int wanted_boundary = edge[1] == edge[0] + 1 ? 1 : 2;
+    if (boundary ? count != wanted_boundary : count != 3)
+      throw Invalid_argument_error(std::string("convex combination morph: the ") + which +
+                                   " triangulation is not a triangulation of its polygon");
+    if (!boundary) diagonals.push_back(edge);
+  }
+  return diagonals;
+}
+
+/// Aronov-Seidel-Souvaine overlay of two triangulations of one N-gon, done on
+/// the combinatorics of a convex polygon (the regular N-gon):
+///  - diagonals (a, b) and (c, d) cross iff exactly one of c, d is strictly
+///    between a and b;
+///  - along (a, b) (a < b), the diagonals of the other triangulation that
+///    cross it are ordered from a by their endpoint inside (a, b), ascending,
+///    then by their other endpoint counted past b, descending: they do not
+///    cross each other, so the parts of the polygon they cut off on a's side
+///    are nested, and the smaller part's diagonal crosses (a, b) nearer a;
+///  - around a crossing of (a, b) with (c, d), counter-clockwise: towards b,
+///    towards the endpoint outside (a, b) (on the left of a -> b, since the
+///    polygon runs counter-clockwise), towards a, towards the one inside;
+///  - around polygon vertex u, the edges are in the order of their far
+///    polygon endpoint counted from u.
+/// The faces are convex (each lies in one triangle of each triangulation)
+/// and are cut into fans. Crossing positions along their diagonals come from
+/// the inscribed triangles' areas, 2 |sin sin sin| of half arcs, so that no
+/// difference of nearby points is rounded.
+inline Polygon_overlay overlay_polygon_triangulations(std::size_t n, const std::vector<Triangle>& first,
+                                                      const std::vector<Triangle>& second) {
+  const std::vector<Edge> s_diagonals = polygon_diagonals(n, first, "first");
+  std::vector<Edge> t_diagonals = polygon_diagonals(n, second, "second");
+  {  // a diagonal of both is drawn once
+    std::vector<Edge> kept;
+    for (const Edge& e : t_diagonals)
+      if (!std::binary_search(s_diagonals.begin(), s_diagonals.end(), e)) kept.push_back(e);
+    t_diagonals.swap(kept);
+  }
+  const double pi = 3.14159265358979323846;
+  const auto half_arc_sine = [n, pi](std::size_t i, std::size_t j) {
+    const std::size_t d = i > j ? i - j : j - i;
+    return std::sin(pi * static_cast<double>(d) / static_cast<double>(n));
+  };
+  // The parameter from a towards b of the crossing of (a, b) with (c, d):
+  // area(a, c, d) / (area(a, c, d) + area(b, c, d)).
+  const auto parameter = [&](std::size_t a, std::size_t b, std::size_t c, std::size_t d) {
+    const double u = half_arc_sine(a, c) * half_arc_sine(a, d);
+    const double v = half_arc_sine(b, c) * half_arc_sine(b, d);
+    return u / (u + v);
+  };
+
+  Polygon_overlay overlay;
+  std::vector<std::vector<std::size_t>> along_s(s_diagonals.size()), along_t(t_diagonals.size());
+  for (std::size_t i = 0; i < s_diagonals.size(); ++i) {
+    const std::size_t a = s_diagonals[i][0], b = s_diagonals[i][1];
+    for (std::size_t j = 0; j < t_diagonals.size(); ++j) {
+      const std::size_t c = t_diagonals[j][0], d = t_diagonals[j][1];
+      if (c == a || c == b || d == a || d == b) continue;
+      const bool c_in = a < c && c < b, d_in = a < d && d < b;
+      if (c_in == d_in) continue;
+      along_s[i].push_back(overlay.crossings.size());
+      along_t[j].push_back(overlay.crossings.size());
+      overlay.crossings.push_back({{a, b}, parameter(a, b, c, d), {c, d}, parameter(c, d, a, b)});
+    }
+  }
+  // Crossings along (a, b), from a; `other` names each one's other diagonal.
+  const auto sort_along = [n](std::vector<std::size_t>& ids, std::size_t a, std::size_t b, const auto& other) {
+    const auto key = [&](std::size_t id) {
+      const Edge& e = other(id);
+      const bool first_in = a < e[0] && e[0] < b;
+      const std::size_t in = first_in ? e[0] : e[1], out = first_in ? e[1] : e[0];
+      return std::pair<std::size_t, std::size_t>(in, out > b ? out : out + n);
+    };
+    std::sort(ids.begin(), ids.end(), [&](std::size_t x, std::size_t y) {
+      const auto kx = key(x), ky = key(y);
+      return kx.first != ky.first ? kx.first < ky.first : kx.second > ky.second;
+    });
+  };
+  for (std::size_t i = 0; i < s_diagonals.size(); ++i)
+    sort_along(along_s[i], s_diagonals[i][0], s_diagonals[i][1],
+               [&](std::size_t id) -> const Edge& { return overlay.crossings[id].t_edge; });
+  for (std::size_t j = 0; j < t_diagonals.size(); ++j)
+    sort_along(along_t[j], t_diagonals[j][0], t_diagonals[j][1],
+               [&](std::size_t id) -> const Edge& { return overlay.crossings[id].s_edge; });
+
+  // Half-edges 2e (u -> v) and 2e + 1 (v -> u); `key` orders them
+  // counter-clockwise around their origin.
+  std::vector<std::size_t> origin;
+  std::vector<std::size_t> key;
+  const std::size_t vertices = n + overlay.crossings.size();
+  // The key at crossing x of a half-edge towards polygon endpoint `towards`
+  // of the diagonal it runs on.
+  const auto crossing_key = [&](std::size_t x, std::size_t towards, bool on_s) -> std::size_t {
+    const Polygon_overlay::Crossing& c = overlay.crossings[x - n];
+    if (on_s) return towards == c.s_edge[1] ? 0 : 2;
+    const std::size_t a = c.s_edge[0], b = c.s_edge[1];
+    return a < towards && towards < b ? 3 : 1;
+  };
+  const auto add_chain = [&](std::size_t a, std::size_t b, const std::vector<std::size_t>& ids, bool on_s) {
+    std::size_t previous = a;
+    for (std::size_t k = 0; k <= ids.size(); ++k) {
+      const std::size_t next = k < ids.size() ? n + ids[k] : b;
+      origin.push_back(previous);
+      key.push_back(previous < n ? (b + n - a) % n : crossing_key(previous, b, on_s));
+      origin.push_back(next);
+      key.push_back(next < n ? (a + n - b) % n : crossing_key(next, a, on_s));
+      previous = next;
+    }
+  };
+  for (std::size_t u = 0; u < n; ++u) add_chain(u, (u + 1) % n, {}, true);
+  for (std::size_t i = 0; i < s_diagonals.size(); ++i) add_chain(s_diagonals[i][0], s_diagonals[i][1], along_s[i], true);
+  for (std::size_t j = 0; j < t_diagonals.size(); ++j)
+    add_chain(t_diagonals[j][0], t_diagonals[j][1], along_t[j], false);
+
+  std::vector<std::vector<std::size_t>> around(vertices);
+  for (std::size_t h = 0; h < origin.size(); ++h) around[origin[h]].push_back(h);
+  std::vector<std::size_t> position(origin.size());
+  for (std::vector<std::size_t>& hs : around) {
+    std::sort(hs.begin(), hs.end(), [&](std::size_t x, std::size_t y) { return key[x] < key[y]; });
+    for (std::size_t p = 0; p < hs.size(); ++p) position[hs[p]] = p;
+  }
+  // The face on the left of h continues with the half-edge before h's twin
+  // around h's target.
+  const auto next = [&](std::size_t h) {
+    const std::size_t twin = h ^ 1;
+    const std::vector<std::size_t>& hs = around[origin[twin]];
+    return hs[(position[twin] + hs.size() - 1) % hs.size()];
+  };
+  std::vector<bool> done(origin.size(), false);
+  for (std::size_t u = 0; u < n; ++u) done[2 * u + 1] = true;  // (u + 1 -> u): the outer face
+  std::vector<std::size_t> face;
+  for (std::size_t h0 = 0; h0 < origin.size(); ++h0) {
+    if (done[h0]) continue;
+    face.clear();
+    std::size_t h = h0;
+    do {
+      if (done[h] || face.size() > origin.size())
+        throw Invalid_argument_error("convex combination morph: the overlay of the triangulations is inconsistent");
+      done[h] = true;
+      face.push_back(origin[h]);
+      h = next(h);
+    } while (h != h0);
+    if (face.size() < 3)
+      throw Invalid_argument_error("convex combination morph: the overlay of the triangulations is inconsistent");
+    for (std::size_t k = 1; k + 1 < face.size(); ++k) overlay.triangles.push_back({face[0], face[k], face[k + 1]});
+  }
+  return overlay;
+}
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+inline Kernel::Point_2 to_cgal(const Point& p) { return {p[0], p[1]}; }
+
+inline CGAL::Orientation orientation(const Point& a, const Point& b, const Point& c) {
+  return CGAL::orientation(to_cgal(a), to_cgal(b), to_cgal(c));
+}
+
+/// The vertices of a cut annulus, counter-clockwise around the cut disk:
+/// 0 the left copy of outer o, s the outer vertex o + s (s = 1..K-1), K + m -
+/// j the right copy of the path's point p_j (j = 0..m; p_0 is inner k, p_m
+/// outer o), K + m + s the inner vertex k - s (s = 1..n-1), and (K + m + n +
+/// j) mod N the left copy of p_j; N = n + K + 2m. Labels: inner i is i, outer
+/// j is n + j, p_j (j = 1..m-1) is n + K + j - 1.
+struct Cut_layout {
+  std::size_t n, outer, k, o, m;
+
+  std::size_t size() const { return n + outer + 2 * m; }
+  std::size_t path_label(std::size_t j) const { return j == 0 ? k : j == m ? n + o : n + outer + j - 1; }
+  /// The label's place on the path, or m + 1 when it is not on it.
+  std::size_t path_place(std::size_t label) const {
+    if (label == k) return 0;
+    if (label == n + o) return m;
+    if (label >= n + outer) return label - n - outer + 1;
+    return m + 1;
+  }
+  std::size_t index(std::size_t label, bool left) const {
+    const std::size_t j = path_place(label);
+    if (j <= m) return left ? (outer + m + n + j) % size() : outer + m - j;
+    if (label >= n) return (label - n + outer - o) % outer;
+    return outer + m + (k + n - label) % n;
+  }
+};
+
+/// The annulus between an inner ring (simple, counter-clockwise) and an outer
+/// convex polygon (counter-clockwise, weakly convex allowed) around it,
+/// triangulated by a CDT of both and, when `cut`, a path from inner vertex k
+/// through the given points to outer vertex o. Vertex labels: inner i is i,
+/// outer j is n + j, the path's point p_j (j = 1..m-1) is n + K + j - 1.
+class Annulus_triangulation {
+public:
+  struct Face_info {
+    bool annulus = false;
+    unsigned char left = 0;  // bit q: vertex q is a path point seen from the path's left
+  };
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Kernel>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<Face_info, Kernel>>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+
+  Annulus_triangulation(const std::vector<Point>& inner, const std::vector<Point>& outer, std::size_t k,
+                        std::size_t o, const std::vector<Point>& path, bool cut)
+      : n_(inner.size()), outer_(outer.size()), k_(k), o_(o), m_(cut ? path.size() + 1 : 0) {
+    std::vector<Point> points(inner);
+    points.insert(points.end(), outer.begin(), outer.end());
+    if (cut) points.insert(points.end(), path.begin(), path.end());
+    handles_.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      auto v = cdt_.insert(to_cgal(points[i]));
+      if (cdt_.number_of_vertices() != i + 1)
+        throw Invalid_argument_error("convex combination morph: two points of the annulus coincide");
+      v->info() = i;
+      handles_.push_back(v);
+    }
+    for (std::size_t i = 0; i < n_; ++i) cdt_.insert_constraint(handles_[i], handles_[(i + 1) % n_]);
+    for (std::size_t j = 0; j < outer_; ++j)
+      cdt_.insert_constraint(handles_[n_ + j], handles_[n_ + (j + 1) % outer_]);
+    for (std::size_t j = 0; j < m_; ++j) cdt_.insert_constraint(handles_[path_label(j)], handles_[path_label(j + 1)]);
+    mark_annulus();
+    if (cut) mark_sides();
+  }
+
+  const Cdt& cdt() const { return cdt_; }
+  Cdt::Vertex_handle vertex(std::size_t label) const { return handles_[label]; }
+  bool is_inner_edge(Cdt::Face_handle f, int i) const {
+    const std::size_t a = f->vertex(Cdt::cw(i))->info(), b = f->vertex(Cdt::ccw(i))->info();
+    return a < n_ && b < n_ && ((a + 1) % n_ == b || (b + 1) % n_ == a);
+  }
+
+  std::size_t path_label(std::size_t j) const { return layout().path_label(j); }
+  Cut_layout layout() const { return {n_, outer_, k_, o_, m_}; }
+
+  /// The triangles of the cut annulus, by `Cut_layout` indices.
+  std::vector<Triangle> cut_triangles() const {
+    std::vector<Triangle> out;
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f) {
+      if (!f->info().annulus) continue;
+      Triangle t;
+      for (int q = 0; q < 3; ++q) t[q] = cut_index(f->vertex(q)->info(), (f->info().left >> q) & 1);
+      out.push_back(t);
+    }
+    return out;
+  }
+
+  std::size_t cut_size() const { return layout().size(); }
+  std::size_t cut_index(std::size_t label, bool left) const { return layout().index(label, left); }
+
+private:
+  // The faces reached from the outer polygon without crossing an inner edge.
+  void mark_annulus() {
+    std::queue<Cdt::Face_handle> queue;
+    for (auto f = cdt_.all_faces_begin(); f != cdt_.all_faces_end(); ++f) f->info() = Face_info{};
+    for (auto f = cdt_.finite_faces_begin(); f != cdt_.finite_faces_end(); ++f)
+      for (int i = 0; i < 3; ++i)
+        if (cdt_.is_infinite(f->neighbor(i)) && !f->info().annulus) {
+          f->info().annulus = true;
+          queue.push(f);
+        }
+    while (!queue.empty()) {
+      const Cdt::Face_handle f = queue.front();
+      queue.pop();
+      for (int i = 0; i < 3; ++i) {
+        const Cdt::Face_handle g = f->neighbor(i);
+        if (cdt_.is_infinite(g) || g->info().annulus || is_inner_edge(f, i)) continue;
+        g->info().annulus = true;
+        queue.push(g);
+      }
+    }
+  }
+
+  // At each path point p_j, the faces counter-clockwise from the edge to
+  // p_{j+1} (for outer o: to outer o + 1) up to the edge to p_{j-1} (for
+  // inner k: to inner k + 1) lie on the path's left.
+  void mark_sides() {
+    for (std::size_t j = 0; j <= m_; ++j) {
+      const Cdt::Vertex_handle centre = handles_[path_label(j)];
+      const Cdt::Vertex_handle from = handles_[j == m_ ? n_ + (o_ + 1) % outer_ : path_label(j + 1)];
+      const Cdt::Vertex_handle to = handles_[j == 0 ? (k_ + 1) % n_ : path_label(j - 1)];
+      Cdt::Face_handle f;
+      auto circulator = cdt_.incident_faces(centre), end = circulator;
+      do {
+        const int i = circulator->index(centre);
+        if (!cdt_.is_infinite(circulator) && circulator->vertex(Cdt::ccw(i)) == from) f = circulator;
+      } while (++circulator != end);
+      if (f == Cdt::Face_handle())
+        throw Invalid_argument_error("convex combination morph: the cut path is not an edge path of the annulus");
+      for (std::size_t guard = 0;; ++guard) {
+        const int i = f->index(centre);
+        if (cdt_.is_infinite(f) || !f->info().annulus || guard > cdt_.number_of_faces())
+          throw Invalid_argument_error("convex combination morph: the cut path does not split the annulus");
+        f->info().left = static_cast<unsigned char>(f->info().left | (1u << i));
+        if (f->vertex(Cdt::cw(i)) == to) break;
+        f = f->neighbor(Cdt::ccw(i));
+      }
+    }
+  }
+
+  Cdt cdt_;
+  std::vector<Cdt::Vertex_handle> handles_;
+  std::size_t n_, outer_, k_, o_, m_;
+};
+
+/// Whether the segment from ring[k] to `end` (outside the ring) meets the
+/// ring only at ring[k] (exact predicates).
+inline bool segment_is_free(const std::vector<Point>& ring, std::size_t k, const Point& end) {
+  const std::size_t n = ring.size();
+  const Point& p = ring[k];
+  const Kernel::Segment_2 segment(to_cgal(p), to_cgal(end));
+  const double x0 = std::min(p[0], end[0]), x1 = std::max(p[0], end[0]);
+  const double y0 = std::min(p[1], end[1]), y1 = std::max(p[1], end[1]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const Point &a = ring[i], &b = ring[j];
+    if (std::max(a[0], b[0]) < x0 || std::min(a[0], b[0]) > x1 || std::max(a[1], b[1]) < y0 ||
+        std::min(a[1], b[1]) > y1)
+      continue;
+    if (i == k || j == k) {
+      // The edge leaves ring[k]: it blocks only by running along the segment.
+      const Point& other = i == k ? b : a;
+      if (orientation(p, end, other) == CGAL::COLLINEAR &&
+          (other[0] - p[0]) * (end[0] - p[0]) + (other[1] - p[1]) * (end[1] - p[1]) > 0)
+        return false;
+      continue;
+    }
+    if (CGAL::do_intersect(segment, Kernel::Segment_2(to_cgal(a), to_cgal(b)))) return false;
+  }
+  return true;
+}
+
+inline double point_segment_distance(const Point& p, const Point& a, const Point& b) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], length = dx * dx + dy * dy;
+  const double s = length > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length, 0.0, 1.0) : 0.0;
+  return std::hypot(p[0] - a[0] - s * dx, p[1] - a[1] - s * dy);
+}
+
+/// The distance between segments ab and cd (0 when they meet, exactly decided).
+inline double segment_distance(const Point& a, const Point& b, const Point& c, const Point& d) {
+  if (CGAL::do_intersect(Kernel::Segment_2(to_cgal(a), to_cgal(b)), Kernel::Segment_2(to_cgal(c), to_cgal(d))))
+    return 0;
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d), point_segment_distance(c, a, b),
+                   point_segment_distance(d, a, b)});
+}
+
+/// How far the segment from ring[k] to `end` keeps from the ring's edges
+/// that do not end at ring[k]; 0 when it is not free.
+inline double segment_clearance(const std::vector<Point>& ring, std::size_t k, const Point& end) {
+  if (!segment_is_free(ring, k, end)) return 0;
+  const std::size_t n = ring.size();
+  double clearance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i)
+    if (i != k && (i + 1) % n != k) clearance = std::min(clearance, segment_distance(ring[k], end, ring[i], ring[(i + 1) % n]));
+  return clearance;
+}
+
+/// A path from inner[k] to outer[o] through the annulus: centroids and
+/// shared-edge midpoints of a shortest chain of triangles of the CDT of both
+/// (every piece lies in one open triangle, so the path is simple and touches
+/// the boundary only at its ends). Returns the points between the ends.
+inline std::vector<Point> dual_path(const std::vector<Point>& inner, const std::vector<Point>& outer, std::size_t k,
+                                    std::size_t o) {
+  const Annulus_triangulation annulus(inner, outer, k, o, {}, false);
+  using Cdt = Annulus_triangulation::Cdt;
+  const Cdt& cdt = annulus.cdt();
+  std::map<Cdt::Face_handle, Cdt::Face_handle> parent;
+  std::queue<Cdt::Face_handle> queue;
+  auto circulator = cdt.incident_faces(annulus.vertex(k)), end = circulator;
+  do {
+    if (!cdt.is_infinite(circulator) && circulator->info().annulus) {
+      parent[circulator] = Cdt::Face_handle();
+      queue.push(circulator);
+    }
+  } while (++circulator != end);
+  const Cdt::Vertex_handle target = annulus.vertex(inner.size() + o);
+  Cdt::Face_handle goal;
+  while (!queue.empty()) {
+    const Cdt::Face_handle f = queue.front();
+    queue.pop();
+    if (f->has_vertex(target)) {
+      goal = f;
+      break;
+    }
+    for (int i = 0; i < 3; ++i) {
+      const Cdt::Face_handle g = f->neighbor(i);
+      if (cdt.is_infinite(g) || !g->info().annulus || annulus.is_inner_edge(f, i) || parent.count(g)) continue;
+      parent[g] = f;
+      queue.push(g);
+    }
+  }
+  if (goal == Cdt::Face_handle())
+    throw Invalid_argument_error("convex combination morph: no path from the ring to the box");
+  std::vector<Cdt::Face_handle> chain;
+  for (Cdt::Face_handle f = goal; f != Cdt::Face_handle(); f = parent[f]) chain.push_back(f);
+  std::reverse(chain.begin(), chain.end());
+  const auto point = [](const Kernel::Point_2& p) { return Point{p.x(), p.y()}; };
+  const auto centroid = [&](Cdt::Face_handle f) {
+    const Point a = point(f->vertex(0)->point()), b = point(f->vertex(1)->point()), c = point(f->vertex(2)->point());
+    return Point{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3};
+  };
+  std::vector<Point> path;
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    path.push_back(centroid(chain[i]));
+    if (i + 1 == chain.size()) break;
+    const int shared = chain[i]->index(chain[i + 1]);
+    const Point a = point(chain[i]->vertex(Cdt::cw(shared))->point()),
+                b = point(chain[i]->vertex(Cdt::ccw(shared))->point());
+    path.push_back({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2});
+  }
+  return path;
+}
+
+/// Adds points to a path (the points strictly between `start` and `end`)
+/// until it has `count`: a straight path is cut evenly, otherwise its
+/// longest piece is halved, so the path's shape does not change.
+inline std::vector<Point> subdivide_path(const Point& start, std::vector<Point> path, const Point& end,
+                                         std::size_t count) {
+  if (path.size() >= count) return path;
+  if (path.empty()) {
+    for (std::size_t j = 1; j <= count; ++j) {
+      const double s = static_cast<double>(j) / static_cast<double>(count + 1);
+      // a horizontal path stays exactly horizontal
+      path.push_back({start[0] + s * (end[0] - start[0]), end[1] == start[1] ? start[1] : start[1] + s * (end[1] - start[1])});
+    }
+    return path;
+  }
+  while (path.size() < count) {
+    std::size_t longest = 0;
+    double length = -1;
+    for (std::size_t j = 0; j <= path.size(); ++j) {
+      const Point& a = j == 0 ? start : path[j - 1];
+      const Point& b = j == path.size() ? end : path[j];
+      const double l = std::hypot(b[0] - a[0], b[1] - a[1]);
+      if (l > length) length = l, longest = j;
+    }
+    const Point& a = longest == 0 ? start : path[longest - 1];
+    const Point& b = longest == path.size() ? end : path[longest];
+    const Point mid{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
+    path.insert(path.begin() + static_cast<std::ptrdiff_t>(longest), mid);
+  }
+  return path;
+}
+
+/// One annulus to triangulate compatibly: inner rings and outer convex
+/// polygons with corresponding vertices, cut from inner vertex k to outer
+/// vertex o along paths with as many points in both (the points between the
+/// ends).
+struct Annulus_plan {
+  std::vector<Point> inner_source, inner_target, outer_source, outer_target;
+  std::size_t k = 0, o = 0;
+  std::vector<Point> source_path, target_path;
+};
+
+/// The number of crossings the plan's overlay will have (the annulus
+/// Steiner points it adds besides the path's), without building it.
+inline std::size_t overlay_crossings(const Annulus_plan& plan) {
+  const Annulus_triangulation source(plan.inner_source, plan.outer_source, plan.k, plan.o, plan.source_path, true);
+  const Annulus_triangulation target(plan.inner_target, plan.outer_target, plan.k, plan.o, plan.target_path, true);
+  const std::size_t n = source.cut_size();
+  const std::vector<Edge> first = polygon_diagonals(n, source.cut_triangles(), "first");
+  const std::vector<Edge> second = polygon_diagonals(n, target.cut_triangles(), "second");
+  std::size_t count = 0;
+  for (const Edge& e : first)
+    for (const Edge& f : second) {
+      const bool in0 = e[0] < f[0] && f[0] < e[1], in1 = e[0] < f[1] && f[1] < e[1];
+      count += in0 != in1 && f[0] != e[0] && f[0] != e[1] && f[1] != e[0] && f[1] != e[1];
+    }
+  return count;
+}
+
+/// The plan's compatible triangulation: both cut annuli triangulated (CDT)
+/// and overlaid, the copies of the path merged. Local vertex ids: inner i
+/// is i, outer j is n + j, the path's points n + K + (0..m-2), then the
+/// crossings; `source` and `target` hold all of them.
+struct Annulus_overlay {
+  std::vector<Point> source, target;
+  std::vector<Triangle> triangles;
+  std::size_t crossings = 0;
+};
+
+inline Annulus_overlay compatible_annulus(const Annulus_plan& plan) {
+  const Annulus_triangulation source(plan.inner_source, plan.outer_source, plan.k, plan.o, plan.source_path, true);
+  const Annulus_triangulation target(plan.inner_target, plan.outer_target, plan.k, plan.o, plan.target_path, true);
+  const std::size_t cut = source.cut_size();
+  const Polygon_overlay overlay = overlay_polygon_triangulations(cut, source.cut_triangles(), target.cut_triangles());
+  const std::size_t n = plan.inner_source.size(), outer = plan.outer_source.size(), path = plan.source_path.size();
+  Annulus_overlay out;
+  for (auto [points, inner, outer_points, path_points] :
+       {std::make_tuple(&out.source, &plan.inner_source, &plan.outer_source, &plan.source_path),
+        std::make_tuple(&out.target, &plan.inner_target, &plan.outer_target, &plan.target_path)}) {
+    points->insert(points->end(), inner->begin(), inner->end());
+    points->insert(points->end(), outer_points->begin(), outer_points->end());
+    points->insert(points->end(), path_points->begin(), path_points->end());
+  }
+  // Both copies of a path point are one local vertex.
+  std::vector<std::size_t> local(cut);
+  for (std::size_t label = 0; label < n + outer + path; ++label)
+    for (bool left : {false, true}) local[source.cut_index(label, left)] = label;
+  const auto along = [](const Point& a, const Point& b, double s) {
+    return Point{a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])};
+  };
+  for (const Polygon_overlay::Crossing& c : overlay.crossings) {
+    out.source.push_back(along(out.source[local[c.s_edge[0]]], out.source[local[c.s_edge[1]]], c.s_param));
+    out.target.push_back(along(out.target[local[c.t_edge[0]]], out.target[local[c.t_edge[1]]], c.t_param));
+  }
+  const std::size_t first_crossing = n + outer + path;
+  for (const Triangle& t : overlay.triangles) {
+    Triangle g;
+    for (int q = 0; q < 3; ++q) g[q] = t[q] < cut ? local[t[q]] : first_crossing + (t[q] - cut);
+    out.triangles.push_back(g);
+  }
+  out.crossings = overlay.crossings.size();
+  return out;
+}
+
+/// The unit vector halving the counter-clockwise sweep at `centre` from the
+/// direction to `from` to the direction to `to`.
+inline Point sector_bisector(const Point& centre, const Point& from, const Point& to) {
+  const double pi = 3.14159265358979323846;
+  const double a = std::atan2(from[1] - centre[1], from[0] - centre[0]);
+  double sweep = std::atan2(to[1] - centre[1], to[0] - centre[0]) - a;
+  while (sweep <= 0) sweep += 2 * pi;
+  while (sweep > 2 * pi) sweep -= 2 * pi;
+  return {std::cos(a + sweep / 2), std::sin(a + sweep / 2)};
+}
+
+/// The plan's compatible triangulation by `compatible_triangulation` (its
+/// CDT fast paths, common diagonals and compatible ears need far fewer
+/// Steiner points than the overlay wherever the two annuli are alike): the
+/// cut disk is opened into a simple polygon, each copy of a path point moved
+/// into its own side by a thousandth of the path's clearance, triangulated,
+/// and the copies merged again. Empty when that throws, or when after the
+/// merge a triangle is not positive in both (exact check); the caller then
+/// overlays instead.
+inline std::optional<Annulus_overlay> channel_annulus(const Annulus_plan& plan) {
+  const std::size_t n = plan.inner_source.size(), outer = plan.outer_source.size(), m = plan.source_path.size() + 1;
+  const Cut_layout layout{n, outer, plan.k, plan.o, m};
+  const std::size_t cut = layout.size(), labels = n + outer + m - 1;
+  std::array<std::vector<Point>, 2> base, opened;
+  for (int side = 0; side < 2; ++side) {
+    const std::vector<Point>& inner = side == 0 ? plan.inner_source : plan.inner_target;
+    const std::vector<Point>& outer_points = side == 0 ? plan.outer_source : plan.outer_target;
+    const std::vector<Point>& path = side == 0 ? plan.source_path : plan.target_path;
+    base[side] = inner;
+    base[side].insert(base[side].end(), outer_points.begin(), outer_points.end());
+    base[side].insert(base[side].end(), path.begin(), path.end());
+    const std::vector<Point>& at = base[side];
+    const auto on_path = [&](std::size_t j) -> const Point& { return at[layout.path_label(j)]; };
+    // The path's clearance: its pieces' lengths and their distances from
+    // the edges (inner, outer, path) they do not share a point with.
+    std::vector<Edge> edges;
+    for (std::size_t i = 0; i < n; ++i) edges.push_back({i, (i + 1) % n});
+    for (std::size_t j = 0; j < outer; ++j) edges.push_back({n + j, n + (j + 1) % outer});
+    for (std::size_t j = 0; j < m; ++j) edges.push_back({layout.path_label(j), layout.path_label(j + 1)});
+    double clearance = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < m; ++j) {
+      const std::size_t a = layout.path_label(j), b = layout.path_label(j + 1);
+      clearance = std::min(clearance, std::hypot(at[b][0] - at[a][0], at[b][1] - at[a][1]));
+      for (const Edge& e : edges)
+        if (e[0] != a && e[0] != b && e[1] != a && e[1] != b)
+          clearance = std::min(clearance, segment_distance(at[a], at[b], at[e[0]], at[e[1]]));
+    }
+    const double shift = 1e-3 * clearance;
+    opened[side].assign(cut, Point{0, 0});
+    for (std::size_t label = 0; label < labels; ++label) {
+      const std::size_t j = layout.path_place(label);
+      if (j > m) {
+        opened[side][layout.index(label, false)] = at[label];
+        continue;
+      }
+      // The left side: from the next point (outer o + 1 at the end) round to
+      // the one before (inner k + 1 at the start); the right: the rest.
+      const Point& left_from = j == m ? outer_points[(plan.o + 1) % outer] : on_path(j + 1);
+      const Point& left_to = j == 0 ? inner[(plan.k + 1) % n] : on_path(j - 1);
+      const Point& right_from = j == 0 ? inner[(plan.k + n - 1) % n] : on_path(j - 1);
+      const Point& right_to = j == m ? outer_points[(plan.o + outer - 1) % outer] : on_path(j + 1);
+      const Point left = sector_bisector(at[label], left_from, left_to);
+      const Point right = sector_bisector(at[label], right_from, right_to);
+      opened[side][layout.index(label, true)] = {at[label][0] + shift * left[0], at[label][1] + shift * left[1]};
+      opened[side][layout.index(label, false)] = {at[label][0] + shift * right[0], at[label][1] + shift * right[1]};
+    }
+  }
+  Compatible_triangulation triangulation;
+  try {
+    triangulation = ::fuzzymorph::compatible_triangulation(opened[0], opened[1]);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  std::vector<std::size_t> local(triangulation.source.size());
+  for (std::size_t label = 0; label < labels; ++label)
+    for (bool left : {false, true}) local[layout.index(label, left)] = label;
+  for (std::size_t v = cut; v < local.size(); ++v) local[v] = labels + (v - cut);
+  Annulus_overlay out;
+  out.source = base[0], out.target = base[1];
+  out.source.insert(out.source.end(), triangulation.source.begin() + static_cast<std::ptrdiff_t>(cut), triangulation.source.end());
+  out.target.insert(out.target.end(), triangulation.target.begin() + static_cast<std::ptrdiff_t>(cut), triangulation.target.end());
+  for (const auto& t : triangulation.triangles) {
+    const Triangle g{local[t[0]], local[t[1]], local[t[2]]};
+    if (orientation(out.source[g[0]], out.source[g[1]], out.source[g[2]]) != CGAL::LEFT_TURN ||
+        orientation(out.target[g[0]], out.target[g[1]], out.target[g[2]]) != CGAL::LEFT_TURN)
+      return std::nullopt;
+    out.triangles.push_back(g);
+  }
+  return out;
+}
+
+/// tan(theta / 2) for the angle theta at the origin from a to b (0 < theta <
+/// pi for a positive triangle): cross / (|a||b| + dot) for an acute angle,
+/// (|a||b| - dot) / cross for an obtuse one, so that nothing cancels; the
+/// cross product by Kahan's fused multiply-add determinant. Where rounding
+/// still leaves no positive value (a triangle flat to 1e-16) a tiny or huge
+/// positive one stands in: any positive weights give an embedding (only the
+/// reproduction of the inputs at t = 0 and 1 needs the exact ones).
+inline double half_angle_tangent(double ax, double ay, double bx, double by) {
+  const double w = ay * bx;
+  const double cross = std::fma(ax, by, -w) + std::fma(-ay, bx, w);
+  const double dot = ax * bx + ay * by, lengths = std::hypot(ax, ay) * std::hypot(bx, by);
+  const double tangent = dot >= 0 ? cross / (lengths + dot) : (lengths - dot) / cross;
+  if (tangent > 0 && tangent < 1e100) return tangent;
+  return dot >= 0 ? 1e-100 : 1e100;
+}
+
+/// Mean value weights of every interior vertex (Floater 2003): per incident
+/// triangle (v, a, b), tan(angle at v / 2) / |a - v| to a and likewise to b,
+/// normalised.
+inline std::vector<double> mean_value_weights(const std::vector<Point>& positions,
+                                              const std::vector<Triangle>& triangles, std::size_t interior,
+                                              const std::vector<std::size_t>& row_begin,
+                                              const std::vector<std::size_t>& column) {
+  std::vector<double> weight(column.size(), 0.0);
+  const auto add = [&](std::size_t v, std::size_t u, double w) {
+    const auto first = column.begin() + static_cast<std::ptrdiff_t>(row_begin[v]);
+    const auto last = column.begin() + static_cast<std::ptrdiff_t>(row_begin[v + 1]);
+    weight[static_cast<std::size_t>(std::lower_bound(first, last, u) - column.begin())] += w;
+  };
+  for (const Triangle& t : triangles)
+    for (int q = 0; q < 3; ++q) {
+      const std::size_t v = t[q], a = t[(q + 1) % 3], b = t[(q + 2) % 3];
+      if (v >= interior) continue;
+      const double ax = positions[a][0] - positions[v][0], ay = positions[a][1] - positions[v][1];
+      const double bx = positions[b][0] - positions[v][0], by = positions[b][1] - positions[v][1];
+      const double half_tangent = half_angle_tangent(ax, ay, bx, by);
+      add(v, a, half_tangent / std::hypot(ax, ay));
+      add(v, b, half_tangent / std::hypot(bx, by));
+    }
+  for (std::size_t v = 0; v < interior; ++v) {
+    double sum = 0;
+    for (std::size_t e = row_begin[v]; e < row_begin[v + 1]; ++e) sum += weight[e];
+    for (std::size_t e = row_begin[v]; e < row_begin[v + 1]; ++e) weight[e] /= sum;
+  }
+  return weight;
+}
+
+}  // namespace convex_combination
+}  // namespace internal
+
+/// A morph between two simple counter-clockwise rings with corresponding
+/// points, through one compatible triangulation of a box around both, whose
+/// every frame is a convex-combination (Tutte) embedding: see the top of this
+/// file for the construction, what is proven and what is up to rounding.
+///
+/// Vertex layout of `triangles()` and `positions_at(t)`: [0, n) the ring
+/// points in ring order; then the interior Steiner points in the order of
+/// the `Compatible_triangulation`; then the annulus Steiner points (the cut
+/// path's points, then the overlay's crossings); the last five are the
+/// boundary: e (on the box's right side), then the corners c0..c3
+/// counter-clockwise from the lower left.
+class Convex_combination_morph {
+public:
+  using Point = std::array<double, 2>;
+  using Triangle = std::array<std::size_t, 3>;
+
+  /// `interior`: a compatible triangulation of the two rings (its first
+  /// `boundary_points` points must be the rings, exactly; its triangles
+  /// counter-clockwise in both). Throws `Invalid_argument_error` with the
+  /// reason for rings of unequal sizes, fewer than 3 points, non-finite
+  /// coordinates, a ring that is not simple or not counter-clockwise, an
+  /// interior triangulation that does not match the rings or is not a
+  /// triangulation of them, a bad margin, or a construction that rounds a
+  /// triangle to a non-positive one.
+  Convex_combination_morph(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
+                           const Compatible_triangulation& interior,
+                           const Convex_combination_morph_options& options = {}) {
+    check_rings(source_ring, target_ring);
+    if (!(options.margin > 0) || !std::isfinite(options.margin))
+      throw Invalid_argument_error("convex combination morph: the margin must be positive and finite");
+    if (options.collar_points != 0 && options.collar_points < 3)
+      throw Invalid_argument_error("convex combination morph: a collar needs at least 3 points (or 0 for none)");
+    n_ = source_ring.size();
+    take_interior(source_ring, target_ring, interior);
+    build_annulus(source_ring, target_ring, options);
+    check_triangulation();
+    prepare_weights();
+  }
+
+  /// The same, with the interior triangulated by `compatible_triangulation`
+  /// (which throws its own errors for bad rings).
+  Convex_combination_morph(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
+                           const Convex_combination_morph_options& options = {})
+      : Convex_combination_morph(source_ring, target_ring, compatible_triangulation(source_ring, target_ring),
+                                 options) {}
+
+  /// n, the number of ring points.
+  std::size_t ring_size() const noexcept { return n_; }
+  std::size_t vertex_count() const noexcept { return source_.size(); }
+  /// Vertices at or past this index are the box's boundary (e, c0..c3).
+  std::size_t first_boundary_vertex() const noexcept { return source_.size() - 5; }
+  std::size_t interior_steiner_points() const noexcept { return interior_steiner_; }
+  /// Points added between the ring and the box: the cut path's interior
+  /// points and the overlay's crossings (e and the corners not counted).
+  std::size_t annulus_steiner_points() const noexcept { return first_boundary_vertex() - n_ - interior_steiner_; }
+  /// Whether the annulus went through a collar (see the options), and by
+  /// how much its target copy is turned (radians); NaN without a collar.
+  bool uses_collar() const noexcept { return !std::isnan(collar_turn_); }
+  double collar_turn() const noexcept { return collar_turn_; }
+  /// How many of the annulus's layers (1, or 2 with a collar) were
+  /// triangulated by `compatible_triangulation` through an opened cut rather
+  /// than by the overlay.
+  std::size_t channel_layers() const noexcept { return channel_layers_; }
+  /// The box's corners c0..c3, counter-clockwise from the lower left.
+  std::array<Point, 4> box() const {
+    const std::size_t c = source_.size() - 4;
+    return {source_[c], source_[c + 1], source_[c + 2], source_[c + 3]};
+  }
+  /// Counter-clockwise in `source_positions()`, `target_positions()` and, up
+  /// to rounding, in every `positions_at(t)`.
+  const std::vector<Triangle>& triangles() const noexcept { return triangles_; }
+  const std::vector<Point>& source_positions() const noexcept { return source_; }
+  const std::vector<Point>& target_positions() const noexcept { return target_; }
+
+  /// Every vertex at t in [0, 1]: one sparse LU solve.
+  std::vector<Point> positions_at(double t) const {
+    if (!(t >= 0 && t <= 1))
+      throw Invalid_argument_error("convex combination morph: t must be in [0, 1] (the weights are convex there)");
+    const std::size_t interior = first_boundary_vertex();
+    std::vector<Point> out(source_.size());
+    for (std::size_t v = interior; v < source_.size(); ++v) out[v] = source_[v];
+    // e moves on the right side: its x is the side's, exactly.
+    out[interior][1] = (1 - t) * source_[interior][1] + t * target_[interior][1];
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(column_.size() + interior);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(interior), 2);
+    for (std::size_t v = 0; v < interior; ++v) {
+      const auto row = static_cast<Eigen::Index>(v);
+      entries.emplace_back(row, row, 1.0);
+      for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) {
+        const double w = (1 - t) * weight_source_[e] + t * weight_target_[e];
+        const std::size_t u = column_[e];
+        if (u < interior) {
+          entries.emplace_back(row, static_cast<Eigen::Index>(u), -w);
+        } else {
+          rhs(row, 0) += w * out[u][0];
+          rhs(row, 1) += w * out[u][1];
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(interior), static_cast<Eigen::Index>(interior));
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
+    solver.analyzePattern(matrix);
+    solver.factorize(matrix);
+    if (solver.info() != Eigen::Success) throw Error("convex combination morph: the frame's system could not be factored");
+    const Eigen::MatrixXd solved = solver.solve(rhs);
+    for (std::size_t v = 0; v < interior; ++v)
+      out[v] = {solved(static_cast<Eigen::Index>(v), 0), solved(static_cast<Eigen::Index>(v), 1)};
+    return out;
+  }
+
+  /// The n ring points at t in [0, 1].
+  std::vector<Point> ring_at(double t) const {
+    std::vector<Point> all = positions_at(t);
+    all.resize(n_);
+    return all;
+  }
+
+private:
+  using Kernel = internal::convex_combination::Kernel;
+
+  static void check_rings(const std::vector<Point>& source, const std::vector<Point>& target) {
+    if (source.size() != target.size())
+      throw Invalid_argument_error("convex combination morph: the source ring has " + std::to_string(source.size()) +
+                                   " points, the target ring " + std::to_string(target.size()));
+    if (source.size() < 3) throw Invalid_argument_error("convex combination morph: a ring needs at least 3 points");
+    for (const auto* ring : {&source, &target}) {
+      const char* name = ring == &source ? "source" : "target";
+      CGAL::Polygon_2<Kernel> polygon;
+      for (const Point& p : *ring) {
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || std::abs(p[0]) > 1e100 || std::abs(p[1]) > 1e100)
+          throw Invalid_argument_error(std::string("convex combination morph: a ") + name +
+                                       " coordinate is not finite or beyond 1e100");
+        polygon.push_back(internal::convex_combination::to_cgal(p));
+      }
+      if (!polygon.is_simple())
+        throw Invalid_argument_error(std::string("convex combination morph: the ") + name + " ring is not simple");
+      if (polygon.orientation() != CGAL::COUNTERCLOCKWISE)
+        throw Invalid_argument_error(std::string("convex combination morph: the ") + name +
+                                     " ring is not counter-clockwise");
+    }
+  }
+
+  void take_interior(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
+                     const Compatible_triangulation& interior) {
+    const std::size_t total = interior.source.size();
+    if (interior.boundary_points != n_ || interior.target.size() != total || total < n_)
+      throw Invalid_argument_error("convex combination morph: the interior triangulation has " +
+                                   std::to_string(interior.boundary_points) + " boundary points for rings of " +
+                                   std::to_string(n_));
+    for (std::size_t i = 0; i < n_; ++i)
+      if (interior.source[i] != source_ring[i] || interior.target[i] != target_ring[i])
+        throw Invalid_argument_error("convex combination morph: point " + std::to_string(i) +
+                                     " of the interior triangulation is not the ring's");
+    for (std::size_t i = n_; i < total; ++i)
+      for (const Point& p : {interior.source[i], interior.target[i]})
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+          throw Invalid_argument_error("convex combination morph: an interior Steiner point is not finite");
+    // Every ring edge i -> i + 1 in one triangle, every other edge in two
+    // opposite ones: a triangulated disk bounded by the ring.
+    std::map<std::pair<std::size_t, std::size_t>, int> directed;
+    for (const Triangle& t : interior.triangles)
+      for (int q = 0; q < 3; ++q) {
+        if (t[q] >= total)
+          throw Invalid_argument_error("convex combination morph: an interior triangle names a point out of range");
+        ++directed[{t[q], t[(q + 1) % 3]}];
+      }
+    for (const auto& [edge, count] : directed) {
+      const bool ring_edge = edge.first < n_ && edge.second == (edge.first + 1) % n_;
+      const auto reverse = directed.find({edge.second, edge.first});
+      const int back = reverse == directed.end() ? 0 : reverse->second;
+      if (count != 1 || back != (ring_edge ? 0 : 1))
+        throw Invalid_argument_error("convex combination morph: the interior triangles do not triangulate the ring");
+    }
+    for (std::size_t i = 0; i < n_; ++i)
+      if (!directed.count({i, (i + 1) % n_}))
+        throw Invalid_argument_error("convex combination morph: the interior triangles do not triangulate the ring");
+    source_.assign(interior.source.begin(), interior.source.end());
+    target_.assign(interior.target.begin(), interior.target.end());
+    triangles_ = interior.triangles;
+    interior_steiner_ = total - n_;
+  }
+
+  // Of the 64 best-scored inner vertices, the one whose straight segments to
+  // end_source(k) and end_target(k) are free in both and keep farthest from
+  // the rings (relative to each ring's size); n when there is none.
+  template <class Score, class End_source, class End_target>
+  static std::size_t straight_cut(const std::vector<Point>& inner_source, const std::vector<Point>& inner_target,
+                                  Score score, End_source end_source, End_target end_target) {
+    namespace ic = internal::convex_combination;
+    std::vector<std::size_t> order(inner_source.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const std::size_t tried = std::min<std::size_t>(order.size(), 64);
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(tried), order.end(),
+                      [&](std::size_t a, std::size_t b) { return score(a) > score(b); });
+    const auto size = [](const std::vector<Point>& ring) {
+      double x0 = ring[0][0], x1 = x0, y0 = ring[0][1], y1 = y0;
+      for (const Point& p : ring)
+        x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+      return std::hypot(x1 - x0, y1 - y0);
+    };
+    const double source_size = size(inner_source), target_size = size(inner_target);
+    std::size_t best = inner_source.size();
+    double best_clearance = 0;
+    for (std::size_t r = 0; r < tried; ++r) {
+      const std::size_t k = order[r];
+      const double clearance = std::min(ic::segment_clearance(inner_source, k, end_source(k)) / source_size,
+                                        ic::segment_clearance(inner_target, k, end_target(k)) / target_size);
+      if (clearance > best_clearance) best_clearance = clearance, best = k;
+    }
+    return best;
+  }
+
+  struct Collar_frame {
+    Point source_centre, target_centre;
+    double source_radius, target_radius, turn;  // turn: the rings' best-fitting rotation
+  };
+
+  // Centroids of the ring points, the radii of regular polygons whose
+  // inscribed circles clear the rings by 10%, and the rotation that best
+  // takes the centred source ring onto the centred target (least squares).
+  static Collar_frame collar_frame(const std::vector<Point>& source, const std::vector<Point>& target,
+                                   std::size_t count) {
+    const std::size_t n = source.size();
+    const auto centroid = [n](const std::vector<Point>& ring) {
+      Point c{0, 0};
+      for (const Point& p : ring) c = {c[0] + p[0] / static_cast<double>(n), c[1] + p[1] / static_cast<double>(n)};
+      return c;
+    };
+    Collar_frame frame{centroid(source), centroid(target), 0, 0, 0};
+    double cross = 0, dot = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ax = source[i][0] - frame.source_centre[0], ay = source[i][1] - frame.source_centre[1];
+      const double bx = target[i][0] - frame.target_centre[0], by = target[i][1] - frame.target_centre[1];
+      cross += ax * by - ay * bx, dot += ax * bx + ay * by;
+      frame.source_radius = std::max(frame.source_radius, std::hypot(ax, ay));
+      frame.target_radius = std::max(frame.target_radius, std::hypot(bx, by));
+    }
+    const double grow = 1.1 / std::cos(pi() / static_cast<double>(count));
+    frame.source_radius *= grow, frame.target_radius *= grow;
+    frame.turn = cross == 0 && dot == 0 ? 0 : std::atan2(cross, dot);
+    return frame;
+  }
+
+  static double pi() { return 3.14159265358979323846; }
+
+  // The collar: a regular polygon around each ring, the target's turned by
+  // `turn` against the source's.
+  static std::array<std::vector<Point>, 2> collars(const Collar_frame& frame, std::size_t count, double turn) {
+    std::array<std::vector<Point>, 2> out;
+    for (std::size_t j = 0; j < count; ++j) {
+      const double angle = 2 * pi() * static_cast<double>(j) / static_cast<double>(count);
+      out[0].push_back({frame.source_centre[0] + frame.source_radius * std::cos(angle),
+                        frame.source_centre[1] + frame.source_radius * std::sin(angle)});
+      out[1].push_back({frame.target_centre[0] + frame.target_radius * std::cos(angle + turn),
+                        frame.target_centre[1] + frame.target_radius * std::sin(angle + turn)});
+    }
+    return out;
+  }
+
+  static void equalize_paths(internal::convex_combination::Annulus_plan& plan) {
+    namespace ic = internal::convex_combination;
+    const std::size_t count = std::max(plan.source_path.size(), plan.target_path.size());
+    plan.source_path = ic::subdivide_path(plan.inner_source[plan.k], plan.source_path, plan.outer_source[plan.o], count);
+    plan.target_path = ic::subdivide_path(plan.inner_target[plan.k], plan.target_path, plan.outer_target[plan.o], count);
+  }
+
+  // Ring to collar, cut from ring vertex k to collar vertex 0: straight in
+  // both if some k allows, else straight in the source from the vertex
+  // farthest towards collar vertex 0 (every other point of that segment is
+  // farther still, so it is free) and along the dual graph in the target.
+  static internal::convex_combination::Annulus_plan collar_plan(const std::vector<Point>& source_ring,
+                                                                 const std::vector<Point>& target_ring,
+                                                                 const Collar_frame& frame,
+                                                                 const std::array<std::vector<Point>, 2>& collar) {
+    namespace ic = internal::convex_combination;
+    ic::Annulus_plan plan{source_ring, target_ring, collar[0], collar[1], 0, 0, {}, {}};
+    const auto towards = [](const std::vector<Point>& ring, const Point& centre, const Point& end) {
+      return [&ring, centre, end](std::size_t i) {
+        return (ring[i][0] - centre[0]) * (end[0] - centre[0]) + (ring[i][1] - centre[1]) * (end[1] - centre[1]);
+      };
+    };
+    const auto score_source = towards(source_ring, frame.source_centre, collar[0][0]);
+    const auto score_target = towards(target_ring, frame.target_centre, collar[1][0]);
+    plan.k = straight_cut(
+        source_ring, target_ring, [&](std::size_t i) { return score_source(i) + score_target(i); },
+        [&](std::size_t) { return collar[0][0]; }, [&](std::size_t) { return collar[1][0]; });
+    if (plan.k == source_ring.size()) {
+      plan.k = 0;
+      for (std::size_t i = 1; i < source_ring.size(); ++i)
+        if (score_source(i) > score_source(plan.k)) plan.k = i;
+      plan.target_path = ic::dual_path(target_ring, collar[1], plan.k, 0);
+    }
+    equalize_paths(plan);
+    return plan;
+  }
+
+  // Inner polygon (ring or collar) to the box (c0, c1, e, c2, c3), cut from
+  // inner vertex k to e on the right side: horizontal in both if some k
+  // allows, else horizontal in the source from its rightmost vertex and
+  // along the dual graph in the target, to the side's midpoint.
+  static internal::convex_combination::Annulus_plan box_plan(const std::vector<Point>& inner_source,
+                                                              const std::vector<Point>& inner_target,
+                                                              const std::array<Point, 4>& box) {
+    namespace ic = internal::convex_combination;
+    const double right = box[1][0];
+    ic::Annulus_plan plan{inner_source, inner_target, {}, {}, 0, 2, {}, {}};
+    plan.k = straight_cut(
+        inner_source, inner_target, [&](std::size_t i) { return inner_source[i][0] + inner_target[i][0]; },
+        [&](std::size_t i) { return Point{right, inner_source[i][1]}; },
+        [&](std::size_t i) { return Point{right, inner_target[i][1]}; });
+    const bool straight = plan.k < inner_source.size();
+    if (!straight) {
+      plan.k = 0;
+      for (std::size_t i = 1; i < inner_source.size(); ++i)
+        if (inner_source[i][0] > inner_source[plan.k][0]) plan.k = i;
+    }
+    const Point e_source{right, inner_source[plan.k][1]};
+    const Point e_target{right, straight ? inner_target[plan.k][1] : (box[1][1] + box[2][1]) / 2};
+    plan.outer_source = {box[0], box[1], e_source, box[2], box[3]};
+    plan.outer_target = {box[0], box[1], e_target, box[2], box[3]};
+    if (!straight) plan.target_path = ic::dual_path(inner_target, plan.outer_target, plan.k, 2);
+    equalize_paths(plan);
+    return plan;
+  }
+
+  // The annulus, the cheapest of: ring to box directly, or ring to a
+  // collar to box, the collar turned by the rings' fitted rotation plus
+  // 0, 45, ..., 315 degrees; cheapest by the overlays' crossings (counted
+  // before any is built) and path points.
+  void build_annulus(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
+                     const Convex_combination_morph_options& options) {
+    namespace ic = internal::convex_combination;
+    const std::size_t collar_size = options.collar_points;
+    Collar_frame frame{};
+    if (collar_size > 0) frame = collar_frame(source_ring, target_ring, collar_size);
+    // One box for every candidate: around the rings and the collars' circles.
+    double x0 = source_ring[0][0], x1 = x0, y0 = source_ring[0][1], y1 = y0;
+    for (const std::vector<Point>* points : {&source_ring, &target_ring})
+      for (const Point& p : *points)
+        x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+    if (collar_size > 0)
+      for (const auto& [c, r] : {std::make_pair(frame.source_centre, frame.source_radius),
+                                 std::make_pair(frame.target_centre, frame.target_radius)})
+        x0 = std::min(x0, c[0] - r), x1 = std::max(x1, c[0] + r), y0 = std::min(y0, c[1] - r), y1 = std::max(y1, c[1] + r);
+    const double grow = options.margin * std::hypot(x1 - x0, y1 - y0);
+    const std::array<Point, 4> box{Point{x0 - grow, y0 - grow}, Point{x1 + grow, y0 - grow}, Point{x1 + grow, y1 + grow},
+                                   Point{x0 - grow, y1 + grow}};
+
+    const auto cost = [](const ic::Annulus_plan& plan) { return ic::overlay_crossings(plan) + plan.source_path.size(); };
+    std::vector<ic::Annulus_plan> best{box_plan(source_ring, target_ring, box)};
+    std::size_t best_cost = cost(best[0]);
+    collar_turn_ = std::numeric_limits<double>::quiet_NaN();
+    for (int step = 0; collar_size > 0 && step < 8; ++step) {
+      const double turn = frame.turn + step * pi() / 4;
+      const std::array<std::vector<Point>, 2> collar = collars(frame, collar_size, turn);
+      std::vector<ic::Annulus_plan> plans{collar_plan(source_ring, target_ring, frame, collar),
+                                          box_plan(collar[0], collar[1], box)};
+      const std::size_t c = cost(plans[0]) + collar_size + cost(plans[1]);
+      if (c < best_cost) best_cost = c, best = std::move(plans), collar_turn_ = turn;
+    }
+
+    // Assembly: each layer's inner ids are the previous layer's outer ones.
+    std::vector<std::size_t> inner_ids(n_);
+    for (std::size_t i = 0; i < n_; ++i) inner_ids[i] = i;
+    for (std::size_t layer = 0; layer < best.size(); ++layer) {
+      // Through compatible_triangulation when it adds fewer points than the
+      // overlay would.
+      std::optional<ic::Annulus_overlay> opened;
+      if (options.use_compatible_triangulation) opened = ic::channel_annulus(best[layer]);
+      const std::size_t plain = best[layer].inner_source.size() + best[layer].outer_source.size() +
+                                best[layer].source_path.size() + ic::overlay_crossings(best[layer]);
+      const ic::Annulus_overlay piece =
+          opened && opened->source.size() <= plain ? std::move(*opened) : ic::compatible_annulus(best[layer]);
+      channel_layers_ += opened && opened->source.size() <= plain;
+      const std::size_t inner = best[layer].inner_source.size(), outer = best[layer].outer_source.size();
+      const bool last = layer + 1 == best.size();
+      const std::size_t begin = source_.size();  // of this layer's new vertices
+      std::vector<std::size_t> ids(piece.source.size());
+      for (std::size_t v = 0; v < inner; ++v) ids[v] = inner_ids[v];
+      if (!last) {
+        // the collar, then the layer's Steiner points
+        for (std::size_t v = inner; v < piece.source.size(); ++v) ids[v] = begin + (v - inner);
+        for (std::size_t v = inner; v < piece.source.size(); ++v) {
+          source_.push_back(piece.source[v]);
+          target_.push_back(piece.target[v]);
+        }
+        inner_ids.assign(outer, 0);
+        for (std::size_t j = 0; j < outer; ++j) inner_ids[j] = begin + j;
+      } else {
+        // the Steiner points, then e, c0, c1, c2, c3
+        const std::size_t steiner = piece.source.size() - inner - outer;
+        const std::size_t boundary = begin + steiner;
+        const std::size_t box_ids[5] = {boundary + 1, boundary + 2, boundary, boundary + 3, boundary + 4};
+        for (std::size_t j = 0; j < outer; ++j) ids[inner + j] = box_ids[j];
+        for (std::size_t v = inner + outer; v < piece.source.size(); ++v) {
+          ids[v] = begin + (v - inner - outer);
+          source_.push_back(piece.source[v]);
+          target_.push_back(piece.target[v]);
+        }
+        for (const std::size_t q : {2, 0, 1, 3, 4}) {
+          source_.push_back(piece.source[inner + q]);
+          target_.push_back(piece.target[inner + q]);
+        }
+      }
+      for (const Triangle& t : piece.triangles) triangles_.push_back({ids[t[0]], ids[t[1]], ids[t[2]]});
+    }
+  }
+
+  // Every triangle positive in both (exact predicates on the doubles), and a
+  // triangulated disk: each edge in two opposite triangles but the box's five
+  // sides, in one; c1-c2 no edge (it would pass through e).
+  void check_triangulation() const {
+    namespace ic = internal::convex_combination;
+    for (const Triangle& t : triangles_) {
+      if (ic::orientation(source_[t[0]], source_[t[1]], source_[t[2]]) != CGAL::LEFT_TURN ||
+          ic::orientation(target_[t[0]], target_[t[1]], target_[t[2]]) != CGAL::LEFT_TURN)
+        throw Invalid_argument_error(
+            "convex combination morph: a triangle of the construction rounds to a non-positive one (the input is "
+            "too close to degenerate)");
+    }
+    std::map<std::pair<std::size_t, std::size_t>, int> directed;
+    for (const Triangle& t : triangles_)
+      for (int q = 0; q < 3; ++q) ++directed[{t[q], t[(q + 1) % 3]}];
+    const std::size_t e = first_boundary_vertex();
+    const std::pair<std::size_t, std::size_t> sides[5] = {{e + 1, e + 2}, {e + 2, e}, {e, e + 3}, {e + 3, e + 4}, {e + 4, e + 1}};
+    std::size_t boundary = 0;
+    for (const auto& [edge, count] : directed) {
+      const bool side = std::find(std::begin(sides), std::end(sides), edge) != std::end(sides);
+      const auto reverse = directed.find({edge.second, edge.first});
+      if (count != 1 || (reverse == directed.end()) != side)
+        throw Invalid_argument_error("convex combination morph: the construction is not a triangulated disk");
+      boundary += side;
+    }
+    // V - E + F = 1, every vertex in a triangle.
+    const std::size_t edges = (directed.size() + boundary) / 2;
+    std::vector<bool> used(source_.size(), false);
+    for (const Triangle& t : triangles_)
+      for (std::size_t v : t) used[v] = true;
+    if (boundary != 5 || directed.count({e + 2, e + 3}) || directed.count({e + 3, e + 2}) ||
+        source_.size() + triangles_.size() != edges + 1 || std::find(used.begin(), used.end(), false) != used.end())
+      throw Invalid_argument_error("convex combination morph: the construction is not a triangulated disk");
+  }
+
+  void prepare_weights() {
+    const std::size_t interior = first_boundary_vertex();
+    std::vector<std::vector<std::size_t>> neighbours(interior);
+    for (const Triangle& t : triangles_)
+      for (int q = 0; q < 3; ++q)
+        if (t[q] < interior) {
+          neighbours[t[q]].push_back(t[(q + 1) % 3]);
+          neighbours[t[q]].push_back(t[(q + 2) % 3]);
+        }
+    row_begin_.assign(1, 0);
+    column_.clear();
+    for (std::vector<std::size_t>& row : neighbours) {
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+      column_.insert(column_.end(), row.begin(), row.end());
+      row_begin_.push_back(column_.size());
+    }
+    weight_source_ = internal::convex_combination::mean_value_weights(source_, triangles_, interior, row_begin_, column_);
+    weight_target_ = internal::convex_combination::mean_value_weights(target_, triangles_, interior, row_begin_, column_);
+    for (std::size_t e = 0; e < column_.size(); ++e)
+      if (!(weight_source_[e] > 0) || !(weight_target_[e] > 0))
+        throw Invalid_argument_error("convex combination morph: a mean value weight rounds to a non-positive one");
+  }
+
+  std::size_t n_ = 0;
+  std::size_t interior_steiner_ = 0;
+  double collar_turn_ = 0;
+  std::size_t channel_layers_ = 0;
+  std::vector<Point> source_, target_;
+  std::vector<Triangle> triangles_;
+  std::vector<std::size_t> row_begin_, column_;  // the interior vertices' neighbours, sorted
+  std::vector<double> weight_source_, weight_target_;
+};
+
+}  // namespace fuzzymorph
+
+#endif  // FUZZYMORPH_INTERPOLATION_CONVEX_COMBINATION_MORPH_H
