@@ -20,7 +20,7 @@ set(suites
   wkt geojson svg_path svg_path_curves frame_writers outline_validation normalization
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
   solvers solver_agreement invariance degenerate_outlines reference_cases bad_arguments
-  physical_correspondence
+  physical_correspondence coincidence_rule
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens
   interpolation_methods frame_validity quality_measures
   curve_flattening key_points curve_morph kernel_agreement)

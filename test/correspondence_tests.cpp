@@ -1,9 +1,11 @@
 // The correspondence search: both solvers against a brute-force oracle,
-// hints, swapped roles, invariance, degenerate outlines, E to F; and the
-// physical (least work) correspondence against its own brute force.
+// hints, swapped roles, invariance, degenerate outlines, E to F; the
+// physical (least work) correspondence against its own brute force, with and
+// without displacement; and the rule for when position means something.
 #include "test_support.h"
 
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/correspondence/outlines_coincide.h>
 #include <fuzzymorph/correspondence/physical_correspondence.h>
 #include <fuzzymorph/correspondence/polygon_similarity.h>
 
@@ -676,11 +678,14 @@ bool same_work(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(s
 /// the perimeter, and its turning angle in (-pi, pi].
 struct Wire {
   std::vector<double> edge, turn;
+  Ring points;  // for the displacement work
+  double perimeter = 0;
 };
 
 Wire wire(const Ring& ring) {
   const std::size_t n = ring.size();
   Wire w;
+  w.points = ring;
   double perimeter = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const auto& a = ring[(k + n - 1) % n];
@@ -692,6 +697,7 @@ Wire wire(const Ring& ring) {
     perimeter += w.edge.back();
   }
   for (double& e : w.edge) e /= perimeter;
+  w.perimeter = perimeter;
   return w;
 }
 
@@ -700,10 +706,12 @@ using Wire_path = std::vector<std::pair<std::size_t, std::size_t>>;
 
 /// The work of a legal cyclic path: for each step, into pair (i, j) from a
 /// pair with smaller vertex j_before, the larger edge arriving at i against
-/// the smaller edge arriving at j (or nothing when j == j_before), and the
-/// turn at i against the turn at j (or 0 when j == j_before).
+/// the smaller edge arriving at j (or nothing when j == j_before), the turn
+/// at i against the turn at j (or 0 when j == j_before), and the squared
+/// distance from vertex i to vertex j over the squared mean perimeter.
 double work_of(const Wire& big, const Wire& small, const Wire_path& path, const Physical_work_weights& w) {
   double total = 0;
+  const double ell = (big.perimeter + small.perimeter) / 2;
   for (std::size_t k = 0; k < path.size(); ++k) {
     const std::size_t j_before = path[k].second;
     const auto [i, j] = path[(k + 1) % path.size()];
@@ -716,6 +724,8 @@ double work_of(const Wire& big, const Wire& small, const Wire_path& path, const 
     const double dtheta = std::abs(t1 - t0);
     const double dtheta_star = t0 * t1 < 0 ? dtheta : 0.0;
     total += w.bending * std::pow(dtheta + w.sign_change * dtheta_star, 2);
+    const double dx = big.points[i][0] - small.points[j][0], dy = big.points[i][1] - small.points[j][1];
+    total += w.displacement * (dx * dx + dy * dy) / (ell * ell);
   }
   return total;
 }
@@ -794,7 +804,13 @@ std::size_t check_least_work(const Ring& source_ring, const Ring& target_ring, c
 
 BOOST_AUTO_TEST_CASE_TEMPLATE(equals_the_brute_force_on_small_polygons, K, Kernels) {
   std::mt19937 random(1992);
-  const std::vector<Physical_work_weights> weight_sets = {{}, {2.0, 0.5, 0.25, 3.0}, {1.0, 4.0, 1.0, 0.0}};
+  // With displacement too: weak, and as strong as the positional mode's
+  // (which the bounds of the search over the starts cut hardest).
+  const std::vector<Physical_work_weights> weight_sets = {{},
+                                                          {2.0, 0.5, 0.25, 3.0},
+                                                          {1.0, 4.0, 1.0, 0.0},
+                                                          {1.0, 1.0, 0.5, 10.0, 20.0},
+                                                          {1.0, 1.0, 0.5, 10.0, positional_displacement_weight}};
   std::size_t searches = 0;
   for (std::size_t m = 3; m <= 7; ++m) {
     for (std::size_t n = 3; n <= m; ++n) {
@@ -895,6 +911,148 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(is_a_legal_correspondence_on_the_test_data, K, Ker
   }
 }
 
+namespace {
+
+Physical_work_weights positional() {
+  Physical_work_weights w;
+  w.displacement = positional_displacement_weight;
+  return w;
+}
+
+/// Every edge split at its midpoint: input vertex i of `ring` is vertex 2i.
+Ring densified(const Ring& ring) {
+  Ring out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const auto& a = ring[i];
+    const auto& b = ring[(i + 1) % ring.size()];
+    out.push_back(a);
+    out.push_back({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2});
+  }
+  return out;
+}
+
+double bounding_diagonal(const Ring& ring) {
+  double x0 = ring[0][0], x1 = x0, y0 = ring[0][1], y1 = y0;
+  for (const auto& p : ring) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+  return std::hypot(x1 - x0, y1 - y0);
+}
+
+/// The mean distance between paired vertices.
+double mean_pair_distance(const Ring& source, const Ring& target, const Vertex_correspondence& c) {
+  double sum = 0;
+  for (const Vertex_pair& p : c.pairs)
+    sum += std::hypot(source[p.source][0] - target[p.target][0], source[p.source][1] - target[p.target][1]);
+  return sum / static_cast<double>(c.pairs.size());
+}
+
+/// The original vertices of `ring` (of its densified copy, `copy_is_target`
+/// or not) that are not paired with themselves.
+std::size_t vertices_not_paired_with_themselves(const Ring& ring, const Vertex_correspondence& c, bool copy_is_target) {
+  std::vector<bool> itself(ring.size(), false);
+  for (const Vertex_pair& p : c.pairs) {
+    const std::size_t original = copy_is_target ? p.source : p.target, copy = copy_is_target ? p.target : p.source;
+    if (copy == 2 * original) itself[original] = true;
+  }
+  return static_cast<std::size_t>(std::count(itself.begin(), itself.end(), false));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(displacement_zero_is_the_search_without_bounds) {
+  // The old search, written out: one full search through every start (larger
+  // vertex 0 with each smaller one), the least work kept, ties within 1e-12 M
+  // relative to the smallest input index. The branch and bound must give the
+  // same pairs and the same work to the last bit, with or without displacement
+  // (every kernel gives the same doubles: is_a_legal_correspondence_on_the_test_data).
+  const std::vector<std::pair<std::string, std::string>> shape_pairs = {
+      {"glyph_sans_E", "glyph_sans_F"},   {"glyph_sans_Z", "glyph_sans_S"},         {"glyph_sans_E", "glyph_serif_E"},
+      {"prim_star5", "prim_pentagon"},    {"state_colorado", "state_wyoming"},     {"icon_bison", "icon_cow"},
+      {"country_iceland_110m", "country_italy_110m"}, {"country_italy_110m", "country_italy_10m"}};
+  for (const auto& [a, b] : shape_pairs) {
+    const Ring ra = load_ring(a), rb = load_ring(b);
+    const auto source = to_polygon<Epick>(ra), target = to_polygon<Epick>(rb);
+    const bool swapped = ra.size() < rb.size();
+    for (const Physical_work_weights& w : {Physical_work_weights{}, positional()}) {
+      const std::string label = a + " to " + b + (w.displacement > 0 ? " with displacement" : "");
+      std::optional<Vertex_correspondence> best;
+      const std::size_t m = std::max(ra.size(), rb.size());
+      for (std::size_t s = 0; s < std::min(ra.size(), rb.size()); ++s) {
+        Vertex_correspondence c = least_work(source, target, w, swapped ? Vertex_pair{s, 0} : Vertex_pair{0, s});
+        const double tolerance = best ? 1e-12 * static_cast<double>(m) * std::max(best->cost, 1e-12) : 0.0;
+        if (!best || c.cost < best->cost - tolerance) best = std::move(c);
+      }
+      const Vertex_correspondence searched = least_work(source, target, w);
+      BOOST_TEST(searched.cost == best->cost, label);
+      BOOST_TEST((searched.pairs == best->pairs), label);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_densified_copy_pairs_each_vertex_with_itself) {
+  // The copy has a vertex at each original vertex and one at the middle of
+  // each edge; every original vertex belongs with the copy's vertex at the
+  // same place. Stretching and bending alone cannot always tell: beside an
+  // almost straight vertex the half edges fit the neighbouring edges as well.
+  std::size_t failing_without_displacement = 0;
+  for (const std::string name : {"glyph_sans_E", "glyph_sans_S", "icon_cow", "icon_bison", "state_colorado",
+                                 "state_wyoming", "country_italy_110m", "country_iceland_110m", "prim_star5", "64-gon"}) {
+    const Ring ring = name == "64-gon" ? regular_polygon(64, 100.0) : load_ring(name);
+    const Ring copy = densified(ring);
+    const auto original = to_polygon<Epick>(ring), dense = to_polygon<Epick>(copy);
+    for (const bool copy_is_target : {true, false}) {
+      const std::string label = name + (copy_is_target ? " to its densified copy" : " from its densified copy");
+      const Vertex_correspondence c = copy_is_target ? least_work(original, dense, positional())
+                                                     : least_work(dense, original, positional());
+      BOOST_TEST(legality_problem(c.pairs, copy_is_target ? ring.size() : copy.size(),
+                                  copy_is_target ? copy.size() : ring.size()) == "", label);
+      BOOST_TEST(vertices_not_paired_with_themselves(ring, c, copy_is_target) == 0u, label);
+      const Vertex_correspondence blind = copy_is_target ? least_work(original, dense) : least_work(dense, original);
+      failing_without_displacement += vertices_not_paired_with_themselves(ring, blind, copy_is_target) > 0 ? 1 : 0;
+    }
+  }
+  // The test can fail: without displacement some shapes pair vertices with
+  // their neighbours' half edges (measured: 7 of these 10, both ways: S, the
+  // cow, the bison, both states, both countries).
+  BOOST_TEST(failing_without_displacement >= 6u);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(two_scales_of_one_coastline_pair_by_position, K, Kernels) {
+  // Italy at 1:110m (65 vertices) and 1:10m (1,934), in one frame: the
+  // outlines lie within 2.3% of the diagonal of each other. Without
+  // displacement the pairing drifts along the coast (paired vertices 30% of
+  // the diagonal apart on average, measured); with it each 1:10m vertex is
+  // paired with a 1:110m vertex close to it: 1.31% on average, when the
+  // nearest 1:110m vertex is on average 1.27% away (no pairing can do better,
+  // each 1:10m vertex being in one pair).
+  const Ring coarse = load_ring("country_italy_110m"), fine = load_ring("country_italy_10m");
+  const double diagonal = std::max(bounding_diagonal(coarse), bounding_diagonal(fine));
+  double nearest = 0;
+  for (const auto& p : fine) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& q : coarse) d = std::min(d, std::hypot(p[0] - q[0], p[1] - q[1]));
+    nearest += d;
+  }
+  nearest /= static_cast<double>(fine.size());
+  for (const bool coarse_first : {true, false}) {
+    const Ring& source = coarse_first ? coarse : fine;
+    const Ring& target = coarse_first ? fine : coarse;
+    const auto s = to_polygon<K>(source), t = to_polygon<K>(target);
+    const Vertex_correspondence c = least_work(s, t, positional());
+    BOOST_TEST(legality_problem(c.pairs, source.size(), target.size()) == "");
+    const double mean = mean_pair_distance(source, target, c);
+    BOOST_TEST(mean / diagonal < 0.02, "mean paired distance " << mean / diagonal << " of the diagonal");
+    BOOST_TEST(mean <= 1.1 * nearest, "mean paired distance " << mean / nearest << " times the least possible");
+    double largest = 0;
+    for (const Vertex_pair& p : c.pairs)
+      largest = std::max(largest, std::hypot(source[p.source][0] - target[p.target][0],
+                                             source[p.source][1] - target[p.target][1]));
+    BOOST_TEST(largest / diagonal < 0.06);  // measured 0.044
+    // The same bounds fail without displacement.
+    const Vertex_correspondence blind = least_work(s, t);
+    BOOST_TEST(mean_pair_distance(source, target, blind) / diagonal > 0.2);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_the_reason) {
   const auto e = load<Epick>("glyph_sans_E");
   const auto f = load<Epick>("glyph_sans_F");
@@ -929,6 +1087,14 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_the_reason) {
       {1.0, 1.0, 0.0, 10.0},  {1.0, 1.0, 1.5, 10.0}, {1.0, 1.0, nan, 10.0},  {1.0, 1.0, 0.5, -1.0},
       {1.0, 1.0, 0.5, inf}};
   for (const Physical_work_weights& w : bad) BOOST_CHECK_THROW(least_work(e, f, w), Invalid_argument_error);
+  for (const double displacement : {-1.0, -1e-300, nan, inf, -inf}) {
+    Physical_work_weights w;
+    w.displacement = displacement;
+    BOOST_CHECK_EXCEPTION(least_work(e, f, w), Invalid_argument_error, [](const Invalid_argument_error& x) {
+      return std::string(x.what()).find("displacement (k_d) must be finite and >= 0") != std::string::npos;
+    });
+    BOOST_CHECK_THROW(check_physical_work_weights(w), Invalid_argument_error);
+  }
   BOOST_TEST(least_work(e, f, {0.0, 0.0, 1.0, 0.0}).cost == 0.0);  // no stiffness: no work
 
   // Too large for the exact search: refused at once, naming the size.
@@ -940,6 +1106,162 @@ BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_the_reason) {
                             return std::string(x.what()).find("60000 and 3 vertices") != std::string::npos;
                           });
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// outlines_coincide: the four generalization pairs of the shared shapes (two
+// of them here) coincide; other pairs, turned copies and far copies do not.
+BOOST_AUTO_TEST_SUITE(coincidence_rule)
+
+namespace {
+
+/// `ring` turned by `degrees` about its area centroid.
+Ring turned_about_centroid(const Ring& ring, double degrees) {
+  double area = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const auto& p = ring[k];
+    const auto& q = ring[(k + 1) % ring.size()];
+    const double cross = p[0] * q[1] - q[0] * p[1];
+    area += cross, cx += (p[0] + q[0]) * cross, cy += (p[1] + q[1]) * cross;
+  }
+  cx /= 3 * area, cy /= 3 * area;
+  const double c = std::cos(degrees * M_PI / 180), s = std::sin(degrees * M_PI / 180);
+  Ring out;
+  for (const auto& p : ring) {
+    const double x = p[0] - cx, y = p[1] - cy;
+    out.push_back({cx + c * x - s * y, cy + s * x + c * y});
+  }
+  return out;
+}
+
+Ring shifted(const Ring& ring, double dx, double dy) {
+  Ring out;
+  for (const auto& p : ring) out.push_back({p[0] + dx, p[1] + dy});
+  return out;
+}
+
+double diagonal_of(const Ring& ring) {
+  double x0 = ring[0][0], x1 = x0, y0 = ring[0][1], y1 = y0;
+  for (const auto& p : ring) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+  return std::hypot(x1 - x0, y1 - y0);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_coincide) {
+  for (const std::string country : {"country_italy", "country_japan_honshu"}) {
+    const Ring coarse = load_ring(country + "_110m"), fine = load_ring(country + "_10m");
+    BOOST_TEST(outlines_coincide(coarse, fine), country);
+    BOOST_TEST(outlines_coincide(fine, coarse), country);
+    BOOST_TEST(outlines_coincide(to_polygon<Epick>(coarse), to_polygon<Epick>(fine)), country);
+    const Outline_coincidence c = outline_coincidence(coarse, fine);
+    BOOST_TEST(c.coincide);
+    BOOST_TEST(!c.turned);
+    BOOST_TEST(c.diagonal == std::max(diagonal_of(coarse), diagonal_of(fine)), tt::tolerance(1e-12));
+    if (country == "country_italy") {
+      // Measured (doc: the header comment).
+      BOOST_TEST(c.hausdorff_distance == 0.0234, tt::tolerance(0.02));
+      BOOST_TEST(c.mean_distance == 0.0047, tt::tolerance(0.05));
+    } else {
+      // The 1:110m outline takes Kyushu in: far in one place (0.20 of the
+      // diagonal, which a rule on the Hausdorff distance alone would have to
+      // let through with every turned copy), close almost everywhere else.
+      BOOST_TEST(c.hausdorff_distance == 0.2015, tt::tolerance(0.02));
+      BOOST_TEST(c.mean_distance == 0.0243, tt::tolerance(0.05));
+      BOOST_TEST(c.mean_distance < coincide_max_mean_distance);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(other_pairs_do_not_coincide) {
+  // Among them the closest of the shared pairs: M and N (mean distance 0.030
+  // of the diagonal), the two E (0.034), and a circle and the hexagon in it
+  // (0.031: everywhere close, but nowhere on each other).
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"glyph_sans_E", "glyph_sans_F"}, {"glyph_sans_M", "glyph_sans_N"},    {"glyph_sans_E", "glyph_serif_E"},
+      {"glyph_sans_L", "glyph_sans_T"}, {"glyph_sans_Z", "glyph_sans_S"},    {"glyph_sans_V", "glyph_sans_W"},
+      {"icon_cow", "icon_deer"},        {"icon_bison", "icon_cow"},          {"icon_chicken", "icon_rooster"},
+      {"prim_square", "prim_triangle"}, {"prim_star5", "prim_pentagon"},     {"state_colorado", "state_wyoming"},
+      {"country_italy_110m", "country_iceland_110m"}};
+  for (const auto& [a, b] : pairs) {
+    BOOST_TEST(!outlines_coincide(load_ring(a), load_ring(b)), a << " and " << b);
+    BOOST_TEST(!outlines_coincide(load_ring(b), load_ring(a)), b << " and " << a);
+  }
+  const Ring circle = regular_polygon(64, 100.0), hexagon = load_ring("prim_hexagon");
+  const Outline_coincidence c = outline_coincidence(circle, hexagon);
+  BOOST_TEST(!c.coincide);
+  BOOST_TEST(c.hausdorff_distance < 0.05);  // the Hausdorff distance alone would say yes
+  BOOST_TEST(c.mean_distance > coincide_max_mean_distance);
+}
+
+BOOST_AUTO_TEST_CASE(a_turned_copy_does_not_coincide) {
+  for (const std::string name : {"glyph_sans_E", "glyph_sans_W", "glyph_sans_M", "glyph_sans_S", "glyph_sans_Z",
+                                 "icon_cow", "icon_bison", "state_colorado", "country_italy_110m",
+                                 "country_iceland_110m", "country_japan_honshu_10m", "prim_hexagon", "prim_pentagon",
+                                 "prim_triangle"}) {
+    const Ring ring = load_ring(name);
+    for (const double degrees : {30.0, -30.0, 45.0, 90.0, 135.0, 180.0}) {
+      // A half turn maps the hexagon onto itself, and Colorado, a rectangle,
+      // within 0.0005 of the diagonal: there they are in place.
+      if ((name == "state_colorado" || name == "prim_hexagon") && degrees == 180.0) continue;
+      const Outline_coincidence c = outline_coincidence(ring, turned_about_centroid(ring, degrees));
+      BOOST_TEST(!c.coincide, name << " turned by " << degrees << " degrees");
+    }
+  }
+  // The copies that a rule on distances alone lets through, turned back by
+  // the turn test: M by a half turn (nearly the W it becomes), S and Z by a
+  // half turn, the hexagon by 30 degrees (a vertex where an edge was).
+  for (const auto& [name, degrees] : std::vector<std::pair<std::string, double>>{
+           {"glyph_sans_M", 180.0}, {"glyph_sans_S", 180.0}, {"glyph_sans_Z", 180.0}, {"prim_hexagon", 30.0}}) {
+    const Outline_coincidence c = outline_coincidence(load_ring(name), turned_about_centroid(load_ring(name), degrees));
+    BOOST_TEST(c.hausdorff_distance <= coincide_max_hausdorff_distance, name);
+    BOOST_TEST(c.mean_distance <= coincide_max_mean_distance, name);
+    BOOST_TEST(c.turned, name);
+    BOOST_TEST(c.turned_mean_distance < 0.001, name);
+    // The hexagon fits as well turned by any of 30 + 60 k degrees.
+    const double off = std::fmod(std::abs(c.turn_degrees - degrees), name == "prim_hexagon" ? 60.0 : 360.0);
+    BOOST_TEST(std::min(off, (name == "prim_hexagon" ? 60.0 : 360.0) - off) <= 1e-9,
+               name << ": turned back by " << c.turn_degrees);
+  }
+  // A turn that maps a shape onto itself leaves it in place.
+  BOOST_TEST(outlines_coincide(load_ring("prim_square"), turned_about_centroid(load_ring("prim_square"), 90.0)));
+  BOOST_TEST(outlines_coincide(regular_polygon(64, 100.0), turned_about_centroid(regular_polygon(64, 100.0), 30.0)));
+}
+
+BOOST_AUTO_TEST_CASE(a_copy_far_away_does_not_coincide_and_one_nudged_does) {
+  for (const std::string name : {"glyph_sans_E", "icon_cow", "country_italy_110m", "prim_star5"}) {
+    const Ring ring = load_ring(name);
+    const double d = diagonal_of(ring);
+    BOOST_TEST(!outlines_coincide(ring, shifted(ring, 3 * d, -2 * d)), name);
+    BOOST_TEST(!outlines_coincide(ring, shifted(ring, 0.1 * d, 0)), name);  // mean 0.04 to 0.05 of the diagonal
+    BOOST_TEST(outlines_coincide(ring, shifted(ring, 0.02 * d, 0.01 * d)), name);
+    BOOST_TEST(outlines_coincide(ring, similarity_transform(ring, 1.1, 0.0, 0.0, 0.0)) ==
+                   outlines_coincide(to_polygon<Epeck>(ring), to_polygon<Epeck>(similarity_transform(ring, 1.1, 0.0, 0.0, 0.0))),
+               name);
+    BOOST_TEST(outlines_coincide(ring, ring), name);
+    // Turned by 5 degrees, below the turn test's 10: in place, unless a turn
+    // maps the shape onto itself (the star by 72 degrees: then the copy is
+    // also the star turned by -139, and seen as turned).
+    BOOST_TEST(outlines_coincide(ring, turned_about_centroid(ring, 5.0)) == (name != "prim_star5"), name);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_rings_are_rejected_with_the_reason) {
+  const Ring square = load_ring("prim_square");
+  BOOST_CHECK_EXCEPTION(outlines_coincide(Ring{}, square), Invalid_argument_error, [](const Invalid_argument_error& x) {
+    return std::string(x.what()) == "outlines_coincide: the source has no points";
+  });
+  Ring bad = square;
+  bad[2][1] = std::numeric_limits<double>::quiet_NaN();
+  BOOST_CHECK_EXCEPTION(outlines_coincide(square, bad), Invalid_argument_error, [](const Invalid_argument_error& x) {
+    return std::string(x.what()) == "outlines_coincide: target point 2 has a non-finite coordinate";
+  });
+  bad[2][1] = std::numeric_limits<double>::infinity();
+  BOOST_CHECK_THROW(outlines_coincide(bad, square), Invalid_argument_error);
+  // Degenerate but finite rings are measured all the same.
+  BOOST_TEST(outlines_coincide(Ring{{1.0, 2.0}}, Ring{{1.0, 2.0}}));
+  BOOST_TEST(!outlines_coincide(Ring{{1.0, 2.0}}, Ring{{1.0, 3.0}}));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -14,15 +14,16 @@
 //
 // The model. Both outlines are validated and normalized (`normalize_outline`:
 // counter-clockwise, consecutive duplicates merged), and every length is
-// divided by its outline's perimeter, so the work does not depend on the size
-// of either outline (nor on its position or rotation). The larger outline has
-// M vertices, the smaller N (M >= N; when the source is the smaller one the
-// roles swap, and the pairs are swapped back at the end). A correspondence is
-// a cyclic path of M pairs (k, j_k), k = 0..M-1 over the larger outline's
-// vertices in order, j advancing by 0 (an east step) or 1 (a north-east step)
-// from one pair to the next, the closing step from pair M-1 back to pair 0
-// included, with exactly N north-east steps among the M steps: every vertex of
-// both outlines is used, the same legal set as the fuzzy search. The step into
+// divided by its outline's perimeter, so the stretching and bending work does
+// not depend on the size of either outline (nor on its position or rotation).
+// The larger outline has M vertices, the smaller N (M >= N; when the source is
+// the smaller one the roles swap, and the pairs are swapped back at the end).
+// A correspondence is a cyclic path of M pairs (k, j_k), k = 0..M-1 over the
+// larger outline's vertices in order, j advancing by 0 (an east step) or 1 (a
+// north-east step) from one pair to the next, the closing step from pair M-1
+// back to pair 0 included, with exactly N north-east steps among the M steps:
+// every vertex of both outlines is used, the same legal set as the fuzzy
+// search. The step into
 // pair (k, j) costs
 //
 //   stretching: the larger outline's edge (k-1 -> k), of length L0, against
@@ -41,20 +42,47 @@
 //     where dtheta* = dtheta when both turns are non-zero and of opposite
 //     signs (a convex vertex becoming a reflex one or the other way round),
 //     else 0: their bending work with exponent e_b = 2. The sign of a turn is
-//     decided by an exact orientation predicate, its size in double.
+//     decided by an exact orientation predicate, its size in double;
+//   displacement (not in Sederberg and Greenwood; 0 unless k_d > 0): after
+//     either step, the distance between the two paired vertices P_k and Q_j
+//     in the input coordinates, the frame of reference both outlines share:
+//       W_d = k_d |P_k - Q_j|^2 / ell^2,  ell = the mean of the two perimeters
+//     (in input units). With it the work knows where the outlines are: for two
+//     outlines that lie on each other (two scales of one coastline,
+//     `outlines_coincide`) the pairs stay where they are instead of drifting
+//     along the outline, which the shape terms alone allow wherever it
+//     stretches and bends a little less. It is invariant only to moving both
+//     outlines together (ell scales with them). Each pair costs the distance
+//     to its partner vertex, also in a run on one vertex that the morph then
+//     spreads along the edges next to it (`Collapse_rule::spread`): measured
+//     on the four generalization pairs of the shared shapes, the distance to
+//     those half edges instead pulled the pairs less close, both to the
+//     vertices and to the spread points (a run on Q_j then ends about halfway
+//     to its neighbours, where the spreading ends it).
 //
 // The total work is the sum over the M steps; every edge of both outlines is
 // stretched once, every vertex of the smaller outline bent once (at the first
-// pair of its run), every vertex of the larger outline once. The search
-// minimizes it over all starts (the vertex of the smaller outline paired with
-// vertex 0 of the larger one), or over the paths through a known pair, with
-// one dynamic program per start over the band of legal cells: M (M - N + 1)
-// cells a start, N starts, O(M^2 (M - N + 1)) at worst. Searches of more than
-// 2e9 cells are refused at once (`Invalid_argument_error`, naming the size).
-// Ties are broken deterministically: between the two steps into a cell the
-// north-east one wins; between starts whose works agree up to rounding
-// (1e-12 M relative, or both below 1e-24 M), the one whose smaller-outline
-// vertex has the smallest input index.
+// pair of its run), every vertex of the larger outline once, and every pair
+// displaced once. The search minimizes it over all starts (the vertex of the
+// smaller outline paired with vertex 0 of the larger one), or over the paths
+// through a known pair, with one dynamic program per start over the band of
+// legal cells, min(M - N + 1, N + 1) a row. With k_d > 0 the search over all
+// starts is a branch and bound, exact: a lower bound of every step's work
+// (its least over all columns and both kinds) bounds each start before its
+// search and each row of the search from below, and a start is skipped, or
+// its search given up, as soon as it cannot come within the tie tolerance of
+// the best so far. The starts are tried in the order of their bounds (where
+// the first and the last step cost least), which cuts most of the others
+// early (Italy 1:110m to 1:10m: 5 times faster than every start in full);
+// the result is that of searching every start in full, to the last bit
+// (unless three starts tie in a chain, each within the tolerance of the next
+// but the ends not: then the order may decide). With k_d = 0 every start is
+// searched in full, in order, as before. Searches of more than 2e9 cells, counting M (M - N + 1)
+// a start and every start, are refused at once (`Invalid_argument_error`,
+// naming the size). Ties are broken deterministically: between the two steps
+// into a cell the north-east one wins; between starts whose works agree up to
+// rounding (1e-12 M relative, or both below 1e-24 M), the one whose
+// smaller-outline vertex has the smallest input index.
 //
 // The result is laid out exactly as the fuzzy one: one pair per vertex of the
 // larger outline, in its counter-clockwise order, input indices, source
@@ -112,7 +140,30 @@ struct Physical_work_weights {
   /// m_b: extra bending work when an angle's turn changes sign (a convex
   /// vertex becomes reflex or the other way round); finite, >= 0.
   double sign_change = 10;
+  /// k_d: stiffness against displacement, the work of moving a vertex to
+  /// its partner in the input coordinates (see the header comment); finite,
+  /// >= 0. 0, the default, is Sederberg and Greenwood's model, blind to where
+  /// the outlines are (and invariant to moving either);
+  /// `positional_displacement_weight` is the strength chosen for outlines
+  /// that share a frame of reference (`outlines_coincide`).
+  double displacement = 0;
 };
+
+/// k_d for outlines in one frame of reference that lie on each other (two
+/// scales of one coastline: `outlines_coincide`). Chosen by measuring on the
+/// shared shapes: with it, an outline against its copy with every edge split
+/// at its midpoint pairs every vertex with itself (all 47 shapes of the pairs
+/// of ../shared/shapes/pairs.tsv up to 400 vertices, both ways; 9e3 is the
+/// least that does, for Great Britain 1:110m, where an edge of 0.05% of the
+/// perimeter next to an almost straight vertex is the hardest case; without
+/// displacement 26 of the 47 shapes do not); the four generalization pairs
+/// (1:110m to 1:10m) pair vertices 1.3 to 4.7% of the bounding-box diagonal
+/// apart on average, within 4% of the nearest-vertex distance no pairing can
+/// beat (26 to 50% without), and their morphs turn by at most 2 degrees
+/// instead of 47 to 133. Ten times more changes those distances by less than
+/// 3% but weighs shape less: at 3e4 two more of the 47 shapes, against their
+/// copies turned by 20 degrees, are no longer paired vertex to image.
+constexpr double positional_displacement_weight = 1e4;
 
 /// Throws `Invalid_argument_error` unless the weights lie in their domains.
 inline void check_physical_work_weights(const Physical_work_weights& w) {
@@ -125,6 +176,8 @@ inline void check_physical_work_weights(const Physical_work_weights& w) {
   if (!std::isfinite(w.bending) || w.bending < 0) fail("bending (k_b) must be finite and >= 0", w.bending);
   if (!std::isfinite(w.sign_change) || w.sign_change < 0)
     fail("sign_change (m_b) must be finite and >= 0", w.sign_change);
+  if (!std::isfinite(w.displacement) || w.displacement < 0)
+    fail("displacement (k_d) must be finite and >= 0", w.displacement);
   if (!(w.stretch_blend > 0 && w.stretch_blend <= 1))
     fail("stretch_blend (c_s) must lie in (0, 1]; with 0 collapsing an edge would cost infinite work",
          w.stretch_blend);
@@ -142,21 +195,27 @@ inline double physical_correspondence_cells(std::size_t m, std::size_t n, bool k
 }
 
 /// Per vertex of a normalized ring: the length of the edge arriving at it as
-/// a fraction of the perimeter, and its turning angle in (-pi, pi].
+/// a fraction of the perimeter, and its turning angle in (-pi, pi]; and, for
+/// the displacement work, its input coordinates and the perimeter in them.
 struct Physical_outline {
   std::vector<double> arriving_edge;
   std::vector<double> turn;
+  std::vector<double> x, y;
+  double perimeter = 0;
 };
 
 template <class K>
 Physical_outline physical_outline(const CGAL::Polygon_2<K>& ring) {
   const std::size_t n = ring.size();
-  std::vector<double> x(n), y(n);
+  Physical_outline result;
+  std::vector<double>& x = result.x;
+  std::vector<double>& y = result.y;
+  x.resize(n);
+  y.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     x[k] = CGAL::to_double(ring[k].x());
     y[k] = CGAL::to_double(ring[k].y());
   }
-  Physical_outline result;
   result.arriving_edge.resize(n);
   result.turn.resize(n);
   double perimeter = 0;
@@ -165,6 +224,7 @@ Physical_outline physical_outline(const CGAL::Polygon_2<K>& ring) {
     result.arriving_edge[k] = std::hypot(x[k] - x[p], y[k] - y[p]);
     perimeter += result.arriving_edge[k];
   }
+  result.perimeter = perimeter;
   constexpr double pi = 3.14159265358979323846;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t p = k == 0 ? n - 1 : k - 1;
@@ -220,7 +280,7 @@ class Physical_steps {
 public:
   Physical_steps(const Physical_outline& larger, const Physical_outline& smaller, std::size_t row_shift,
                  const Physical_work_weights& w)
-      : m_(larger.turn.size()), n_(smaller.turn.size()), w_(w) {
+      : m_(larger.turn.size()), n_(smaller.turn.size()), w_(w), positional_(w.displacement > 0) {
     edge0_.resize(m_);
     turn0_.resize(m_);
     east_.resize(m_);
@@ -236,38 +296,85 @@ public:
       edge1_[j] = smaller.arriving_edge[j % n_];
       turn1_[j] = smaller.turn[j % n_];
     }
+    if (!positional_) return;
+    // The length scale: the mean perimeter, so that moving both outlines
+    // together (a similarity) leaves the work unchanged.
+    const double scale = 0.5 * (larger.perimeter + smaller.perimeter);
+    displacement_scale_ = w.displacement / (scale * scale);
+    x0_.resize(m_);
+    y0_.resize(m_);
+    for (std::size_t i = 1; i <= m_; ++i) {
+      const std::size_t row = (i + row_shift) % m_;
+      x0_[i - 1] = larger.x[row];
+      y0_[i - 1] = larger.y[row];
+    }
+    x1_ = smaller.x;
+    y1_ = smaller.y;
   }
 
   std::size_t rows() const noexcept { return m_; }
   std::size_t columns() const noexcept { return n_; }
-  /// Work of the east step i (the larger edge collapses, the smaller outline
-  /// holds still).
-  double east(std::size_t i) const { return east_[i - 1]; }
+  /// Work of the east step i into column `column` (< 2N, unreduced): the
+  /// larger edge collapses, the smaller outline holds still.
+  double east(std::size_t i, std::size_t column) const {
+    return positional_ ? east_[i - 1] + displacement(i, column) : east_[i - 1];
+  }
   /// Work of the north-east step i reaching column `column` (< 2N, unreduced).
   double north_east(std::size_t i, std::size_t column) const {
-    return physical_stretching_work(edge0_[i - 1], edge1_[column], w_) +
-           physical_bending_work(turn0_[i - 1], turn1_[column], w_);
+    const double shape = physical_stretching_work(edge0_[i - 1], edge1_[column], w_) +
+                         physical_bending_work(turn0_[i - 1], turn1_[column], w_);
+    return positional_ ? shape + displacement(i, column) : shape;
+  }
+  /// k_d |P - Q|^2 / ell^2 of the pair step i leads into: P its larger
+  /// vertex, Q the smaller vertex `column`.
+  double displacement(std::size_t i, std::size_t column) const {
+    const std::size_t j = column < n_ ? column : column - n_;
+    const double dx = x0_[i - 1] - x1_[j], dy = y0_[i - 1] - y1_[j];
+    return displacement_scale_ * (dx * dx + dy * dy);
+  }
+
+  /// The least work of step i over every column and both kinds of step: a
+  /// lower bound of its work on any path.
+  double least_step(std::size_t i) const {
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < n_; ++j) least = std::min({least, east(i, j), north_east(i, j)});
+    return least;
   }
 
 private:
   std::size_t m_, n_;
   Physical_work_weights w_;
+  bool positional_;
+  double displacement_scale_ = 0;
   std::vector<double> edge0_, turn0_, east_, edge1_, turn1_;
+  std::vector<double> x0_, y0_, x1_, y1_;  // input coordinates, larger ones in step order
 };
 
 /// The least-work legal cyclic path from column `start` in row 0. In row i
 /// the column offset c = j - start lies in [max(0, i - (M - N)), min(i, N)];
-/// D[i][c] = min(D[i-1][c] + east(i), D[i-1][c-1] + north_east(i, start + c)),
-/// ties going to the north-east step; the work is D[M][N]. With `keep_path`
-/// false only the work is computed, in O(N) memory.
-inline Cyclic_path least_work_cyclic_path(const Physical_steps& steps, std::size_t start, bool keep_path) {
+/// D[i][c] = min(D[i-1][c] + east(i, start + c), D[i-1][c-1] + north_east(i,
+/// start + c)), ties going to the north-east step; the work is D[M][N]. With
+/// `keep_path` false only the work is computed, in O(N) memory. With
+/// `remaining` (remaining[i]: a lower bound of the work of steps i + 1..M, as
+/// the sum of `Physical_steps::least_step`), the search gives up
+/// (cost infinity) as soon as every path from this start is sure to cost more
+/// than `give_up_above`: the least work of a row plus what is left at least.
+inline Cyclic_path least_work_cyclic_path(const Physical_steps& steps, std::size_t start, bool keep_path,
+                                          double give_up_above = std::numeric_limits<double>::infinity(),
+                                          const std::vector<double>* remaining = nullptr) {
   constexpr double infinity = std::numeric_limits<double>::infinity();
   const std::size_t m = steps.rows(), n = steps.columns();
   const std::size_t slack = m - n;  // number of east steps
   const auto lowest = [&](std::size_t i) { return i > slack ? i - slack : std::size_t{0}; };
   const auto highest = [&](std::size_t i) { return std::min(i, n); };
   const std::size_t width = slack + 1;
+  // The sums of the search and of the bound round differently: a margin far
+  // below the tie tolerance of the starts (1e-12 M relative).
+  const double rounding = 1.0 - 1e-14 * static_cast<double>(m + 1);
+  const bool may_give_up = remaining != nullptr && give_up_above < infinity;
 
+  Cyclic_path path;
+  path.start = start;
   std::vector<double> previous(n + 1, infinity), current(n + 1, infinity);
   std::vector<bool> came_north_east;  // [(i - 1) * width + c - lowest(i)], one bit a cell
   if (keep_path) came_north_east.assign(m * width, false);
@@ -275,21 +382,21 @@ inline Cyclic_path least_work_cyclic_path(const Physical_steps& steps, std::size
   for (std::size_t i = 1; i <= m; ++i) {
     const std::size_t lo = lowest(i), hi = highest(i);
     const std::size_t previous_lo = lowest(i - 1), previous_hi = highest(i - 1);
-    const double east_work = steps.east(i);
+    double row_least = infinity;
     for (std::size_t c = lo; c <= hi; ++c) {
-      const double east = c <= previous_hi ? previous[c] + east_work : infinity;
+      const double east = c <= previous_hi ? previous[c] + steps.east(i, start + c) : infinity;
       const double north_east =
           c >= 1 && c - 1 >= previous_lo ? previous[c - 1] + steps.north_east(i, start + c) : infinity;
       const bool take_north_east = north_east <= east;
       current[c] = take_north_east ? north_east : east;
+      row_least = std::min(row_least, current[c]);
       if (keep_path && take_north_east) came_north_east[(i - 1) * width + (c - lo)] = true;
     }
     for (std::size_t c = previous_lo; c <= previous_hi; ++c) previous[c] = infinity;
     for (std::size_t c = lo; c <= hi; ++c) previous[c] = current[c];
+    if (may_give_up && (row_least + (*remaining)[i]) * rounding > give_up_above) return path;  // cost infinity
   }
 
-  Cyclic_path path;
-  path.start = start;
   path.cost = previous[n];
   if (!keep_path) return path;
   path.column.assign(m, 0);
@@ -331,8 +438,46 @@ public:
     const std::vector<std::size_t>& starts = search.starts;
     const Physical_steps steps(larger_measures_, smaller_measures_, row_shift, weights_);
     Cyclic_path best;
-    for (std::size_t s : starts) {
-      Cyclic_path candidate = least_work_cyclic_path(steps, s, false);
+    if (starts.size() == 1) {
+      best = least_work_cyclic_path(steps, starts.front(), true);
+      return to_result(best, row_shift);
+    }
+    if (!(weights_.displacement > 0)) {
+      // Sederberg and Greenwood's model: every start in full, in order.
+      // (The bounds below cut little here, and cost as much as the whole
+      // search when M = N.)
+      for (std::size_t s : starts) {
+        Cyclic_path candidate = least_work_cyclic_path(steps, s, false);
+        if (is_better(best, candidate, m)) best = std::move(candidate);
+      }
+      best = least_work_cyclic_path(steps, best.start, true);
+      return to_result(best, row_shift);
+    }
+    // With displacement, a branch and bound over the starts, exact: a start
+    // is skipped, or its search given up, only once it is sure to cost more
+    // than the best so far beyond the tie tolerance, so it could not have
+    // been chosen.
+    std::vector<double> least(m + 1, 0.0), remaining(m + 1, 0.0);
+    for (std::size_t i = 1; i <= m; ++i) least[i] = steps.least_step(i);
+    for (std::size_t i = m; i >= 1; --i) remaining[i - 1] = remaining[i] + least[i];
+    double middle = 0;  // steps 2..M-1
+    for (std::size_t i = 2; i < m; ++i) middle += least[i];
+    const auto start_bound = [&](std::size_t s) {
+      // Step 1 leaves column s, step M ends in it (as column s + N).
+      return std::min(steps.east(1, s), steps.north_east(1, s + 1)) + middle +
+             std::min(steps.east(m, s + n), steps.north_east(m, s + n));
+    };
+    std::vector<double> bound(n);
+    for (std::size_t s : starts) bound[s] = start_bound(s);
+    // The nearest starts are the likely best: tried first, they cut the
+    // others early.
+    std::vector<std::size_t> order = starts;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return bound[a] < bound[b]; });
+    const double rounding = 1.0 - 1e-14 * static_cast<double>(m + 1);
+    for (std::size_t s : order) {
+      const double limit = std::isinf(best.cost) ? best.cost : best.cost + tie_tolerance(best.cost, m);
+      if (bound[s] * rounding > limit) continue;
+      Cyclic_path candidate = least_work_cyclic_path(steps, s, false, limit, &remaining);
       if (is_better(best, candidate, m)) best = std::move(candidate);
     }
     best = least_work_cyclic_path(steps, best.start, true);
@@ -352,9 +497,13 @@ private:
 
   /// Works equal up to rounding (1e-12 M relative, or both below 1e-24 M)
   /// are a tie, going to the start of smallest input index.
+  static double tie_tolerance(double best_cost, std::size_t m) {
+    return 1e-12 * static_cast<double>(m) * std::max(best_cost, 1e-12);
+  }
+
   bool is_better(const Cyclic_path& best, const Cyclic_path& candidate, std::size_t m) const {
     if (std::isinf(best.cost)) return true;
-    const double tolerance = 1e-12 * static_cast<double>(m) * std::max(best.cost, 1e-12);
+    const double tolerance = tie_tolerance(best.cost, m);
     const auto input_of = [&](std::size_t s) { return smaller().input_index[s]; };
     return candidate.cost < best.cost - tolerance ||
            (candidate.cost <= best.cost + tolerance && input_of(candidate.start) < input_of(best.start));
