@@ -66,7 +66,9 @@
 // the Hausdorff distance passed, from 512 points of each boundary (equally
 // spaced by arc length) against every edge of the other, O(m + n); the turn
 // test, only when the mean passed, on both boundaries resampled to 128
-// points, 69 turns. About 0.05 s for the generalization pairs (-O2).
+// points, 69 turns. About 0.03 s for the generalization pairs, 0.01 to 0.08 s
+// for the 1:10m pairs of 7,000 to 23,000 vertices, which the Hausdorff
+// distance settles (-O2).
 //
 // Everything is computed in double on the coordinates as given (a polygon's
 // through `CGAL::to_double`); the rings need not be valid outlines, only
@@ -186,9 +188,9 @@ inline double coincidence_squared_distance(const std::array<double, 2>& p, const
   return dx * dx + dy * dy;
 }
 
-/// The mean over `points` of the distance to the closed ring `ring` (every
-/// edge tried: the rings the rule compares in full are at most a few
-/// thousand points apart from the Hausdorff test's pass).
+/// The mean over `points` of the distance to the closed ring `ring`, every
+/// edge tried: O(points x edges), for the few hundred points the rule
+/// samples, once the Hausdorff distance has passed.
 inline double mean_distance_to_ring(const Coincidence_ring& points, const Coincidence_ring& ring) {
   const std::size_t n = ring.size();
   double sum = 0;
