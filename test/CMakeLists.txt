@@ -8,7 +8,8 @@ add_executable(fuzzymorph_tests
   correspondence_tests.cpp
   interpolation_tests.cpp
   curve_tests.cpp
-  io_tests.cpp)
+  io_tests.cpp
+  triangulation_tests.cpp)
 target_link_libraries(fuzzymorph_tests PRIVATE fuzzymorph::fuzzymorph Boost::unit_test_framework)
 target_compile_definitions(fuzzymorph_tests PRIVATE
   BOOST_TEST_DYN_LINK
@@ -23,7 +24,8 @@ set(suites
   physical_correspondence coincidence_rule
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens
   interpolation_methods frame_validity quality_measures
-  curve_flattening key_points curve_morph kernel_agreement)
+  curve_flattening key_points curve_morph kernel_agreement
+  compatible_triangulation)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)

@@ -23,45 +23,66 @@
 // 1) and every triangle positive in both; the rings themselves are checked
 // simple on input.
 //
-// The algorithm, cheapest first (each step runs only where the previous ones
-// did not finish):
-//  1. Fast path. The constrained Delaunay triangulation (CDT) of the source
-//     ring; if all its triangles are positive in the target, done with no
+// The algorithm, cheapest first. A work list of polygon pairs (index cycles,
+// the whole ring first); each pair goes through these steps until one of
+// them triangulates it or cuts it into smaller pairs:
+//  1. Fast path: the constrained Delaunay triangulation (CDT) of the source
+//     polygon; if all its triangles are positive in the target, done with no
 //     Steiner point. Likewise the target's CDT checked in the source (the
-//     better of the two when both work).
-//  2. Split. The diagonals common to both CDTs are diagonals of both rings;
-//     cutting along all of them gives pairs of corresponding sub-polygons,
-//     each handled on its own, again first by its two restricted CDTs.
+//     better of the two, by smallest angle, when both work).
+//  2. Split: the diagonals common to both CDTs are diagonals of both
+//     polygons; cutting along all of them gives pairs of corresponding
+//     sub-polygons, each with its two restricted CDTs, back to step 1.
 //  3. Compatible ear clipping: cut off, best smallest angle first, a vertex
-//     whose ear is strictly convex and empty (closed triangle, exact) in both.
-//     What is left when no common ear remains is treated anew from step 1
+//     whose ear is strictly convex and empty (closed triangle, exact) in
+//     both. What is left when no common ear remains starts over at step 1
 //     (its CDTs differ from the restricted ones).
-//  4. For small pieces without a common ear (at most
-//     `diagonal_search_limit` vertices), a diagonal valid in both, the most
-//     balanced one, splits the piece; else, if both polygons are star-shaped,
-//     one Steiner point in both kernels and a fan.
-//  5. Always succeeding: B. Aronov, R. Seidel, D. Souvaine, "On compatible
+//  4. Steiner-free splits and single Steiner points, for a pair without a
+//     common ear: a diagonal of one CDT that is also a diagonal of the other
+//     polygon (O(k^2)); for pieces of at most ct_diagonal_search_limit
+//     vertices, any diagonal valid in both (O(k^3) search), the most balanced
+//     first; if both polygons are star-shaped, one Steiner point in both
+//     kernels and a fan.
+//  5. Corresponding interior paths (internal/steiner_paths.h; the link-path
+//     idea of Babikov, Souvaine and Wenger 1997 and Gupta and Wenger 1997):
+//     between two opposite vertices, a polyline through the polygon's CDT
+//     sleeve with few bends in each polygon, as many in both; the bends are
+//     Steiner points and both pairs halve. Used when the overlay of step 6
+//     would need more Steiner points than the piece has vertices.
+//  6. Always succeeding: B. Aronov, R. Seidel, D. Souvaine, "On compatible
 //     triangulations of simple polygons", Computational Geometry 3 (1993)
-//     27-35 — the overlay of both triangulations drawn on a convex polygon
-//     with exact integer vertices (i, i^2), a Steiner point per crossing,
-//     O(k^2) of them for a piece of k vertices (see
-//     internal/overlay_triangulation.h).
-//  6. Improvement (`improve`), in the spirit of V. Surazhsky, C. Gotsman,
+//     27-35 — the overlay of both CDTs drawn on a convex polygon with exact
+//     integer vertices (i, i^2), a Steiner point per crossing, O(k^2) of them
+//     for a piece of k vertices (internal/overlay_triangulation.h). In
+//     practice it only meets pieces of a few vertices.
+//  7. Improvement (`improve`), in the spirit of V. Surazhsky, C. Gotsman,
 //     "High quality compatible triangulations", Engineering with Computers 20
 //     (2004) 147-156: flips of interior edges that raise the smallest angle
 //     (worst of the two embeddings) and keep both new triangles positive in
-//     both, then Laplacian smoothing of the Steiner points where every
-//     incident triangle stays positive (exact) and the smallest angle does
-//     not drop, and flips again.
-// All Steiner points are interior: the overlay's crossings are interior
-// points of diagonals, and the fan's point is in the open kernel.
-// Finally the result is checked exactly; a triangle the rounding of a Steiner
-// point to double turned over is repaired by moving that point into the
-// kernel of its neighbours, and if that fails Compatible_triangulation_error
-// is thrown rather than an invalid result returned.
+//     both; then each Steiner point moves, in each embedding, to the best of
+//     a few candidates (Laplacian steps toward its neighbours' centroid, the
+//     centre of the kernel of its neighbours' polygon) where every incident
+//     triangle stays positive (exact) and their smallest angle does not drop;
+//     flips again, twice. The smallest angle of the whole never drops.
+// Splits never follow a diagonal or path closer than 1e-6 rad to the
+// boundary at its ends or nearer than 1e-9 of the size to a vertex, and ears
+// thinner than 1e-6 rad are not cut: along an almost straight chain (points a
+// rounding error off a line, as arc-length resampling makes them) these would
+// leave needles where no Steiner point has a representable position.
+// All Steiner points are interior: crossings of diagonals, points in an open
+// kernel, and path bends at midpoints of diagonals (paths touch the boundary
+// only at their ends). Every step's output is decided by exact predicates
+// except the rounding of the overlay's rational crossings to double; the
+// result is checked exactly at the end, a triangle the rounding turned over
+// is repaired by moving its Steiner point into the kernel of its neighbours,
+// and if that fails Compatible_triangulation_error is thrown rather than an
+// invalid result returned.
 //
-// Cost: steps 1-2 are O(n log n); ear clipping is O(k r) for a piece of k
-// vertices with r reflex ones; the overlay O(k^2) in its crossings.
+// Cost: steps 1-2 are O(n log n) (CGAL's CDT); ear clipping O(k r) for a
+// piece of k vertices with r reflex ones; step 4 O(k^2); a path O(k) per
+// bend checked exactly; the overlay O(k^2) in its crossings. Measured at -O2
+// (one core, a loaded machine): resampled cow/deer and E/F at 2,000 points
+// about 0.1 s each, the CDT-only cases at 20,000 points about 0.4 s.
 //
 // Errors: Invalid_argument_error when the point counts differ, n < 3, a
 // coordinate is not finite, a ring repeats a point consecutively, is not
@@ -72,7 +93,6 @@
 #define FUZZYMORPH_TRIANGULATION_COMPATIBLE_TRIANGULATION_H
 
 #include <fuzzymorph/exceptions.h>
-#include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/triangulation/internal/compatible_ears.h>
 #include <fuzzymorph/triangulation/internal/improve_triangulation.h>
@@ -194,7 +214,18 @@ struct Compatible_triangulation_log {
   std::size_t star_pieces = 0, star_triangles = 0;
   std::size_t overlay_pieces = 0, overlay_vertices = 0, overlay_largest = 0, overlay_steiner = 0,
               overlay_triangles = 0;
-  std::size_t flips = 0, smoothing_moves = 0, repaired_points = 0;
+  std::size_t flips = 0, smoothing_moves = 0, repaired_points = 0, refinement_points = 0;
+};
+
+/// Optional refinement after the improvement (not used by the public
+/// function, whose results keep their few Steiner points): interior edges of
+/// triangles with a smallest angle below `below_degrees` (worst of the two
+/// embeddings) are split at their midpoints (ct_split_bad_edges), adding at
+/// most `budget_fraction` n + 16 Steiner points, with smoothing and flips
+/// after each round. Off when `below_degrees` is 0.
+struct Ct_refinement {
+  double below_degrees = 0;
+  double budget_fraction = 0.25;
 };
 
 /// Pieces up to this size without a common ear get the O(k^3) diagonal search.
@@ -215,7 +246,7 @@ inline void ct_check_ring(const std::vector<Ct_point>& ring, const char* name) {
   CGAL::Polygon_2<Ct_kernel> polygon;
   for (const auto& p : ring) polygon.push_back(ct_cgal_point(p));
   const Outline_check check = check_outline(polygon);
-  if (!check.is_valid()) throw Invalid_argument_error("compatible triangulation: the " + which + " " + check.reason);
+  if (!check.is_valid()) throw Invalid_argument_error("compatible triangulation: " + which + " ring: " + check.reason);
   if (polygon.orientation() != CGAL::COUNTERCLOCKWISE)
     throw Invalid_argument_error("compatible triangulation: the " + which + " ring is clockwise; give it counter-clockwise");
 }
@@ -232,7 +263,8 @@ struct Ct_task {
 inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_point>& source,
                                                          const std::vector<Ct_point>& target,
                                                          const Compatible_triangulation_options& options,
-                                                         Compatible_triangulation_log* log) {
+                                                         Compatible_triangulation_log* log,
+                                                         const Ct_refinement& refinement = {}) {
   if (source.size() != target.size())
     throw Invalid_argument_error("compatible triangulation: the source has " + std::to_string(source.size()) +
                                  " points and the target " + std::to_string(target.size()) +
@@ -281,9 +313,22 @@ inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_po
       task.target = ct_polygon_cdt(t, task.cycle);
       task.have_triangulations = true;
     }
-    // 1. One polygon's CDT, positive in the other.
-    const bool source_works = ct_all_positive(t, task.cycle, task.source);
-    const bool target_works = ct_all_positive(s, task.cycle, task.target);
+    // 1. One polygon's CDT, positive in the other, and not a needle there
+    // (thinner than ct_min_ear_angle where it was not in its own polygon).
+    const auto works = [&](const std::vector<Ct_triangle>& local, const std::vector<Ct_point>& own,
+                           const std::vector<Ct_point>& other) {
+      for (const auto& tri : local) {
+        const Ct_point &a = other[task.cycle[tri[0]]], &b = other[task.cycle[tri[1]]], &c = other[task.cycle[tri[2]]];
+        if (!ct_left_turn(a, b, c)) return false;
+        const double angle = ct_smallest_angle(a, b, c);
+        if (angle < ct_min_ear_angle &&
+            angle < ct_smallest_angle(own[task.cycle[tri[0]]], own[task.cycle[tri[1]]], own[task.cycle[tri[2]]]))
+          return false;
+      }
+      return true;
+    };
+    const bool source_works = works(task.source, s, t);
+    const bool target_works = works(task.target, t, s);
     if (source_works || target_works) {
       const auto worst = [&](const std::vector<Ct_triangle>& local) {
         double q = 10;
@@ -297,7 +342,19 @@ inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_po
       continue;
     }
     // 2. Cut along the diagonals both CDTs share.
-    const std::vector<Ct_edge> common = ct_common_diagonals(k, task.source, task.target);
+    std::vector<Ct_edge> common = ct_common_diagonals(k, task.source, task.target);
+    {
+      // Not along an almost straight chain: that would cut off a needle.
+      std::vector<Ct_point> ps, pt;
+      for (const std::size_t v : task.cycle) ps.push_back(s[v]), pt.push_back(t[v]);
+      common.erase(std::remove_if(common.begin(), common.end(),
+                                  [&](const Ct_edge& e) {
+                                    return std::min(ct_diagonal_clearance(ps, e.first, e.second),
+                                                    ct_diagonal_clearance(pt, e.first, e.second)) <
+                                           ct_min_diagonal_clearance;
+                                  }),
+                   common.end());
+    }
     if (!common.empty()) {
       std::vector<Ct_piece> pieces = ct_split_along(k, task.source, task.target, common);
       ++stat.common_diagonal_splits, stat.split_pieces += pieces.size();
@@ -401,12 +458,20 @@ inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_po
   if (options.improve) {
     const std::size_t max_flips = 20 * triangles.size() + 1000;
     stat.flips += ct_flip_edges(s, t, triangles, max_flips);
-    if (s.size() > n) {
-      for (int pass = 0; pass < 2; ++pass) {
-        stat.smoothing_moves += ct_smooth_steiner_points(s, n, triangles, 4);
-        stat.smoothing_moves += ct_smooth_steiner_points(t, n, triangles, 4);
-        stat.flips += ct_flip_edges(s, t, triangles, max_flips);
-      }
+    const double refine_below = refinement.below_degrees * M_PI / 180.0;
+    const std::size_t refine_budget =
+        refine_below > 0 ? std::min<std::size_t>(options.max_steiner_points - std::min(options.max_steiner_points, s.size() - n),
+                                                 static_cast<std::size_t>(refinement.budget_fraction * static_cast<double>(n)) + 16)
+                         : 0;
+    std::size_t refined = 0;
+    for (int pass = 0; pass < 6; ++pass) {
+      const std::size_t added = ct_split_bad_edges(s, t, triangles, refine_below, refine_budget - refined);
+      refined += added, stat.refinement_points += added;
+      if (s.size() == n) break;  // nothing to smooth, no flip left to find
+      stat.smoothing_moves += ct_smooth_steiner_points(s, n, triangles, 4);
+      stat.smoothing_moves += ct_smooth_steiner_points(t, n, triangles, 4);
+      stat.flips += ct_flip_edges(s, t, triangles, max_flips);
+      if (added == 0 && pass > 0) break;
     }
   }
   result.triangles.reserve(triangles.size());

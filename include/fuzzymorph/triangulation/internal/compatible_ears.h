@@ -22,6 +22,11 @@
 namespace fuzzymorph {
 namespace internal {
 
+/// Ears with a smaller angle (radians, worst of the two polygons), or whose
+/// new diagonal makes a smaller angle with the edge before or after it, are
+/// left.
+constexpr double ct_min_ear_angle = 1e-6;
+
 /// Triangles cut off by compatible ear clipping (global indices) and what is
 /// left (global indices in ring order; empty when all was triangulated).
 struct Ct_ear_result {
@@ -35,7 +40,10 @@ struct Ct_ear_result {
 /// the current polygon in the closed triangle (a vertex on the new diagonal u-w
 /// would make the rest non-simple). Then u-w is a diagonal of both, and the
 /// rest stays a pair of simple counter-clockwise polygons. The ear with the
-/// largest smallest angle (worst of the two) goes first.
+/// largest smallest angle (worst of the two) goes first. Ears thinner than
+/// ct_min_ear_angle are not cut: along an almost straight chain (points a
+/// rounding error off a line) they would leave needles behind, where the
+/// Steiner points a later step needs may have no representable position.
 ///
 /// Only vertices that are not strictly convex can lie in an ear (a vertex in
 /// the triangle implies a reflex one there, as in FIST and earcut), and
@@ -70,6 +78,21 @@ inline Ct_ear_result ct_clip_compatible_ears(const std::vector<Ct_point>& source
     ++stamp[i];
     if (reflex[0][i] || reflex[1][i]) return;
     const std::size_t u = prev[i], w = next[i];
+    const double quality = std::min(ct_smallest_angle(p[0][u], p[0][i], p[0][w]),
+                                    ct_smallest_angle(p[1][u], p[1][i], p[1][w]));
+    if (quality < ct_min_ear_angle) return;
+    // The new diagonal u-w must not continue the edge before u or after w
+    // almost straight: that is how a chain of almost collinear points gets
+    // closed into a needle.
+    for (std::size_t e = 0; e < 2; ++e) {
+      const auto angle = [&](const Ct_point& o, const Ct_point& a, const Ct_point& b) {
+        const double ax = a[0] - o[0], ay = a[1] - o[1], bx = b[0] - o[0], by = b[1] - o[1];
+        return std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+      };
+      if (angle(p[e][u], p[e][w], p[e][prev[u]]) < ct_min_ear_angle ||
+          angle(p[e][w], p[e][u], p[e][next[w]]) < ct_min_ear_angle)
+        return;
+    }
     for (std::size_t e = 0; e < 2; ++e) {
       const Ct_point &a = p[e][u], &b = p[e][i], &c = p[e][w];
       const double xmin = std::min({a[0], b[0], c[0]}), xmax = std::max({a[0], b[0], c[0]});
@@ -84,8 +107,6 @@ inline Ct_ear_result ct_clip_compatible_ears(const std::vector<Ct_point>& source
         }
       }
     }
-    const double quality = std::min(ct_smallest_angle(p[0][u], p[0][i], p[0][w]),
-                                    ct_smallest_angle(p[1][u], p[1][i], p[1][w]));
     ears.emplace(quality, i, stamp[i]);
   };
   for (std::size_t i = 0; i < k; ++i) evaluate(i);
@@ -155,7 +176,8 @@ inline std::optional<Ct_edge> ct_find_common_diagonal(const std::vector<Ct_point
     for (std::size_t i = 0; i < (2 * gap == k ? gap : k); ++i) {
       const std::size_t j = (i + gap) % k;
       if (std::min(ct_diagonal_clearance(ps, i, j), ct_diagonal_clearance(pt, i, j)) < ct_min_diagonal_clearance) continue;
-      if (ct_is_diagonal(ps, i, j) && ct_is_diagonal(pt, i, j)) return Ct_edge(std::min(i, j), std::max(i, j));
+      if (ct_is_diagonal(ps, i, j) && ct_is_diagonal(pt, i, j) && ct_clear_diagonal(ps, i, j) && ct_clear_diagonal(pt, i, j))
+        return Ct_edge(std::min(i, j), std::max(i, j));
     }
   return std::nullopt;
 }
@@ -185,7 +207,8 @@ inline std::optional<Ct_edge> ct_find_transferable_diagonal(const std::vector<Ct
     const bool in_target = edge.first < edge.second;
     const std::size_t u = std::min(edge.first, edge.second), v = std::max(edge.first, edge.second);
     if (std::min(ct_diagonal_clearance(ps, u, v), ct_diagonal_clearance(pt, u, v)) < ct_min_diagonal_clearance) continue;
-    if (ct_is_diagonal(in_target ? pt : ps, u, v)) return Ct_edge(u, v);
+    if (ct_is_diagonal(in_target ? pt : ps, u, v) && ct_clear_diagonal(ps, u, v) && ct_clear_diagonal(pt, u, v))
+      return Ct_edge(u, v);
   }
   return std::nullopt;
 }

@@ -108,6 +108,9 @@ inline void ct_overlay_triangulation(std::vector<Ct_point>& source, std::vector<
                                      std::vector<Ct_triangle>& out) {
   using Rational = CGAL::Exact_rational;
   using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+  // Exact integer cross products below need 64 bits, and mpq_class (CGAL
+  // with GMPXX) takes long, not long long.
+  static_assert(sizeof(long) >= 8, "the overlay needs a 64-bit long");
   const std::size_t k = cycle.size();
   if (k > 1'000'000) ct_internal_error("a piece of more than 10^6 vertices for the overlay");
   const std::vector<Ct_edge> a_chords = ct_diagonals(k, source_triangles), b_chords = ct_diagonals(k, target_triangles);
@@ -125,8 +128,8 @@ inline void ct_overlay_triangulation(std::vector<Ct_point>& source, std::vector<
   };
   std::vector<Crossing> crossings;
   const auto q = [](std::size_t i) {
-    const auto x = static_cast<long long>(i);
-    return std::pair<long long, long long>(x, x * x);
+    const auto x = static_cast<long>(i);
+    return std::pair<long, long>(x, x * x);
   };
   for (std::size_t c = 0; c < a_chords.size(); ++c) {
     const auto [a1, a2] = a_chords[c];
@@ -139,10 +142,10 @@ inline void ct_overlay_triangulation(std::vector<Ct_point>& source, std::vector<
         // Q_a1 + t r = Q_b1 + s p, solved by cross products (|value| <= 2 k^3, exact in 64 bits).
         const auto [b1, b2] = b_chords[d];
         const auto qa1 = q(a1), qa2 = q(a2), qb1 = q(b1), qb2 = q(b2);
-        const long long rx = qa2.first - qa1.first, ry = qa2.second - qa1.second;
-        const long long px = qb2.first - qb1.first, py = qb2.second - qb1.second;
-        const long long wx = qb1.first - qa1.first, wy = qb1.second - qa1.second;
-        const long long denominator = rx * py - ry * px;
+        const long rx = qa2.first - qa1.first, ry = qa2.second - qa1.second;
+        const long px = qb2.first - qb1.first, py = qb2.second - qb1.second;
+        const long wx = qb1.first - qa1.first, wy = qb1.second - qa1.second;
+        const long denominator = rx * py - ry * px;
         if (denominator == 0) ct_internal_error("crossing chords are parallel");
         crossings.push_back({c, d, Rational(wx * py - wy * px) / Rational(denominator),
                              Rational(wx * ry - wy * rx) / Rational(denominator)});
@@ -193,7 +196,8 @@ inline void ct_overlay_triangulation(std::vector<Ct_point>& source, std::vector<
     cdt.insert_constraint(handle[from], handle[chord.second]);
   };
   for (std::size_t c = 0; c < a_chords.size(); ++c) chain(a_chords[c], on_a[c], true);
-  for (std::size_t c = 0; c < b_chords.size(); ++c) chain(b_chords[c], on_b[c], false);
+  for (std::size_t c = 0; c < b_chords.size(); ++c)  // a chord of both crosses nothing: inserted once
+    if (!std::binary_search(a_chords.begin(), a_chords.end(), b_chords[c])) chain(b_chords[c], on_b[c], false);
 
   // Steiner points: exact rationals, rounded to double once.
   const std::size_t base = source.size();

@@ -90,7 +90,39 @@ inline double ct_diagonal_clearance(const std::vector<Ct_point>& p, std::size_t 
 
 /// Diagonals closer than this (radians) to an edge at their ends are not
 /// used to split pieces.
-constexpr double ct_min_diagonal_clearance = 1e-3;
+constexpr double ct_min_diagonal_clearance = 1e-6;
+
+/// Segments of a split passing closer than this, relative to the polygon's
+/// size, to a vertex are not used either (the needles again).
+constexpr double ct_min_relative_distance = 1e-9;
+
+/// The distance from every vertex of p except `va` and `vb` to segment a-b is
+/// at least `min_distance`.
+inline bool ct_clear_of_vertices(const std::vector<Ct_point>& p, const Ct_point& a, std::size_t va,
+                                 const Ct_point& b, std::size_t vb, double min_distance) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], length2 = dx * dx + dy * dy;
+  for (std::size_t v = 0; v < p.size(); ++v) {
+    if (v == va || v == vb) continue;
+    const double px = p[v][0] - a[0], py = p[v][1] - a[1];
+    const double s = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
+    if (std::hypot(px - s * dx, py - s * dy) < min_distance) return false;
+  }
+  return true;
+}
+
+/// The size of p: the diagonal of its bounding box.
+inline double ct_polygon_size(const std::vector<Ct_point>& p) {
+  double xmin = p[0][0], xmax = xmin, ymin = p[0][1], ymax = ymin;
+  for (const auto& q : p)
+    xmin = std::min(xmin, q[0]), xmax = std::max(xmax, q[0]), ymin = std::min(ymin, q[1]), ymax = std::max(ymax, q[1]);
+  return std::hypot(xmax - xmin, ymax - ymin);
+}
+
+/// Diagonal i-j of p is far enough from the boundary to split along.
+inline bool ct_clear_diagonal(const std::vector<Ct_point>& p, std::size_t i, std::size_t j) {
+  return ct_diagonal_clearance(p, i, j) >= ct_min_diagonal_clearance &&
+         ct_clear_of_vertices(p, p[i], i, p[j], j, ct_min_relative_distance * ct_polygon_size(p));
+}
 
 /// The constrained Delaunay triangulation of the polygon `cycle` (indices into
 /// `points`), its k - 2 triangles in cycle-local indices. The faces inside are

@@ -9,11 +9,13 @@
 // homeomorphisms of polygons with holes" (CCCG 1997) and A. Gupta, R. Wenger,
 // "Constructing piecewise linear homeomorphisms of simple polygons" (J.
 // Algorithms 1997), with a simple path: through the sleeve of triangles of the
-// polygon's CDT between i and j, bending at midpoints of the diagonals it
-// crosses, then straightened greedily (a bend is dropped while the segment
-// that skips it stays inside). Each bend lies on a diagonal that separates the
-// rest of the path before it from the rest after it, so the path is simple;
-// every path is nevertheless checked exactly before use.
+// polygon's CDT between i and j, bending at midpoints of diagonals it
+// crosses, chosen greedily (from each bend the farthest midpoint a segment
+// reaches through the sleeve, found with the funnel of directions through
+// the diagonals in O(1) per diagonal). Each bend lies on a diagonal that
+// separates the path before it from the path after it, so the path is
+// simple; every path is nevertheless checked exactly (inside, simple, clear
+// of the boundary) before use.
 #ifndef FUZZYMORPH_TRIANGULATION_INTERNAL_STEINER_PATHS_H
 #define FUZZYMORPH_TRIANGULATION_INTERNAL_STEINER_PATHS_H
 
@@ -54,6 +56,33 @@ inline bool ct_valid_path(const std::vector<Ct_point>& p, std::size_t i, std::si
   return true;
 }
 
+/// The path i, bends..., j keeps clear of the boundary (as
+/// ct_clear_diagonal: angles at i and j, distances to the vertices) and does
+/// not turn back on itself sharply at a bend.
+inline bool ct_clear_path(const std::vector<Ct_point>& p, std::size_t i, std::size_t j,
+                          const std::vector<Ct_point>& bends) {
+  std::vector<Ct_point> path{p[i]};
+  path.insert(path.end(), bends.begin(), bends.end());
+  path.push_back(p[j]);
+  const std::size_t k = p.size();
+  const auto angle = [](const Ct_point& o, const Ct_point& a, const Ct_point& b) {
+    const double ax = a[0] - o[0], ay = a[1] - o[1], bx = b[0] - o[0], by = b[1] - o[1];
+    return std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+  };
+  for (const std::size_t c : {(i + 1) % k, (i + k - 1) % k})
+    if (angle(p[i], path[1], p[c]) < ct_min_diagonal_clearance) return false;
+  for (const std::size_t c : {(j + 1) % k, (j + k - 1) % k})
+    if (angle(p[j], path[path.size() - 2], p[c]) < ct_min_diagonal_clearance) return false;
+  for (std::size_t b = 1; b + 1 < path.size(); ++b)
+    if (angle(path[b], path[b - 1], path[b + 1]) < ct_min_diagonal_clearance) return false;
+  const double min_distance = ct_min_relative_distance * ct_polygon_size(p);
+  for (std::size_t s = 0; s + 1 < path.size(); ++s)
+    if (!ct_clear_of_vertices(p, path[s], s == 0 ? i : ct_no_vertex, path[s + 1], s + 2 == path.size() ? j : ct_no_vertex,
+                              min_distance))
+      return false;
+  return true;
+}
+
 /// Bends of an interior path from vertex i to vertex j of polygon p (local
 /// points) through the sleeve of its triangulation `triangles` (local), or
 /// none if the path fails the exact check.
@@ -82,31 +111,60 @@ inline std::optional<std::vector<Ct_point>> ct_interior_path(const std::vector<C
     }
   }
   if (end == none) return std::nullopt;
-  // The diagonals crossed, from j's side back to i's, then reversed.
-  std::vector<Ct_point> candidates;
-  for (std::size_t t = end; from[t] != t; t = from[t]) {
-    const Ct_triangle& a = triangles[t];
-    const Ct_triangle& b = triangles[from[t]];
-    std::vector<std::size_t> shared;
-    for (const std::size_t v : a)
-      if (has(b, v)) shared.push_back(v);
-    if (shared.size() != 2) return std::nullopt;
-    candidates.push_back({(p[shared[0]][0] + p[shared[1]][0]) / 2, (p[shared[0]][1] + p[shared[1]][1]) / 2});
+  // The diagonals crossed, from i's side to j's, as (left, right) seen
+  // walking from i: the (head, tail) of the edge in the triangle walked out of.
+  std::vector<std::size_t> sleeve;
+  for (std::size_t t = end; ; t = from[t]) {
+    sleeve.push_back(t);
+    if (from[t] == t) break;
   }
-  std::reverse(candidates.begin(), candidates.end());
-  // Straighten: from each bend, go on to the farthest next candidate still
-  // reachable by one segment inside (growing forward while it is).
+  std::reverse(sleeve.begin(), sleeve.end());
+  std::vector<Ct_edge> crossed;  // (left, right)
+  for (std::size_t s = 0; s + 1 < sleeve.size(); ++s) {
+    const Ct_triangle& a = triangles[sleeve[s]];
+    const Ct_triangle& b = triangles[sleeve[s + 1]];
+    bool found = false;
+    for (std::size_t e = 0; e < 3 && !found; ++e)
+      if (has(b, a[e]) && has(b, a[(e + 1) % 3])) crossed.emplace_back(a[(e + 1) % 3], a[e]), found = true;
+    if (!found) return std::nullopt;
+  }
+  const std::size_t m = crossed.size();
+  std::vector<Ct_point> middle(m);
+  for (std::size_t c = 0; c < m; ++c)
+    middle[c] = {(p[crossed[c].first][0] + p[crossed[c].second][0]) / 2,
+                 (p[crossed[c].first][1] + p[crossed[c].second][1]) / 2};
+  // Greedy, from each bend the farthest diagonal midpoint a segment reaches
+  // through the sleeve. From `current`, strictly before each diagonal c in
+  // turn, the directions through all of them form a wedge bounded by the
+  // tightest left and right ends; a point strictly inside it is reached
+  // crossing every diagonal in order (the ray enters each triangle of the
+  // sleeve from outside, through the diagonal before it, and a convex
+  // triangle is entered once), so the segment stays in the sleeve.
   std::vector<Ct_point> bends;
   Ct_point current = p[i];
-  std::size_t current_vertex = i, next = 0;
+  std::size_t next = 0;  // first diagonal not yet behind `current`
   while (true) {
-    if (ct_segment_inside(p, current, current_vertex, p[j], j)) break;
-    if (next >= candidates.size()) return std::nullopt;
-    std::size_t reach = next;
-    while (reach + 1 < candidates.size() && ct_segment_inside(p, current, current_vertex, candidates[reach + 1], ct_no_vertex))
-      ++reach;
-    bends.push_back(candidates[reach]);
-    current = candidates[reach], current_vertex = ct_no_vertex, next = reach + 1;
+    std::size_t left = 0, right = 0, c = next, reach = ct_no_vertex;
+    const auto in_wedge = [&](const Ct_point& q) {
+      return ct_orientation(current, p[left], q) == CGAL::RIGHT_TURN &&
+             ct_orientation(current, p[right], q) == CGAL::LEFT_TURN;
+    };
+    for (; c < m; ++c) {
+      const std::size_t l = crossed[c].first, r = crossed[c].second;
+      if (ct_orientation(p[r], p[l], current) != CGAL::LEFT_TURN) break;  // not before c
+      if (c == next) {
+        left = l, right = r;
+      } else {
+        if (ct_orientation(current, p[left], p[l]) == CGAL::RIGHT_TURN) left = l;
+        if (ct_orientation(current, p[right], p[r]) == CGAL::LEFT_TURN) right = r;
+      }
+      if (ct_orientation(current, p[right], p[left]) != CGAL::LEFT_TURN) break;  // the wedge closed
+      if (in_wedge(middle[c])) reach = c;
+    }
+    if (c == m && (next == m || in_wedge(p[j]))) break;  // j is reached
+    if (reach == ct_no_vertex) return std::nullopt;
+    bends.push_back(middle[reach]);
+    current = middle[reach], next = reach + 1;
   }
   if (!ct_valid_path(p, i, j, bends)) return std::nullopt;
   return bends;
@@ -170,6 +228,7 @@ inline std::optional<Ct_path_split> ct_find_path_split(const std::vector<Ct_poin
     split.source_bends = ct_subdivide_path(ps[i], ps[j], *in_source, m);
     split.target_bends = ct_subdivide_path(pt[i], pt[j], *in_target, m);
     if (!ct_valid_path(ps, i, j, split.source_bends) || !ct_valid_path(pt, i, j, split.target_bends)) continue;
+    if (!ct_clear_path(ps, i, j, split.source_bends) || !ct_clear_path(pt, i, j, split.target_bends)) continue;
     best = std::move(split);
   }
   return best;

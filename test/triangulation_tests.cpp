@@ -1,0 +1,512 @@
+// Compatible triangulations of two corresponding rings
+// (fuzzymorph/triangulation/compatible_triangulation.h): the exact checker,
+// hard pairs, real outlines resampled to one count, bad input, the Steiner
+// limit, and the overlay fallback on its own.
+#include "test_support.h"
+
+#include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/triangulation/compatible_triangulation.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace fuzzymorph;
+using namespace fuzzymorph::test;
+
+namespace {
+
+using Point = std::array<double, 2>;
+using Triangle = std::array<std::size_t, 3>;
+
+// A spiral strip of n points: the outer arm out to `turns` turns, the inner
+// arm back (the radius grows by 1 per turn, the strip is 0.45 wide).
+Ring spiral_ring(std::size_t n, double turns) {
+  const std::size_t out = n / 2, back = n - out;
+  const double end = 2 * M_PI * turns;
+  Ring ring;
+  for (std::size_t i = 0; i < out; ++i) {
+    const double a = end * static_cast<double>(i) / static_cast<double>(out - 1);
+    const double r = 1 + a / (2 * M_PI) + 0.45;
+    ring.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  for (std::size_t i = 0; i < back; ++i) {
+    const double a = end * (1 - static_cast<double>(i) / static_cast<double>(back - 1));
+    const double r = 1 + a / (2 * M_PI);
+    ring.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  return ring;
+}
+
+// A comb: a bar and `teeth` parallelogram teeth 4 high whose tops are shifted
+// by `lean` (to the right when positive).
+Ring comb_ring(std::size_t teeth, double lean) {
+  Ring ring{{0, 0}, {static_cast<double>(teeth), 0}};
+  for (std::size_t i = teeth; i-- > 0;) {
+    const double x = static_cast<double>(i) + 0.25;
+    ring.push_back({x + 0.5, 1});
+    ring.push_back({x + 0.5 + lean, 5});
+    ring.push_back({x + lean, 5});
+    ring.push_back({x, 1});
+  }
+  return ring;
+}
+
+// x -> -x with the ring order reversed to stay counter-clockwise: point k is
+// the mirror image of point (n - k) % n.
+Ring mirrored(const Ring& ring) {
+  Ring out;
+  const std::size_t n = ring.size();
+  for (std::size_t k = 0; k < n; ++k) out.push_back({-ring[(n - k) % n][0], ring[(n - k) % n][1]});
+  return out;
+}
+
+Ring star_ring(std::size_t tips, double inner) {
+  Ring ring;
+  for (std::size_t k = 0; k < 2 * tips; ++k) {
+    const double a = M_PI * static_cast<double>(k) / static_cast<double>(tips);
+    const double r = k % 2 ? inner : 1.0;
+    ring.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  return ring;
+}
+
+// `count` points at equal arc length along the closed ring, from its lowest
+// (then leftmost) vertex.
+Ring resample(const Ring& ring, std::size_t count) {
+  const std::size_t n = ring.size();
+  std::size_t start = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (ring[k][1] < ring[start][1] || (ring[k][1] == ring[start][1] && ring[k][0] < ring[start][0])) start = k;
+  std::vector<double> length(n + 1, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point& a = ring[(start + k) % n];
+    const Point& b = ring[(start + k + 1) % n];
+    length[k + 1] = length[k] + std::hypot(b[0] - a[0], b[1] - a[1]);
+  }
+  Ring out;
+  std::size_t edge = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double s = length[n] * static_cast<double>(i) / static_cast<double>(count);
+    while (length[edge + 1] < s) ++edge;
+    const Point& a = ring[(start + edge) % n];
+    const Point& b = ring[(start + edge + 1) % n];
+    const double f = (s - length[edge]) / (length[edge + 1] - length[edge]);
+    out.push_back({a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])});
+  }
+  return out;
+}
+
+bool left_turn(const Point& a, const Point& b, const Point& c) {
+  return CGAL::orientation(Epick::Point_2(a[0], a[1]), Epick::Point_2(b[0], b[1]), Epick::Point_2(c[0], c[1])) ==
+         CGAL::LEFT_TURN;
+}
+
+// The test's own check, apart from is_compatible_triangulation: the ring
+// points kept in place and order, every triangle counter-clockwise in both,
+// Steiner points used, and the triangle count of a disk (n - 2 + 2 s for s
+// interior points); the areas of the triangles add up to the ring's (no
+// overlap, no gap, up to rounding).
+void check_independently(const Compatible_triangulation& t, const Ring& source, const Ring& target) {
+  BOOST_TEST_REQUIRE(t.boundary_points == source.size());
+  BOOST_TEST_REQUIRE(t.source.size() == t.target.size());
+  for (std::size_t k = 0; k < source.size(); ++k) {
+    BOOST_TEST_REQUIRE((t.source[k] == source[k]));
+    BOOST_TEST_REQUIRE((t.target[k] == target[k]));
+  }
+  BOOST_TEST(t.triangles.size() == source.size() - 2 + 2 * t.steiner_points());
+  std::size_t bad = 0;
+  std::vector<char> used(t.source.size(), 0);
+  for (const auto& tri : t.triangles) {
+    for (const std::size_t v : tri) {
+      BOOST_TEST_REQUIRE(v < t.source.size());
+      used[v] = 1;
+    }
+    if (!left_turn(t.source[tri[0]], t.source[tri[1]], t.source[tri[2]]) ||
+        !left_turn(t.target[tri[0]], t.target[tri[1]], t.target[tri[2]]))
+      ++bad;
+  }
+  BOOST_TEST(bad == 0u);
+  BOOST_TEST((std::count(used.begin(), used.end(), 0) == 0));
+  for (const auto* side : {&t.source, &t.target}) {
+    const Ring& ring = side == &t.source ? source : target;
+    double ring_area = 0, sum = 0;
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Point& a = ring[k];
+      const Point& b = ring[(k + 1) % ring.size()];
+      ring_area += (a[0] * b[1] - b[0] * a[1]) / 2;
+    }
+    for (const auto& tri : t.triangles) {
+      const Point &a = (*side)[tri[0]], &b = (*side)[tri[1]], &c = (*side)[tri[2]];
+      sum += ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    }
+    BOOST_TEST(sum == ring_area, boost::test_tools::tolerance(1e-9));
+  }
+}
+
+struct Run {
+  Compatible_triangulation result;
+  internal::Compatible_triangulation_log log;
+  double milliseconds = 0;
+};
+
+Run run(const std::string& name, const Ring& source, const Ring& target, Compatible_triangulation_options options = {}) {
+  Run r;
+  const auto start = std::chrono::steady_clock::now();
+  r.result = internal::compatible_triangulation(source, target, options, &r.log);
+  r.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const Triangulation_quality q = triangulation_quality(r.result);
+  const auto& l = r.log;
+  BOOST_TEST_MESSAGE(name << ": n " << source.size() << ", Steiner " << r.result.steiner_points() << ", triangles "
+                          << r.result.triangles.size() << ", smallest angle " << q.smallest_angle_degrees
+                          << ", mean smallest " << q.mean_smallest_angle_degrees << ", " << r.milliseconds
+                          << " ms; CDT pieces " << l.cdt_pieces << " (" << l.cdt_triangles << " triangles), "
+                          << l.split_pieces << " pieces from " << l.common_diagonal_splits << " common-diagonal cuts, "
+                          << l.ear_triangles << " ear triangles, " << l.diagonal_splits << " diagonal splits, "
+                          << l.path_splits << " path splits (" << l.path_steiner << " Steiner), " << l.star_pieces
+                          << " star fans, " << l.overlay_pieces << " overlays (" << l.overlay_steiner
+                          << " Steiner, largest piece " << l.overlay_largest << "), flips " << l.flips << ", moves "
+                          << l.smoothing_moves);
+  BOOST_TEST(is_compatible_triangulation(r.result));
+  check_independently(r.result, source, target);
+  return r;
+}
+
+// The CDT of a ring computed here: CGAL's, faces kept when their centroid is
+// inside the ring.
+std::set<Triangle> reference_cdt(const Ring& ring) {
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, Epick>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<Epick>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Epick, CGAL::Triangulation_data_structure_2<Vb, Fb>>;
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> v;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    v.push_back(cdt.insert(Epick::Point_2(ring[k][0], ring[k][1])));
+    v.back()->info() = k;
+  }
+  for (std::size_t k = 0; k < ring.size(); ++k) cdt.insert_constraint(v[k], v[(k + 1) % ring.size()]);
+  const CGAL::Polygon_2<Epick> polygon = to_polygon<Epick>(ring);
+  std::set<Triangle> out;
+  for (const auto f : cdt.finite_face_handles()) {
+    const Epick::Point_2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    if (polygon.bounded_side(c) != CGAL::ON_BOUNDED_SIDE) continue;
+    Triangle t{f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    out.insert(t);
+  }
+  return out;
+}
+
+std::set<Triangle> normalized(const std::vector<Triangle>& triangles) {
+  std::set<Triangle> out;
+  for (Triangle t : triangles) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    out.insert(t);
+  }
+  return out;
+}
+
+template <class F>
+void expect_invalid_argument(F f, const std::string& fragment) {
+  try {
+    f();
+    BOOST_ERROR("no Invalid_argument_error; expected one mentioning '" << fragment << "'");
+  } catch (const Invalid_argument_error& e) {
+    BOOST_TEST_INFO("message: " << e.what());
+    BOOST_TEST(std::string(e.what()).find(fragment) != std::string::npos);
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(compatible_triangulation)
+
+BOOST_AUTO_TEST_CASE(the_check_accepts_results_and_rejects_corrupted_ones) {
+  std::mt19937 random(11);
+  const Ring a = random_star_polygon(40, random), b = random_star_polygon(40, random);
+  const Compatible_triangulation good = run("random stars 40", a, b).result;
+  BOOST_TEST_REQUIRE(is_compatible_triangulation(good));
+  BOOST_TEST_REQUIRE(good.triangles.size() > 3u);
+  for (std::size_t which = 0; which < good.triangles.size(); which += 7) {
+    Compatible_triangulation flipped = good;
+    std::swap(flipped.triangles[which][1], flipped.triangles[which][2]);
+    BOOST_TEST(!is_compatible_triangulation(flipped));
+    Compatible_triangulation missing = good;
+    missing.triangles.erase(missing.triangles.begin() + static_cast<std::ptrdiff_t>(which));
+    BOOST_TEST(!is_compatible_triangulation(missing));
+    Compatible_triangulation duplicated = good;
+    duplicated.triangles.push_back(good.triangles[which]);
+    BOOST_TEST(!is_compatible_triangulation(duplicated));
+    Compatible_triangulation rotated_copy = good;  // the same triangle, its vertices rotated
+    const auto& t = good.triangles[which];
+    rotated_copy.triangles.push_back({t[1], t[2], t[0]});
+    BOOST_TEST(!is_compatible_triangulation(rotated_copy));
+  }
+  Compatible_triangulation out_of_range = good;
+  out_of_range.triangles[0][0] = good.source.size();
+  BOOST_TEST(!is_compatible_triangulation(out_of_range));
+  Compatible_triangulation sizes = good;
+  sizes.target.push_back({0, 0});
+  BOOST_TEST(!is_compatible_triangulation(sizes));
+  // A point moved so that its triangles overlap their neighbours in the target.
+  Compatible_triangulation moved = good;
+  moved.target[0] = {-moved.target[0][0] * 3, -moved.target[0][1] * 3};
+  BOOST_TEST(!is_compatible_triangulation(moved));
+  // A Steiner point no triangle uses (the Euler characteristic of a disk).
+  Compatible_triangulation isolated = good;
+  isolated.source.push_back({0, 0}), isolated.target.push_back({0, 0});
+  BOOST_TEST(!is_compatible_triangulation(isolated));
+  // The ring's outside of an edge: a fan over the reversed ring of a triangle.
+  Compatible_triangulation reversed_ring;
+  reversed_ring.source = reversed_ring.target = {{0, 0}, {0, 1}, {1, 0}};
+  reversed_ring.boundary_points = 3;
+  reversed_ring.triangles = {{0, 2, 1}};
+  BOOST_TEST(!is_compatible_triangulation(reversed_ring));
+  reversed_ring.source = reversed_ring.target = {{0, 0}, {1, 0}, {0, 1}};
+  reversed_ring.triangles = {{0, 1, 2}};
+  BOOST_TEST(is_compatible_triangulation(reversed_ring));
+}
+
+BOOST_AUTO_TEST_CASE(identical_rings_give_the_cdt_with_no_steiner_point) {
+  std::mt19937 random(5);
+  for (const std::size_t n : {3u, 4u, 12u, 97u, 500u}) {
+    const Ring ring = n == 4 ? Ring{{0, 0}, {2, 0}, {2, 1}, {0, 1.5}} : random_star_polygon(n, random);
+    for (const bool improve : {false, true}) {
+      Compatible_triangulation_options options;
+      options.improve = improve;
+      const Run r = run("identical " + std::to_string(n), ring, ring, options);
+      BOOST_TEST(r.result.steiner_points() == 0u);
+      BOOST_TEST(r.log.flips == 0u);
+      BOOST_TEST((normalized(r.result.triangles) == reference_cdt(ring)));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(any_triangulation_fits_a_convex_ring) {
+  // A spiral and a star against convex rings of the same count: the fast path.
+  const Run spiral = run("spiral vs convex", spiral_ring(200, 2), regular_polygon(200));
+  BOOST_TEST(spiral.result.steiner_points() == 0u);
+  BOOST_TEST(spiral.log.cdt_pieces == 1u);
+  const Run star = run("star vs convex", star_ring(30, 0.3), regular_polygon(60));
+  BOOST_TEST(star.result.steiner_points() == 0u);
+  const Run back = run("convex vs spiral", regular_polygon(200), spiral_ring(200, 2));
+  BOOST_TEST(back.result.steiner_points() == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(spirals_wound_differently) {
+  run("spiral 2 turns vs 1 turn", spiral_ring(200, 2), spiral_ring(200, 1));
+  run("spiral 3 turns vs 0.5 turn", spiral_ring(300, 3), spiral_ring(300, 0.5));
+  run("spiral vs its mirror image", spiral_ring(200, 2), mirrored(spiral_ring(200, 2)));
+  run("spiral 3 turns vs its mirror image", spiral_ring(600, 3), mirrored(spiral_ring(600, 3)));
+}
+
+BOOST_AUTO_TEST_CASE(combs_leaning_the_other_way) {
+  // The CDT of one comb cuts each tooth by the diagonal the other comb's
+  // tooth turns over.
+  const Run small = run("comb 20 leaning", comb_ring(20, 1.5), comb_ring(20, -1.5));
+  const Run large = run("comb 200 leaning", comb_ring(200, 3), comb_ring(200, -3));
+  const Run upright = run("comb upright vs leaning", comb_ring(50, 0), comb_ring(50, 2.5));
+  BOOST_TEST(small.result.steiner_points() == 0u);
+  BOOST_TEST(large.result.steiner_points() == 0u);
+  BOOST_TEST(upright.result.steiner_points() == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(polygons_and_their_mirror_images) {
+  std::mt19937 random(3);
+  for (const std::size_t n : {8u, 30u, 150u}) {
+    const Ring ring = random_star_polygon(n, random);
+    run("random star " + std::to_string(n) + " vs mirror", ring, mirrored(ring));
+  }
+  const Ring cow = load_ring("icon_cow");
+  run("cow vs mirror", cow, mirrored(cow));
+  const Ring e = load_ring("glyph_sans_E");
+  run("E vs mirror", e, mirrored(e));
+}
+
+BOOST_AUTO_TEST_CASE(an_l_and_a_t_of_equal_count) {
+  const Ring l{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const Ring t{{1, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {0, 3}, {0, 2}, {1, 2}};
+  for (const std::size_t n : {8u, 24u, 40u, 400u}) run("L vs T " + std::to_string(n), resample(l, n), resample(t, n));
+  // The L with two points added on its edges, against the T as it is.
+  run("L + 2 vs T", {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 3}, {0, 3}, {0, 1.5}}, t);
+}
+
+BOOST_AUTO_TEST_CASE(random_star_shaped_pairs) {
+  std::mt19937 random(7);
+  std::size_t steiner = 0;
+  for (const std::size_t n : {5u, 10u, 20u, 50u, 100u, 300u, 1000u}) {
+    for (int repeat = 0; repeat < (n <= 50 ? 6 : 2); ++repeat) {
+      const Ring a = random_star_polygon(n, random), b = random_star_polygon(n, random);
+      steiner += run("random stars " + std::to_string(n), a, b).result.steiner_points();
+    }
+  }
+  BOOST_TEST_MESSAGE("random stars: " << steiner << " Steiner points in all");
+}
+
+BOOST_AUTO_TEST_CASE(corresponded_real_outlines) {
+  const std::vector<std::pair<std::string, std::string>> pairs{
+      {"icon_cow", "icon_deer"}, {"glyph_sans_E", "glyph_sans_F"}, {"icon_chicken", "icon_rooster"},
+      {"glyph_sans_L", "glyph_sans_T"}, {"country_italy_110m", "country_iceland_110m"}};
+  for (const auto& [a, b] : pairs)
+    for (const std::size_t n : {250u, 2000u}) {
+      const Run r = run(a + "/" + b + " " + std::to_string(n), resample(load_ring(a), n), resample(load_ring(b), n));
+      // Generous: the measured times are in the hundreds of milliseconds at -O2.
+      BOOST_TEST(r.milliseconds < 20000.0);
+      BOOST_TEST(r.result.steiner_points() < n);
+      // No needle: arc-length resampling puts points a rounding error off
+      // straight edges, and a triangle of three of them (1e-13 degrees) is
+      // avoided where the other polygon does not force it.
+      BOOST_TEST(triangulation_quality(r.result).smallest_angle_degrees > 1e-3);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(improvement_never_lowers_the_smallest_angle) {
+  std::mt19937 random(23);
+  const std::vector<std::pair<Ring, Ring>> cases{
+      {random_star_polygon(60, random), random_star_polygon(60, random)},
+      {resample(load_ring("icon_cow"), 250), resample(load_ring("icon_deer"), 250)},
+      {resample(load_ring("glyph_sans_E"), 250), resample(load_ring("glyph_sans_F"), 250)}};
+  for (const auto& [a, b] : cases) {
+    Compatible_triangulation_options plain;
+    plain.improve = false;
+    const Run before = run("not improved", a, b, plain);
+    const Run after = run("improved", a, b);
+    BOOST_TEST(after.result.steiner_points() == before.result.steiner_points());
+    BOOST_TEST(triangulation_quality(after.result).smallest_angle_degrees >=
+               triangulation_quality(before.result).smallest_angle_degrees);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(refinement_keeps_compatibility) {
+  // The optional refinement (internal::Ct_refinement): edge splits of bad
+  // triangles; more Steiner points, a better mean, still compatible.
+  const Ring a = resample(load_ring("icon_cow"), 250), b = resample(load_ring("icon_deer"), 250);
+  const Run plain = run("cow/deer 250", a, b);
+  internal::Compatible_triangulation_log log;
+  const Compatible_triangulation refined = internal::compatible_triangulation(a, b, {}, &log, {2.0, 0.25});
+  BOOST_TEST(is_compatible_triangulation(refined));
+  check_independently(refined, a, b);
+  BOOST_TEST(log.refinement_points > 0u);
+  BOOST_TEST(log.refinement_points <= 250u / 4 + 16);
+  BOOST_TEST(refined.steiner_points() == plain.result.steiner_points() + log.refinement_points);
+  const auto q = triangulation_quality(refined);
+  BOOST_TEST_MESSAGE("refined below 2 degrees: " << refined.steiner_points() << " Steiner points, smallest angle "
+                                                  << q.smallest_angle_degrees << ", mean " << q.mean_smallest_angle_degrees);
+  BOOST_TEST(q.mean_smallest_angle_degrees > triangulation_quality(plain.result).mean_smallest_angle_degrees);
+}
+
+BOOST_AUTO_TEST_CASE(the_overlay_alone_is_compatible) {
+  // Aronov, Seidel and Souvaine on whole rings: the two CDTs overlaid, one
+  // Steiner point per crossing.
+  std::mt19937 random(13);
+  const std::vector<std::pair<Ring, Ring>> cases{
+      {spiral_ring(60, 2), mirrored(spiral_ring(60, 2))},
+      {random_star_polygon(40, random), random_star_polygon(40, random)},
+      {resample(load_ring("icon_cow"), 80), resample(load_ring("icon_deer"), 80)}};
+  for (const auto& [a, b] : cases) {
+    std::vector<std::size_t> cycle(a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) cycle[k] = k;
+    Compatible_triangulation t;
+    t.source = {a.begin(), a.end()}, t.target = {b.begin(), b.end()}, t.boundary_points = a.size();
+    const auto source_cdt = internal::ct_polygon_cdt(t.source, cycle), target_cdt = internal::ct_polygon_cdt(t.target, cycle);
+    const std::uint64_t crossings = internal::ct_overlay_steiner_count(a.size(), source_cdt, target_cdt);
+    std::vector<internal::Ct_triangle> triangles;
+    internal::ct_overlay_triangulation(t.source, t.target, cycle, source_cdt, target_cdt, triangles);
+    for (const auto& tri : triangles) t.triangles.push_back({tri[0], tri[1], tri[2]});
+    BOOST_TEST_MESSAGE("overlay of " << a.size() << " points: " << t.steiner_points() << " Steiner points");
+    BOOST_TEST(t.steiner_points() == crossings);
+    BOOST_TEST(crossings > 0u);
+    BOOST_TEST(is_compatible_triangulation(t));
+    check_independently(t, a, b);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(rounding_can_turn_a_needle_over_and_is_caught) {
+  // A piece once cut from the cow and the deer resampled at 2,000 points: five
+  // points of one straight edge of the cow, almost collinear (their distance
+  // from the line is near the rounding of the coordinates). The overlay's
+  // exact Steiner points, rounded to double, turn triangles over; the
+  // checker and the repair report it, and the public function avoids such
+  // needles (see corresponded_real_outlines).
+  const std::vector<Point> s{{81.236417475765776, 241.53876175354921}, {80.384176289760191, 240.78572777033},
+                             {79.531935103754606, 240.03269378711082}, {78.67969391774902, 239.27965980389163},
+                             {75.87156467140629, 228.90623260185558}};
+  const std::vector<Point> t{{112.54348717040969, 88.824979455305368}, {113.61621530139098, 89.594890018248051},
+                             {114.68894343237262, 90.364800581191005}, {115.7616715633539, 91.134711144133703},
+                             {126.48895287316707, 98.833816773560869}};
+  Compatible_triangulation c;
+  c.source = s, c.target = t, c.boundary_points = 5;
+  const std::vector<std::size_t> cycle{0, 1, 2, 3, 4};
+  const std::vector<internal::Ct_triangle> source_triangles{{1, 4, 0}, {2, 4, 1}, {3, 4, 2}};
+  const std::vector<internal::Ct_triangle> target_triangles{{0, 1, 2}, {0, 3, 4}, {3, 0, 2}};
+  BOOST_TEST_REQUIRE(internal::ct_all_positive(c.source, cycle, source_triangles));
+  BOOST_TEST_REQUIRE(internal::ct_all_positive(c.target, cycle, target_triangles));
+  std::vector<internal::Ct_triangle> triangles;
+  internal::ct_overlay_triangulation(c.source, c.target, cycle, source_triangles, target_triangles, triangles);
+  for (const auto& tri : triangles) c.triangles.push_back({tri[0], tri[1], tri[2]});
+  BOOST_TEST(c.steiner_points() == 3u);
+  BOOST_TEST(!is_compatible_triangulation(c));
+  std::vector<Point> target_copy = c.target;
+  BOOST_TEST(internal::ct_repair_embedding(target_copy, 5, triangles) > 0u);
+  // The public function on this pair (a needle in the target) returns a
+  // valid result or refuses, never an invalid result.
+  const Ring a{s.begin(), s.end()}, b{t.begin(), t.end()};
+  try {
+    const Compatible_triangulation r = fuzzymorph::compatible_triangulation(a, b);
+    BOOST_TEST(is_compatible_triangulation(r));
+    BOOST_TEST_MESSAGE("needle pair: " << r.steiner_points() << " Steiner points");
+  } catch (const Compatible_triangulation_error& e) {
+    BOOST_TEST_MESSAGE("needle pair refused: " << e.what());
+    BOOST_TEST(std::string(e.what()).find("rounding") != std::string::npos);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused) {
+  const Ring square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const Ring triangle{{0, 0}, {1, 0}, {0, 1}};
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(square, triangle); }, "same count");
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(Ring{{0, 0}, {1, 0}}, Ring{{0, 0}, {1, 0}}); }, "at least 3");
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(Ring{}, Ring{}); }, "at least 3");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(Ring{{0, 0}, {1, nan}, {0, 1}}, triangle); }, "non-finite");
+  expect_invalid_argument(
+      [&] { fuzzymorph::compatible_triangulation(triangle, Ring{{0, 0}, {1, 0}, {0, std::numeric_limits<double>::infinity()}}); },
+      "target point 2");
+  const Ring bow_tie{{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(bow_tie, square); }, "not simple");
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(square, bow_tie); }, "target");
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(reversed(square), square); }, "clockwise");
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(Ring{{0, 0}, {1, 0}, {1, 0}, {0, 1}}, square); }, "equal");
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(Ring{{0, 0}, {1, 0}, {0, 1}, {0, 0}}, square); }, "equal");
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(Ring{{0, 0}, {1, 0}, {2, 0}}, triangle); }, "zero area");
+  // Collinear consecutive points are fine.
+  run("collinear points", Ring{{0, 0}, {1, 0}, {2, 0}, {2, 1}}, Ring{{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+}
+
+BOOST_AUTO_TEST_CASE(the_steiner_limit_is_kept) {
+  const Ring cow = resample(load_ring("icon_cow"), 250), deer = resample(load_ring("icon_deer"), 250);
+  const std::size_t needed = fuzzymorph::compatible_triangulation(cow, deer).steiner_points();
+  BOOST_TEST_REQUIRE(needed > 0u);
+  Compatible_triangulation_options options;
+  options.max_steiner_points = 0;
+  expect_invalid_argument([&] { fuzzymorph::compatible_triangulation(cow, deer, options); }, "max_steiner_points = 0");
+  options.max_steiner_points = needed;
+  BOOST_TEST(fuzzymorph::compatible_triangulation(cow, deer, options).steiner_points() == needed);
+  // Identical rings need none.
+  options.max_steiner_points = 0;
+  BOOST_TEST(fuzzymorph::compatible_triangulation(cow, cow, options).steiner_points() == 0u);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
