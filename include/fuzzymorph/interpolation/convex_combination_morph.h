@@ -27,16 +27,24 @@
 //  3. Each annulus (inner polygon, outer convex polygon) is cut into a disk
 //     along a path from inner vertex k to outer vertex o (for the box: a
 //     point e added on its right side; for the collar: its vertex 0), in
-//     both. Straight in both when some k allows (of the 64 best placed, the
-//     one whose segments keep farthest from the rings); else straight in the
-//     source from its vertex farthest in the path's direction (every other
-//     point of that segment is farther still, so it misses the ring) and, in
-//     the target, through the dual graph of the constrained Delaunay
-//     triangulation of both polygons (CGAL, Epick): triangle centroids and
-//     shared-edge midpoints of a shortest chain of triangles, each piece in
-//     one open triangle, so the path is simple and touches the boundary only
-//     at its ends. The path with fewer points gets more (cut evenly, or its
-//     longest piece halved) so both have m pieces.
+//     both. Each side's path is straight when that segment misses the inner
+//     polygon (exact test), else it leaves straight for a track (a convex
+//     polygon strictly between inner and outer: half way to the box, or the
+//     collar shrunk by 5%), in one of six directions whose segment is free,
+//     and follows the track to a point from which the end is straight: only
+//     the first piece can meet the inner polygon, and it does not. Of the 32
+//     vertices best placed in each embedding (rightmost, or farthest towards
+//     collar vertex 0), k is the one with the fewest path points, then the
+//     most clearance. Failing all (not met in the tests), k is the source's
+//     best vertex (its straight segment is free: every other point of it is
+//     farther out than the whole polygon) and the target path runs through
+//     the dual graph of the constrained Delaunay triangulation of both
+//     polygons (CGAL, Epick): triangle centroids and shared-edge midpoints of
+//     a shortest chain of triangles, each piece in one open triangle. The
+//     path with fewer points gets more (cut evenly, or its longest piece
+//     halved) so both have m pieces. Short paths matter: a long chain of
+//     path points is a ladder of triangles that the morph's frames squeeze
+//     below the doubles' resolution.
 //  4. The cut annulus is a weakly simple polygon of N = n + K + 2m vertices
 //     (the path's points, inner k and outer o twice, once for each side).
 //     Two compatible triangulations of the pair are tried:
@@ -61,7 +69,12 @@
 //        diagonals' endpoints, since diagonals of one triangulation do not
 //        cross (`internal::convex_combination::overlay_polygon_triangulations`).
 //        Only the crossings' positions are rounded.
-//     The two copies of each path point then merge into one vertex.
+//     The two copies of each path point then merge into one vertex. The
+//     annulus's own points (collar, path, Steiner points) are then smoothed
+//     in each embedding apart: moved towards their neighbours' centroid, or
+//     away from the edge opposite in their worst triangle, where that raises
+//     the worst shape among their triangles and keeps them positive (exact),
+//     so that no sliver is left for a frame's rounding to turn over.
 //  5. With the interior compatible triangulation (its first n points the
 //     rings) this is one compatible triangulation of the box: boundary c0,
 //     c1, e, c2, c3; ring points, interior, collar and annulus Steiner
@@ -95,7 +108,11 @@
 // the tests do at t = 0.05, 0.1, ..., 0.95); the reproduction of the inputs
 // at t = 0 and t = 1 (measured within 1e-12 of the box's size). A
 // construction that rounds a triangle to a non-positive one is refused
-// (Invalid_argument_error), never returned.
+// (Invalid_argument_error), never returned. Convex-combination frames can
+// be squeezed exponentially (a long ladder of triangles, a deep channel),
+// beyond what doubles resolve: seen with a 2,000-point spiral cut along a
+// path of 2,000 points (before the tracks of step 3), not since in the
+// tests and stress runs (spirals, combs, random star pairs, n up to 2,000).
 //
 // Cost: choosing the cut and the collar, O(n) CDTs and O(n^2) integer tests
 // at most; the overlay (4b) O(n^2) crossings in the worst case, the usual
@@ -120,6 +137,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <initializer_list>
 #include <limits>
 #include <map>
@@ -877,6 +895,8 @@ public:
     n_ = source_ring.size();
     take_interior(source_ring, target_ring, interior);
     build_annulus(source_ring, target_ring, options);
+    smooth_annulus_points(source_);
+    smooth_annulus_points(target_);
     check_triangulation();
     prepare_weights();
   }
@@ -1026,36 +1046,6 @@ private:
     interior_steiner_ = total - n_;
   }
 
-  // Of the 64 best-scored inner vertices, the one whose straight segments to
-  // end_source(k) and end_target(k) are free in both and keep farthest from
-  // the rings (relative to each ring's size); n when there is none.
-  template <class Score, class End_source, class End_target>
-  static std::size_t straight_cut(const std::vector<Point>& inner_source, const std::vector<Point>& inner_target,
-                                  Score score, End_source end_source, End_target end_target) {
-    namespace ic = internal::convex_combination;
-    std::vector<std::size_t> order(inner_source.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const std::size_t tried = std::min<std::size_t>(order.size(), 64);
-    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(tried), order.end(),
-                      [&](std::size_t a, std::size_t b) { return score(a) > score(b); });
-    const auto size = [](const std::vector<Point>& ring) {
-      double x0 = ring[0][0], x1 = x0, y0 = ring[0][1], y1 = y0;
-      for (const Point& p : ring)
-        x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
-      return std::hypot(x1 - x0, y1 - y0);
-    };
-    const double source_size = size(inner_source), target_size = size(inner_target);
-    std::size_t best = inner_source.size();
-    double best_clearance = 0;
-    for (std::size_t r = 0; r < tried; ++r) {
-      const std::size_t k = order[r];
-      const double clearance = std::min(ic::segment_clearance(inner_source, k, end_source(k)) / source_size,
-                                        ic::segment_clearance(inner_target, k, end_target(k)) / target_size);
-      if (clearance > best_clearance) best_clearance = clearance, best = k;
-    }
-    return best;
-  }
-
   struct Collar_frame {
     Point source_centre, target_centre;
     double source_radius, target_radius, turn;  // turn: the rings' best-fitting rotation
@@ -1110,61 +1100,217 @@ private:
     plan.target_path = ic::subdivide_path(plan.inner_target[plan.k], plan.target_path, plan.outer_target[plan.o], count);
   }
 
-  // Ring to collar, cut from ring vertex k to collar vertex 0: straight in
-  // both if some k allows, else straight in the source from the vertex
-  // farthest towards collar vertex 0 (every other point of that segment is
-  // farther still, so it is free) and along the dual graph in the target.
+  // One side's cut from inner vertex k: the points strictly between inner[k]
+  // and its end, the end, and how far the first piece keeps from the ring.
+  struct Side_cut {
+    std::vector<Point> points;
+    Point end;
+    double clearance;
+  };
+
+  // Where a cut is going: the outer end (`end_of`: from the last point
+  // before it), a convex track between inner and outer polygon, and the
+  // track vertices the walk along it may stop at (two: the track's edge
+  // between them leads straight to the end from any of its points).
+  struct Cut_goal {
+    const std::vector<Point>* inner;
+    std::vector<Point> track;
+    std::vector<std::size_t> stops;
+    bool (*straight_end)(const Cut_goal&, const Point&, Point&);  // the end seen from a point, if straight
+    Point outer_end;  // for a fixed end (the collar's vertex 0)
+    double right;     // for the box's right side
+  };
+
+  static bool end_at_right_side(const Cut_goal& goal, const Point& from, Point& end) {
+    end = {goal.right, from[1]};
+    return true;
+  }
+  static bool end_at_vertex(const Cut_goal& goal, const Point&, Point& end) {
+    end = goal.outer_end;
+    return true;
+  }
+
+  // A cut for one side: straight to the end if free, else straight out to
+  // the track (towards one of a few directions, the first piece free) and
+  // along the track to a stop, then straight to the end (the track lies
+  // strictly between the polygons, so only the first piece can meet the
+  // ring). Empty when neither works.
+  static std::optional<Side_cut> side_cut(const Cut_goal& goal, std::size_t k) {
+    namespace ic = internal::convex_combination;
+    const std::vector<Point>& inner = *goal.inner;
+    const Point& start = inner[k];
+    Point end;
+    goal.straight_end(goal, start, end);
+    if (ic::segment_is_free(inner, k, end)) return Side_cut{{}, end, ic::segment_clearance(inner, k, end)};
+    Point centre{0, 0};
+    for (const Point& p : inner)
+      centre = {centre[0] + p[0] / static_cast<double>(inner.size()), centre[1] + p[1] / static_cast<double>(inner.size())};
+    const std::vector<Point>& track = goal.track;
+    const std::size_t size = track.size();
+    const Point towards_stop{track[goal.stops[0]][0] - start[0], track[goal.stops[0]][1] - start[1]};
+    const Point directions[6] = {{start[0] - centre[0], start[1] - centre[1]}, towards_stop, {1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    std::optional<Side_cut> best;
+    double best_length = std::numeric_limits<double>::infinity();
+    for (const Point& d : directions) {
+      if (d[0] == 0 && d[1] == 0) continue;
+      // The ray's exit from the convex track.
+      std::size_t edge = size;
+      double reach = std::numeric_limits<double>::infinity();
+      for (std::size_t a = 0; a < size; ++a) {
+        const Point &p = track[a], &q = track[(a + 1) % size];
+        const double ex = q[0] - p[0], ey = q[1] - p[1], det = d[0] * ey - d[1] * ex;
+        if (det == 0) continue;
+        const double wx = p[0] - start[0], wy = p[1] - start[1];
+        const double s = (wx * ey - wy * ex) / det, u = (wx * d[1] - wy * d[0]) / det;
+        if (s > 0 && u >= 0 && u <= 1 && s < reach) reach = s, edge = a;
+      }
+      if (edge == size) continue;
+      const Point exit{start[0] + reach * d[0], start[1] + reach * d[1]};
+      if (!ic::segment_is_free(inner, k, exit)) continue;
+      for (int way = 0; way < 2; ++way) {  // counter-clockwise, clockwise
+        std::vector<Point> points{exit};
+        double length = std::hypot(exit[0] - start[0], exit[1] - start[1]);
+        const bool on_stop_edge = std::count(goal.stops.begin(), goal.stops.end(), edge) &&
+                                  std::count(goal.stops.begin(), goal.stops.end(), (edge + 1) % size) &&
+                                  goal.stops.size() == 2;
+        std::size_t v = way == 0 ? (edge + 1) % size : edge;
+        for (std::size_t steps = 0; !on_stop_edge && steps <= size; ++steps) {
+          if (points.back() != track[v]) {
+            length += std::hypot(track[v][0] - points.back()[0], track[v][1] - points.back()[1]);
+            points.push_back(track[v]);
+          }
+          if (std::count(goal.stops.begin(), goal.stops.end(), v)) break;
+          v = way == 0 ? (v + 1) % size : (v + size - 1) % size;
+        }
+        Point path_end;
+        goal.straight_end(goal, points.back(), path_end);
+        length += std::hypot(path_end[0] - points.back()[0], path_end[1] - points.back()[1]);
+        if (length < best_length)
+          best_length = length, best = Side_cut{points, path_end, ic::segment_clearance(inner, k, exit)};
+      }
+    }
+    return best;
+  }
+
+  // The cut of an annulus: of the 32 inner vertices best placed in each
+  // embedding (by `score`), the one whose two side cuts have the fewest
+  // points, then keep farthest from the rings (relative to their sizes);
+  // failing all, from the source's best vertex (its straight cut is free
+  // by the caller's choice of score), through the target's dual graph.
+  template <class Score>
+  static internal::convex_combination::Annulus_plan choose_cut(const Cut_goal& source_goal, const Cut_goal& target_goal,
+                                                               Score score_source, Score score_target) {
+    namespace ic = internal::convex_combination;
+    const std::vector<Point>& inner_source = *source_goal.inner;
+    const std::vector<Point>& inner_target = *target_goal.inner;
+    const std::size_t n = inner_source.size();
+    std::vector<std::size_t> candidates;
+    for (const Score* score : {&score_source, &score_target}) {
+      std::vector<std::size_t> order(n);
+      for (std::size_t i = 0; i < n; ++i) order[i] = i;
+      const std::size_t tried = std::min<std::size_t>(n, 32);
+      std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(tried), order.end(),
+                        [&](std::size_t a, std::size_t b) { return (*score)(a) > (*score)(b); });
+      candidates.insert(candidates.end(), order.begin(), order.begin() + static_cast<std::ptrdiff_t>(tried));
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    const auto size = [](const std::vector<Point>& ring) {
+      double x0 = ring[0][0], x1 = x0, y0 = ring[0][1], y1 = y0;
+      for (const Point& p : ring)
+        x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+      return std::hypot(x1 - x0, y1 - y0);
+    };
+    const double source_size = size(inner_source), target_size = size(inner_target);
+    std::size_t best = n, best_points = 0;
+    double best_clearance = 0;
+    std::optional<Side_cut> best_source, best_target;
+    for (const std::size_t k : candidates) {
+      std::optional<Side_cut> a = side_cut(source_goal, k);
+      if (!a) continue;
+      std::optional<Side_cut> b = side_cut(target_goal, k);
+      if (!b) continue;
+      const std::size_t points = std::max(a->points.size(), b->points.size());
+      const double clearance = std::min(a->clearance / source_size, b->clearance / target_size);
+      if (best == n || points < best_points || (points == best_points && clearance > best_clearance))
+        best = k, best_points = points, best_clearance = clearance, best_source = std::move(a), best_target = std::move(b);
+    }
+    ic::Annulus_plan plan;
+    plan.inner_source = inner_source, plan.inner_target = inner_target;
+    if (best < n) {
+      plan.k = best;
+      plan.source_path = best_source->points, plan.target_path = best_target->points;
+      plan.outer_source = {best_source->end}, plan.outer_target = {best_target->end};  // the ends, for the caller
+      return plan;
+    }
+    plan.k = 0;
+    for (std::size_t i = 1; i < n; ++i)
+      if (score_source(i) > score_source(plan.k)) plan.k = i;
+    Point end;
+    source_goal.straight_end(source_goal, inner_source[plan.k], end);
+    plan.outer_source = {end};
+    plan.outer_target.clear();  // the caller draws the dual path
+    return plan;
+  }
+
+  // Ring to collar, cut from ring vertex k to collar vertex 0 (scores:
+  // how far a vertex lies towards collar vertex 0; the track: the collar
+  // shrunk by 5%, still clear of the ring).
   static internal::convex_combination::Annulus_plan collar_plan(const std::vector<Point>& source_ring,
                                                                  const std::vector<Point>& target_ring,
                                                                  const Collar_frame& frame,
                                                                  const std::array<std::vector<Point>, 2>& collar) {
     namespace ic = internal::convex_combination;
-    ic::Annulus_plan plan{source_ring, target_ring, collar[0], collar[1], 0, 0, {}, {}};
-    const auto towards = [](const std::vector<Point>& ring, const Point& centre, const Point& end) {
-      return [&ring, centre, end](std::size_t i) {
-        return (ring[i][0] - centre[0]) * (end[0] - centre[0]) + (ring[i][1] - centre[1]) * (end[1] - centre[1]);
-      };
+    const auto goal = [](const std::vector<Point>& ring, const std::vector<Point>& outer, const Point& centre) {
+      Cut_goal g{&ring, {}, {0}, &end_at_vertex, outer[0], 0};
+      for (const Point& p : outer)
+        g.track.push_back({centre[0] + 0.95 * (p[0] - centre[0]), centre[1] + 0.95 * (p[1] - centre[1])});
+      return g;
     };
-    const auto score_source = towards(source_ring, frame.source_centre, collar[0][0]);
-    const auto score_target = towards(target_ring, frame.target_centre, collar[1][0]);
-    plan.k = straight_cut(
-        source_ring, target_ring, [&](std::size_t i) { return score_source(i) + score_target(i); },
-        [&](std::size_t) { return collar[0][0]; }, [&](std::size_t) { return collar[1][0]; });
-    if (plan.k == source_ring.size()) {
-      plan.k = 0;
-      for (std::size_t i = 1; i < source_ring.size(); ++i)
-        if (score_source(i) > score_source(plan.k)) plan.k = i;
-      plan.target_path = ic::dual_path(target_ring, collar[1], plan.k, 0);
-    }
+    const Cut_goal source_goal = goal(source_ring, collar[0], frame.source_centre);
+    const Cut_goal target_goal = goal(target_ring, collar[1], frame.target_centre);
+    const auto towards = [](const std::vector<Point>& ring, const Point& centre, const Point& end) {
+      return std::function<double(std::size_t)>([&ring, centre, end](std::size_t i) {
+        return (ring[i][0] - centre[0]) * (end[0] - centre[0]) + (ring[i][1] - centre[1]) * (end[1] - centre[1]);
+      });
+    };
+    ic::Annulus_plan plan = choose_cut(source_goal, target_goal, towards(source_ring, frame.source_centre, collar[0][0]),
+                                       towards(target_ring, frame.target_centre, collar[1][0]));
+    const bool dual = plan.outer_target.empty();
+    plan.outer_source = collar[0], plan.outer_target = collar[1], plan.o = 0;
+    if (dual) plan.target_path = ic::dual_path(target_ring, collar[1], plan.k, 0);
     equalize_paths(plan);
     return plan;
   }
 
   // Inner polygon (ring or collar) to the box (c0, c1, e, c2, c3), cut from
-  // inner vertex k to e on the right side: horizontal in both if some k
-  // allows, else horizontal in the source from its rightmost vertex and
-  // along the dual graph in the target, to the side's midpoint.
+  // inner vertex k to e on the right side (scores: x; the track: the inner
+  // polygon's bounding box grown by half the margin).
   static internal::convex_combination::Annulus_plan box_plan(const std::vector<Point>& inner_source,
                                                               const std::vector<Point>& inner_target,
                                                               const std::array<Point, 4>& box) {
     namespace ic = internal::convex_combination;
     const double right = box[1][0];
-    ic::Annulus_plan plan{inner_source, inner_target, {}, {}, 0, 2, {}, {}};
-    plan.k = straight_cut(
-        inner_source, inner_target, [&](std::size_t i) { return inner_source[i][0] + inner_target[i][0]; },
-        [&](std::size_t i) { return Point{right, inner_source[i][1]}; },
-        [&](std::size_t i) { return Point{right, inner_target[i][1]}; });
-    const bool straight = plan.k < inner_source.size();
-    if (!straight) {
-      plan.k = 0;
-      for (std::size_t i = 1; i < inner_source.size(); ++i)
-        if (inner_source[i][0] > inner_source[plan.k][0]) plan.k = i;
-    }
-    const Point e_source{right, inner_source[plan.k][1]};
-    const Point e_target{right, straight ? inner_target[plan.k][1] : (box[1][1] + box[2][1]) / 2};
+    const auto goal = [&](const std::vector<Point>& inner) {
+      double x0 = inner[0][0], x1 = x0, y0 = inner[0][1], y1 = y0;
+      for (const Point& p : inner)
+        x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+      // Half way to the box on every side.
+      x0 = (x0 + box[0][0]) / 2, y0 = (y0 + box[0][1]) / 2, x1 = (x1 + box[2][0]) / 2, y1 = (y1 + box[2][1]) / 2;
+      return Cut_goal{&inner, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {1, 2}, &end_at_right_side, {0, 0}, right};
+    };
+    const Cut_goal source_goal = goal(inner_source), target_goal = goal(inner_target);
+    const auto x_of = [](const std::vector<Point>& inner) {
+      return std::function<double(std::size_t)>([&inner](std::size_t i) { return inner[i][0]; });
+    };
+    ic::Annulus_plan plan = choose_cut(source_goal, target_goal, x_of(inner_source), x_of(inner_target));
+    const bool dual = plan.outer_target.empty();
+    const Point e_source = plan.outer_source[0];
+    const Point e_target = dual ? Point{right, (box[1][1] + box[2][1]) / 2} : plan.outer_target[0];
     plan.outer_source = {box[0], box[1], e_source, box[2], box[3]};
     plan.outer_target = {box[0], box[1], e_target, box[2], box[3]};
-    if (!straight) plan.target_path = ic::dual_path(inner_target, plan.outer_target, plan.k, 2);
+    plan.o = 2;
+    if (dual) plan.target_path = ic::dual_path(inner_target, plan.outer_target, plan.k, 2);
     equalize_paths(plan);
     return plan;
   }
@@ -1250,6 +1396,79 @@ private:
       }
       for (const Triangle& t : piece.triangles) triangles_.push_back({ids[t[0]], ids[t[1]], ids[t[2]]});
     }
+  }
+
+  // 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle,
+  // 0 for a flat one.
+  static double shape_quality(const Point& a, const Point& b, const Point& c) {
+    const double area = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    const auto square = [](const Point& p, const Point& q) {
+      return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]);
+    };
+    return 6.928203230275509 * area / (square(a, b) + square(b, c) + square(c, a));
+  }
+
+  // The annulus's own points (collar, path, crossings or Steiner points; not
+  // the ring's, the interior triangulation's or the box's) moved, in one
+  // embedding, towards the centroid of their neighbours where that raises
+  // the worst shape of their triangles and keeps them all positive (exact):
+  // the overlay and the opened cut can leave a point next to an edge, whose
+  // sliver the rounding of a frame would turn over.
+  void smooth_annulus_points(std::vector<Point>& at) const {
+    const std::size_t first = n_ + interior_steiner_, last = first_boundary_vertex();
+    if (first == last) return;
+    std::vector<std::vector<std::size_t>> incident(last - first);
+    for (std::size_t f = 0; f < triangles_.size(); ++f)
+      for (std::size_t v : triangles_[f])
+        if (v >= first && v < last) incident[v - first].push_back(f);
+    const auto worst = [&](std::size_t v, const Point& p, bool& positive) {
+      const Point keep = at[v];
+      at[v] = p;
+      double q = 1;
+      positive = true;
+      for (std::size_t f : incident[v - first]) {
+        const Triangle& t = triangles_[f];
+        positive = positive && internal::convex_combination::orientation(at[t[0]], at[t[1]], at[t[2]]) == CGAL::LEFT_TURN;
+        q = std::min(q, shape_quality(at[t[0]], at[t[1]], at[t[2]]));
+      }
+      at[v] = keep;
+      return q;
+    };
+    for (int pass = 0; pass < 4; ++pass)
+      for (std::size_t v = first; v < last; ++v) {
+        Point centre{0, 0};
+        double count = 0;
+        for (std::size_t f : incident[v - first])
+          for (std::size_t u : triangles_[f])
+            if (u != v) centre = {centre[0] + at[u][0], centre[1] + at[u][1]}, count += 1;
+        centre = {centre[0] / count, centre[1] / count};
+        // Candidates: part way to the centroid, or away from the edge
+        // opposite v in its worst triangle (when the centroid is outside
+        // the star's kernel).
+        std::vector<Point> candidates;
+        for (double step = 1; step > 1e-3; step /= 4)
+          candidates.push_back({at[v][0] + step * (centre[0] - at[v][0]), at[v][1] + step * (centre[1] - at[v][1])});
+        std::size_t worst_face = incident[v - first][0];
+        for (std::size_t f : incident[v - first]) {
+          const Triangle& t = triangles_[f];
+          const Triangle& w = triangles_[worst_face];
+          if (shape_quality(at[t[0]], at[t[1]], at[t[2]]) < shape_quality(at[w[0]], at[w[1]], at[w[2]])) worst_face = f;
+        }
+        const Triangle& t = triangles_[worst_face];
+        const std::size_t q = t[0] == v ? 0 : t[1] == v ? 1 : 2;
+        const Point &a = at[t[(q + 1) % 3]], &b = at[t[(q + 2) % 3]];
+        const Point away{a[1] - b[1], b[0] - a[0]};  // left of a -> b, where v is
+        for (double step = 0.1; step > 1e-5; step /= 4)
+          candidates.push_back({at[v][0] + step * away[0], at[v][1] + step * away[1]});
+        bool positive = false;
+        double best = worst(v, at[v], positive);
+        Point chosen = at[v];
+        for (const Point& p : candidates) {
+          const double q_new = worst(v, p, positive);
+          if (positive && q_new > best) best = q_new, chosen = p;
+        }
+        at[v] = chosen;
+      }
   }
 
   // Every triangle positive in both (exact predicates on the doubles), and a
