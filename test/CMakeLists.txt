@@ -25,7 +25,7 @@ set(suites
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens
   interpolation_methods frame_validity quality_measures
   curve_flattening key_points curve_morph kernel_agreement
-  compatible_triangulation)
+  compatible_triangulation convex_combination_morph)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)

@@ -510,3 +510,349 @@ BOOST_AUTO_TEST_CASE(the_steiner_limit_is_kept) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// ---------------------------------------------------------------------------
+// The convex-combination morph (fuzzymorph/interpolation/convex_combination_morph.h):
+// pairs whose linear vertex morph folds, every frame at t = 0.05, ..., 0.95
+// checked exactly (every triangle positive, the ring simple), the endpoints,
+// the overlay on its own, bad input.
+#include <fuzzymorph/interpolation/convex_combination_morph.h>
+
+namespace {
+namespace ccm {
+
+using Point = std::array<double, 2>;
+using Ring = std::vector<Point>;
+constexpr double pi = 3.14159265358979323846;
+
+Point turn_point(const Point& p, const Point& centre, double degrees) {
+  const double c = std::cos(degrees * pi / 180), s = std::sin(degrees * pi / 180);
+  const double x = p[0] - centre[0], y = p[1] - centre[1];
+  return {centre[0] + c * x - s * y, centre[1] + s * x + c * y};
+}
+
+Ring turned(const Ring& ring, double degrees, const Point& shift = {0, 0}) {
+  Ring out;
+  for (const Point& p : ring) {
+    const Point q = turn_point(p, {0, 0}, degrees);
+    out.push_back({q[0] + shift[0], q[1] + shift[1]});
+  }
+  return out;
+}
+
+Ring resampled(const Ring& ring, std::size_t per_edge) {
+  Ring out;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    for (std::size_t k = 0; k < per_edge; ++k) {
+      const double s = static_cast<double>(k) / static_cast<double>(per_edge);
+      out.push_back({a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])});
+    }
+  }
+  return out;
+}
+
+// A bar [0,4]x[0,1] with an arm [4,9]x[0.3,1] hinged at (4,1): the arm
+// turned by `degrees` about the hinge, its outer half (past x = 6.5) by
+// `forearm` more about the elbow (6.5, 0.65).
+Ring hinged_arm(double degrees, double forearm, std::size_t per_edge = 4) {
+  const Ring corners{{0, 0}, {4, 0}, {4, 0.3}, {9, 0.3}, {9, 1}, {4, 1}, {0, 1}};
+  Ring out;
+  for (const Point& p : resampled(corners, per_edge)) {
+    const bool on_arm = p[0] > 4 || (p[0] == 4 && p[1] > 0 && p[1] < 1);
+    Point q = p;
+    if (on_arm && p[0] > 6.5) q = turn_point(q, {6.5, 0.65}, forearm);
+    if (on_arm) q = turn_point(q, {4, 1}, degrees);
+    out.push_back(q);
+  }
+  return out;
+}
+
+// A comb of `teeth` teeth, each a stem then an arc of `curl` degrees
+// curling left (curl > 0) or right, `arc_points` points per side.
+Ring curled_comb(int teeth, double curl, std::size_t arc_points = 8) {
+  const double pitch = 3.0, width = 0.4, stem = 2.0, radius = 0.9;
+  Ring ring{{-1.0, -1.0}, {pitch * (teeth - 1) + 1.0, -1.0}};
+  for (int i = teeth - 1; i >= 0; --i) {
+    const double x = pitch * i, sign = curl > 0 ? 1 : -1, total = std::abs(curl) * pi / 180;
+    std::vector<Point> spine{{x, 0}, {x, stem}}, normal{{1, 0}, {1, 0}};  // normal: right of the spine
+    for (std::size_t k = 1; k <= arc_points; ++k) {
+      const double a = total * static_cast<double>(k) / static_cast<double>(arc_points);
+      spine.push_back({x - sign * radius + sign * radius * std::cos(a), stem + radius * std::sin(a)});
+      normal.push_back({std::cos(a), sign * std::sin(a)});
+    }
+    for (std::size_t k = 0; k < spine.size(); ++k)
+      ring.push_back({spine[k][0] + width / 2 * normal[k][0], spine[k][1] + width / 2 * normal[k][1]});
+    for (std::size_t k = spine.size(); k-- > 0;)
+      ring.push_back({spine[k][0] - width / 2 * normal[k][0], spine[k][1] - width / 2 * normal[k][1]});
+  }
+  return ring;
+}
+
+// A strip winding `turns` times round: along its outer side, back along its
+// inner one, n points (n even), counter-clockwise.
+Ring spiral(std::size_t n, double turns) {
+  Ring outer, inner;
+  for (std::size_t i = 0; i < n / 2; ++i) {
+    const double s = static_cast<double>(i) / static_cast<double>(n / 2 - 1);
+    const double a = 2 * pi * turns * s, r = 1.0 + 3.0 * s;
+    outer.push_back({r * std::cos(a), r * std::sin(a)});
+    inner.push_back({(r - 0.7) * std::cos(a), (r - 0.7) * std::sin(a)});
+  }
+  Ring ring(outer);
+  ring.insert(ring.end(), inner.rbegin(), inner.rend());
+  double twice_area = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    twice_area += a[0] * b[1] - a[1] * b[0];
+  }
+  if (twice_area < 0) std::reverse(ring.begin(), ring.end());
+  return ring;
+}
+
+Ring regular_polygon(std::size_t n, double radius) {
+  Ring ring;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * pi * static_cast<double>(i) / static_cast<double>(n);
+    ring.push_back({radius * std::cos(a), radius * std::sin(a)});
+  }
+  return ring;
+}
+
+Ring star(std::size_t n) {
+  Ring ring;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 2 * pi * static_cast<double>(i) / static_cast<double>(n), r = i % 2 ? 0.45 : 1.0;
+    ring.push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  return ring;
+}
+
+bool is_simple(const Ring& ring) {
+  CGAL::Polygon_2<Epick> polygon;
+  for (const Point& p : ring) polygon.push_back({p[0], p[1]});
+  return polygon.is_simple();
+}
+
+bool is_counter_clockwise(const Ring& ring) {
+  CGAL::Polygon_2<Epick> polygon;
+  for (const Point& p : ring) polygon.push_back({p[0], p[1]});
+  return polygon.orientation() == CGAL::COUNTERCLOCKWISE;
+}
+
+// Frames of the linear vertex morph at t = 0.05, ..., 0.95 that are not simple.
+int linear_folds(const Ring& source, const Ring& target) {
+  int folds = 0;
+  for (int k = 1; k <= 19; ++k) {
+    const double t = 0.05 * k;
+    Ring frame;
+    for (std::size_t i = 0; i < source.size(); ++i)
+      frame.push_back({(1 - t) * source[i][0] + t * target[i][0], (1 - t) * source[i][1] + t * target[i][1]});
+    folds += !is_simple(frame);
+  }
+  return folds;
+}
+
+// Every frame at t = 0.05, ..., 0.95: every triangle positive (exact), the
+// ring simple; at 0 and 1 the rings within 1e-9 of the box's diagonal.
+void check_every_frame(const Convex_combination_morph& morph, const Ring& source, const Ring& target) {
+  const auto box = morph.box();
+  const double size = std::hypot(box[2][0] - box[0][0], box[2][1] - box[0][1]);
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.05 * k;
+    const std::vector<Point> frame = morph.positions_at(t);
+    BOOST_REQUIRE_EQUAL(frame.size(), morph.vertex_count());
+    std::size_t bad = 0;
+    for (const auto& tri : morph.triangles())
+      bad += CGAL::orientation(Epick::Point_2(frame[tri[0]][0], frame[tri[0]][1]),
+                               Epick::Point_2(frame[tri[1]][0], frame[tri[1]][1]),
+                               Epick::Point_2(frame[tri[2]][0], frame[tri[2]][1])) != CGAL::LEFT_TURN;
+    BOOST_TEST(bad == 0u, "t = " << t << ": " << bad << " of " << morph.triangles().size() << " triangles not positive");
+    const Ring ring = morph.ring_at(t);
+    BOOST_TEST(is_simple(ring), "t = " << t << ": the ring is not simple");
+    BOOST_TEST(is_counter_clockwise(ring), "t = " << t << ": the ring turned over");
+    if (k == 0 || k == 20) {
+      const Ring& input = k == 0 ? source : target;
+      double worst = 0;
+      for (std::size_t i = 0; i < input.size(); ++i)
+        worst = std::max(worst, std::hypot(ring[i][0] - input[i][0], ring[i][1] - input[i][1]));
+      BOOST_TEST(worst <= 1e-9 * size, "t = " << t << ": the ring is " << worst << " off the input");
+    }
+  }
+}
+
+// The convex-combination morph of a pair whose linear morph folds.
+void check_pair(const Ring& source, const Ring& target, const Convex_combination_morph_options& options = {}) {
+  BOOST_REQUIRE(is_simple(source) && is_simple(target));
+  BOOST_TEST(linear_folds(source, target) > 0, "the linear morph of this pair should fold");
+  const Convex_combination_morph morph(source, target, options);
+  BOOST_TEST(morph.ring_size() == source.size());
+  check_every_frame(morph, source, target);
+}
+
+}  // namespace ccm
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(convex_combination_morph)
+
+BOOST_AUTO_TEST_CASE(arm_turned_150_degrees_about_its_hinge) {
+  ccm::check_pair(ccm::hinged_arm(0, 0), ccm::hinged_arm(150, 50));
+}
+
+BOOST_AUTO_TEST_CASE(comb_teeth_curling_left_then_right) {
+  ccm::check_pair(ccm::curled_comb(5, 135), ccm::curled_comb(5, -135));
+}
+
+BOOST_AUTO_TEST_CASE(spiral_into_a_convex_polygon) {
+  ccm::check_pair(ccm::spiral(120, 2.0), ccm::regular_polygon(120, 2.0));
+}
+
+BOOST_AUTO_TEST_CASE(l_into_a_mirrored_and_turned_l) {
+  const ccm::Ring l{{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 4}, {0, 4}};
+  ccm::Ring mirrored;  // x -> -x, then the order reversed to stay counter-clockwise
+  for (auto p = l.rbegin(); p != l.rend(); ++p) mirrored.push_back({-(*p)[0], (*p)[1]});
+  ccm::check_pair(ccm::resampled(l, 3), ccm::resampled(ccm::turned(mirrored, 90), 3));
+}
+
+BOOST_AUTO_TEST_CASE(every_path_through_the_overlay_alone) {
+  // The always-succeeding construction on its own, without a collar and
+  // with one.
+  Convex_combination_morph_options overlay;
+  overlay.use_compatible_triangulation = false;
+  for (const std::size_t collar : {std::size_t{0}, std::size_t{8}}) {
+    overlay.collar_points = collar;
+    const ccm::Ring source = ccm::curled_comb(3, 135), target = ccm::curled_comb(3, -135);
+    const Convex_combination_morph morph(source, target, overlay);
+    BOOST_TEST(morph.channel_layers() == 0u);
+    if (collar == 0) BOOST_TEST(!morph.uses_collar());
+    ccm::check_every_frame(morph, source, target);
+    const Convex_combination_morph spiral(ccm::spiral(60, 1.5), ccm::regular_polygon(60, 2.0), overlay);
+    ccm::check_every_frame(spiral, ccm::spiral(60, 1.5), ccm::regular_polygon(60, 2.0));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_half_turn_costs_a_collar_not_n_squared_points) {
+  // A 250-point star and the same star turned by 150 degrees: its linear
+  // morph is a similarity and does not fold, but every ring vertex joined to
+  // the box would cross about n/4 of the other's (4,000 points through the
+  // overlay without a collar); the collar takes the turn.
+  const ccm::Ring source = ccm::star(250), target = ccm::turned(ccm::star(250), 150, {0.3, 0.2});
+  const Convex_combination_morph morph(source, target);
+  BOOST_TEST(morph.uses_collar());
+  BOOST_TEST(morph.annulus_steiner_points() < 100u);
+  ccm::check_every_frame(morph, source, target);
+}
+
+BOOST_AUTO_TEST_CASE(keeps_the_interior_triangulation) {
+  const ccm::Ring source = ccm::hinged_arm(0, 0), target = ccm::hinged_arm(150, 50);
+  const Compatible_triangulation interior = fuzzymorph::compatible_triangulation(source, target);
+  const Convex_combination_morph morph(source, target, interior);
+  BOOST_TEST(morph.interior_steiner_points() == interior.steiner_points());
+  for (std::size_t v = 0; v < interior.source.size(); ++v) {
+    BOOST_TEST(morph.source_positions()[v] == interior.source[v]);
+    BOOST_TEST(morph.target_positions()[v] == interior.target[v]);
+  }
+  BOOST_REQUIRE(morph.triangles().size() > interior.triangles.size());
+  BOOST_TEST(std::equal(interior.triangles.begin(), interior.triangles.end(), morph.triangles().begin()));
+  // The box: corners fixed, e on the right side in both, five boundary vertices.
+  const std::size_t e = morph.first_boundary_vertex();
+  BOOST_TEST(e + 5 == morph.vertex_count());
+  for (std::size_t q = 1; q <= 4; ++q) BOOST_TEST(morph.source_positions()[e + q] == morph.target_positions()[e + q]);
+  BOOST_TEST(morph.source_positions()[e][0] == morph.box()[1][0]);
+  BOOST_TEST(morph.target_positions()[e][0] == morph.box()[1][0]);
+  // Without a collar, the annulus alone.
+  Convex_combination_morph_options no_collar;
+  no_collar.collar_points = 0;
+  const Convex_combination_morph plain(source, target, interior, no_collar);
+  BOOST_TEST(!plain.uses_collar());
+  ccm::check_every_frame(plain, source, target);
+}
+
+BOOST_AUTO_TEST_CASE(overlay_of_two_triangulations_of_a_convex_polygon) {
+  // Random triangulations of a convex 40-gon, pairwise overlaid: each
+  // crossing is one point whichever diagonal it is placed on, every triangle
+  // is positive on the regular polygon and they cover it once.
+  namespace ic = fuzzymorph::internal::convex_combination;
+  const std::size_t n = 40;
+  const ccm::Ring polygon = ccm::regular_polygon(n, 1.0);
+  std::mt19937 random(7);
+  const auto random_triangulation = [&] {
+    std::vector<std::size_t> left(n);
+    for (std::size_t i = 0; i < n; ++i) left[i] = i;
+    std::vector<ic::Triangle> triangles;
+    while (left.size() > 3) {  // cut a random ear
+      const std::size_t i = std::uniform_int_distribution<std::size_t>(0, left.size() - 1)(random);
+      triangles.push_back({left[(i + left.size() - 1) % left.size()], left[i], left[(i + 1) % left.size()]});
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+    triangles.push_back({left[0], left[1], left[2]});
+    return triangles;
+  };
+  const auto area = [](const ccm::Point& a, const ccm::Point& b, const ccm::Point& c) {
+    return ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+  };
+  double polygon_area = 0;
+  for (std::size_t i = 1; i + 1 < n; ++i) polygon_area += area(polygon[0], polygon[i], polygon[i + 1]);
+  for (int trial = 0; trial < 20; ++trial) {
+    const ic::Polygon_overlay overlay = ic::overlay_polygon_triangulations(n, random_triangulation(), random_triangulation());
+    std::vector<ccm::Point> at(polygon);
+    for (const auto& c : overlay.crossings) {
+      const ccm::Point &a = polygon[c.s_edge[0]], &b = polygon[c.s_edge[1]];
+      const ccm::Point &p = polygon[c.t_edge[0]], &q = polygon[c.t_edge[1]];
+      const ccm::Point on_s{a[0] + c.s_param * (b[0] - a[0]), a[1] + c.s_param * (b[1] - a[1])};
+      const ccm::Point on_t{p[0] + c.t_param * (q[0] - p[0]), p[1] + c.t_param * (q[1] - p[1])};
+      BOOST_TEST(std::hypot(on_s[0] - on_t[0], on_s[1] - on_t[1]) < 1e-12);
+      at.push_back(on_s);
+    }
+    double covered = 0;
+    std::size_t bad = 0;
+    for (const auto& t : overlay.triangles) {
+      const double a = area(at[t[0]], at[t[1]], at[t[2]]);
+      bad += !(a > 0);
+      covered += a;
+    }
+    BOOST_TEST(bad == 0u);
+    BOOST_TEST(std::abs(covered - polygon_area) < 1e-12 * polygon_area);
+    // V - E + F = 1 with E = (3F + n) / 2.
+    BOOST_TEST(2 * (at.size() + overlay.triangles.size()) == 3 * overlay.triangles.size() + n + 2);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused_with_a_reason) {
+  const ccm::Ring square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const ccm::Ring bigger{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  const Compatible_triangulation interior = fuzzymorph::compatible_triangulation(square, bigger);
+  const auto refuses = [](auto&& make, const std::string& words) {
+    try {
+      make();
+    } catch (const Invalid_argument_error& e) {
+      BOOST_TEST(std::string(e.what()).find(words) != std::string::npos, e.what() << " (wanted: " << words << ")");
+      return;
+    }
+    BOOST_ERROR("no Invalid_argument_error for: " << words);
+  };
+  refuses([&] { Convex_combination_morph m(square, {{0, 0}, {1, 0}, {0, 1}}, interior); }, "points, the target ring 3");
+  refuses([&] { Convex_combination_morph m({{0, 0}, {1, 0}}, {{0, 0}, {1, 0}}, interior); }, "at least 3");
+  refuses([&] { Convex_combination_morph m({{0, 0}, {1, 0}, {1, std::nan("")}, {0, 1}}, bigger, interior); },
+          "not finite");
+  refuses([&] { Convex_combination_morph m({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, bigger, interior); }, "not simple");
+  refuses([&] { Convex_combination_morph m({{0, 0}, {0, 1}, {1, 1}, {1, 0}}, bigger, interior); },
+          "not counter-clockwise");
+  refuses([&] { Convex_combination_morph m(square, {{0, 0}, {2, 0}, {2, 3}, {0, 2}}, interior); },
+          "not the ring's");
+  Compatible_triangulation broken = interior;
+  broken.triangles.pop_back();
+  refuses([&] { Convex_combination_morph m(square, bigger, broken); }, "do not triangulate the ring");
+  Convex_combination_morph_options options;
+  options.margin = 0;
+  refuses([&] { Convex_combination_morph m(square, bigger, interior, options); }, "margin");
+  options = {};
+  options.collar_points = 2;
+  refuses([&] { Convex_combination_morph m(square, bigger, interior, options); }, "at least 3 points");
+  const Convex_combination_morph morph(square, bigger, interior);
+  refuses([&] { (void)morph.positions_at(1.5); }, "t must be in [0, 1]");
+  refuses([&] { (void)morph.ring_at(std::nan("")); }, "t must be in [0, 1]");
+  ccm::check_every_frame(morph, square, bigger);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
