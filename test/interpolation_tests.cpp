@@ -1085,6 +1085,77 @@ BOOST_AUTO_TEST_CASE(intrinsic_frames_can_keep_the_blended_area) {
   BOOST_TEST(largest_change > 1e-3);  // the scaling did something
 }
 
+BOOST_AUTO_TEST_CASE_TEMPLATE(rigid_on_a_rigid_motion_stays_rigid_with_exact_endpoints, K, Kernels) {
+  // Every triangle turns by the same 140 degrees and keeps its shape: the
+  // least squares are met exactly, and each frame is the source turned by
+  // 140 t (distances kept, the turn linear in t).
+  const Ring e = load_ring("glyph_sans_E");
+  const Ring moved = similarity_transform(e, 1.0, 140.0, 3000.0, -1200.0);
+  std::vector<Vertex_pair> pairs;
+  for (std::size_t k = 0; k < e.size(); ++k) pairs.push_back({k, k});
+  Morph_options options;
+  options.method = Interpolation_method::rigid;
+  options.fallback.clear();
+  const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), pairs, std::nullopt, options);
+  BOOST_REQUIRE(morpher.triangulation() != nullptr);
+  BOOST_TEST(morpher.triangulation()->steiner_points() == 0u);  // the source's triangulation fits a turned copy
+  const std::vector<Point> source = points_of(e);
+  const double size = std::hypot(1000.0, 1000.0);
+  for (int k = 1; k < 10; ++k) {
+    const double t = k / 10.0;
+    const std::vector<Point> frame = morpher.vertices_at(t);
+    BOOST_REQUIRE_EQUAL(frame.size(), source.size());
+    for (std::size_t a = 0; a < frame.size(); ++a)
+      for (std::size_t b = a + 1; b < frame.size(); ++b) {
+        const double here = std::hypot(frame[b][0] - frame[a][0], frame[b][1] - frame[a][1]);
+        const double there = std::hypot(source[b][0] - source[a][0], source[b][1] - source[a][1]);
+        BOOST_TEST(std::abs(here - there) < 1e-9 * size);
+      }
+    const double turned = std::atan2(frame[1][1] - frame[0][1], frame[1][0] - frame[0][0]) -
+                          std::atan2(source[1][1] - source[0][1], source[1][0] - source[0][0]);
+    BOOST_TEST(std::remainder(turned * 180 / M_PI - 140.0 * t, 360.0) == 0.0, tt::tolerance(1e-7));
+  }
+  BOOST_TEST((points_of(morpher.polygon_at(0.0)) == points_of(to_polygon<K>(e))));
+  BOOST_TEST((points_of(morpher.polygon_at(1.0)) == points_of(to_polygon<K>(moved))));
+}
+
+BOOST_AUTO_TEST_CASE(rigid_on_an_affine_copy_is_the_interpolated_map_of_every_triangle) {
+  // Every triangle has the same affine map A, so the least squares are met by
+  // the blend of A itself: each frame is A_t (x - c) + c_t, A_t the paper's
+  // Shoemake-Duff blend of T.
+  const Ring e = load_ring("glyph_sans_E");
+  const Matrix_2 a{{{1.1, 0.4}, {-0.2, 0.8}}};
+  Ring image;
+  for (const auto& p : e) image.push_back({a[0][0] * p[0] + a[0][1] * p[1] + 300, a[1][0] * p[0] + a[1][1] * p[1] - 50});
+  std::vector<Vertex_pair> pairs;
+  for (std::size_t k = 0; k < e.size(); ++k) pairs.push_back({k, k});
+  Morph_options options;
+  options.method = Interpolation_method::rigid;
+  options.fallback.clear();
+  const Polygon_morpher_2<Epick> morpher(to_polygon<Epick>(e), to_polygon<Epick>(image), pairs, std::nullopt,
+                                         options);
+  const Polar_decomposition d = polar_decomposition(a);
+  for (const double t : {0.25, 0.5, 0.75}) {
+    const Matrix_2 m = blend_matrix(d, t, Matrix_blend::shoemake_duff);
+    const auto frame = morpher.vertices_at(t);
+    // The frame minus its first point against A_t applied to the source
+    // minus its first point: no translation to guess.
+    for (std::size_t k = 1; k < frame.size(); ++k) {
+      const double dx = e[k][0] - e[0][0], dy = e[k][1] - e[0][1];
+      const double ex = m[0][0] * dx + m[0][1] * dy, ey = m[1][0] * dx + m[1][1] * dy;
+      BOOST_TEST(std::hypot(frame[k][0] - frame[0][0] - ex, frame[k][1] - frame[0][1] - ey) < 1e-8);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(rigid_needs_the_spread_collapse) {
+  Morph_options options;
+  options.method = Interpolation_method::rigid;
+  options.collapse = Collapse_rule::converge;
+  BOOST_CHECK_THROW(Polygon_morpher_2<Epick>(load<Epick>("glyph_sans_E"), load<Epick>("glyph_sans_F"), options),
+                    Invalid_argument_error);
+}
+
 BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Kernels) {
   const auto e = load<K>("glyph_sans_E");
   const auto f = load<K>("glyph_sans_F");
@@ -1110,6 +1181,51 @@ BOOST_AUTO_TEST_SUITE_END()
 
 // check_frames: each frame decided exactly, with the reason.
 BOOST_AUTO_TEST_SUITE(frame_validity)
+
+BOOST_AUTO_TEST_CASE(the_default_fallback_ends_in_a_morph_that_cannot_fold) {
+  // Z into S: no frame of intrinsic, fuzzy-intrinsic or linear is valid at
+  // some t (2 invalid frames of 11 without the last entry); the
+  // convex-combination morph gives a valid one there.
+  const auto z = load<Epick>("glyph_sans_Z");
+  const auto s = load<Epick>("glyph_sans_S");
+  std::vector<double> ts;
+  for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
+  Morph_options without;
+  without.fallback.pop_back();
+  BOOST_REQUIRE((Morph_options{}.fallback.back() == Interpolation_method::convex_combination));
+  const Frames_check before = check_frames(Polygon_morpher_2<Epick>(z, s, without), ts);
+  const Frames_check after = check_frames(Polygon_morpher_2<Epick>(z, s), ts);
+  BOOST_TEST(before.invalid_count() > 0u);  // the case needs the last entry
+  BOOST_TEST(after.invalid_count() == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(every_frame_of_the_convex_combination_morph_is_valid) {
+  const auto z = load<Epick>("glyph_sans_Z");
+  const auto s = load<Epick>("glyph_sans_S");
+  Morph_options options;
+  options.method = Interpolation_method::convex_combination;
+  options.fallback.clear();
+  const Polygon_morpher_2<Epick> morpher(z, s, options);
+  std::vector<double> ts;
+  for (int k = 0; k <= 20; ++k) ts.push_back(k / 20.0);
+  BOOST_TEST(check_frames(morpher, ts).invalid_count() == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_pair_by_position_and_do_not_turn) {
+  // Italy 1:110m into 1:10m: the outlines lie on each other, so the default
+  // pairs by position; by shape alone the fitted T turns by tens of degrees.
+  const auto coarse = load<Epick>("country_italy_110m");
+  const auto fine = load<Epick>("country_italy_10m");
+  const Polygon_morpher_2<Epick> positional(coarse, fine);
+  BOOST_TEST(positional.used_positional_correspondence());
+  BOOST_TEST(std::abs(positional.decomposition().theta) < 2.0);
+  Morph_options by_shape;
+  by_shape.position = Position_rule::never;
+  by_shape.anchor_by_position = false;
+  const Polygon_morpher_2<Epick> shape_only(coarse, fine, by_shape);
+  BOOST_TEST(!shape_only.used_positional_correspondence());
+  BOOST_TEST(std::abs(shape_only.decomposition().theta) > 10.0);
+}
 
 struct Fixed_frames {  // a morpher stand-in with known frames
   std::vector<CGAL::Polygon_2<Epick>> polygons;

@@ -310,6 +310,23 @@ Curved_outline_2 Outline_input::as_curve() const {
   return curve ? *curve : curved_outline_from_polygon(polygon);
 }
 
+CGAL::Polygon_2<Kernel> flattened_polygon(const Outline_input& input, const Flattening_options& flattening,
+                                          const char* role) {
+  if (!input.curve) return input.polygon;
+  const Flattened_curve flat = [&] {
+    try {
+      return flatten_curve(*input.curve, flattening);
+    } catch (const Invalid_outline_error& e) {
+      throw Invalid_outline_error(e.defect(), std::string(role) + ": " + e.what());
+    } catch (const Invalid_argument_error& e) {
+      throw Invalid_argument_error(std::string(role) + ": " + e.what());
+    }
+  }();
+  CGAL::Polygon_2<Kernel> polygon;
+  for (const auto& p : flat.points) polygon.push_back(Kernel::Point_2(p[0], p[1]));
+  return polygon;
+}
+
 std::string read_input_text(const std::string& path, std::size_t max_bytes) {
   if (path == "-") return internal::read_stream_bounded(std::cin, max_bytes, "standard input");
   return internal::read_text_file(path, max_bytes);

@@ -90,6 +90,11 @@ struct Outline_input {
   Curved_outline_2 as_curve() const;
 };
 
+/// The outline as a polygon: a polygon as read, a curve flattened within
+/// `flattening` (`flatten_curve`); errors start with `role` ("source: ").
+CGAL::Polygon_2<Kernel> flattened_polygon(const Outline_input& input, const Flattening_options& flattening,
+                                          const char* role);
+
 /// Reads a polygon or a curved outline; notes on standard error when an SVG
 /// path has more subpaths than the first (which is the outline), and warns
 /// when Z coordinates or M values were dropped ("fuzzymorph: warning: FILE:

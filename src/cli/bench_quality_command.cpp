@@ -91,7 +91,36 @@ std::vector<Method> library_methods() {
           {"default, intrinsic closed by lengths",
            default_with([](Morph_options& o) { o.intrinsic_closure = Intrinsic_closure::lengths; })},
           {"default, least work over all starts",
-           default_with([](Morph_options& o) { o.anchor_by_position = false; })}};
+           default_with([](Morph_options& o) { o.anchor_by_position = false; })},
+          {"physical/rigid, shape only", default_with([](Morph_options& o) {
+             o.correspondence_method = C::physical;
+             o.position = Position_rule::never;
+             o.method = I::rigid;
+             o.fallback.clear();
+           })},
+          {"physical/rigid + convex combination", default_with([](Morph_options& o) {
+             o.correspondence_method = C::physical;
+             o.method = I::rigid;
+             o.fallback = {I::convex_combination};
+           })},
+          {"physical/fuzzy + convex combination", default_with([](Morph_options& o) {
+             o.correspondence_method = C::physical;
+             o.fallback = {I::convex_combination};
+           })},
+          {"physical/linear, positional", default_with([](Morph_options& o) {
+             o.correspondence_method = C::physical;
+             o.method = I::linear;
+             o.fallback.clear();
+           })},
+          {"physical/rigid", default_with([](Morph_options& o) {
+             o.correspondence_method = C::physical;
+             o.method = I::rigid;
+             o.fallback.clear();
+           })},
+          {"default/rigid", default_with([](Morph_options& o) {
+             o.method = I::rigid;
+             o.fallback.clear();
+           })}};
 }
 
 struct Result {

@@ -92,7 +92,7 @@ nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph
   const Vertex_correspondence& c = morpher.correspondence();
   nlohmann::json pairs = nlohmann::json::array();
   for (const Vertex_pair& p : c.pairs) pairs.push_back({p.source, p.target});
-  return {
+  nlohmann::json result = {
       {"similarity", c.similarity},
       {"source_vertices", c.source_vertices},
       {"target_vertices", c.target_vertices},
@@ -108,11 +108,20 @@ nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph
       {"collapse", morpher.options().collapse == Collapse_rule::spread ? "spread" : "converge"},
       {"method", method_name(morpher.options().method)},
       {"correspondence", morpher.correspondence_method() == Correspondence_method::physical ? "physical" : "fuzzy"},
+      {"positional", morpher.used_positional_correspondence()},
       {"transformation", transformation_name(morpher.options().transformation)},
       {"fallback", fallback_names(morpher.options().fallback)},
       {"intrinsic_closure",
        morpher.options().intrinsic_closure == Intrinsic_closure::lengths ? "lengths" : "lengths-and-angles"},
   };
+  if (const Compatible_triangulation* triangulation = morpher.triangulation()) {
+    const Triangulation_quality quality = triangulation_quality(*triangulation);
+    result["triangulation"] = {{"triangles", triangulation->triangles.size()},
+                               {"steiner_points", triangulation->steiner_points()},
+                               {"smallest_angle_degrees", quality.smallest_angle_degrees},
+                               {"mean_smallest_angle_degrees", quality.mean_smallest_angle_degrees}};
+  }
+  return result;
 }
 
 nlohmann::json curve_explanation(const Curve_morpher_2<Kernel>& morpher, const Morph_command_options& options) {
@@ -239,7 +248,10 @@ void run_morph(const Morph_command_options& options) {
                                  : options.frames ? frame_times(*options.frames)
                                                   : std::vector<double>{};
   const bool has_curves = inputs.first.is_curved() || inputs.second.is_curved();
-  const bool curved = has_curves || options.keys.has_value();
+  // Curves take the polygon pipeline, flattened; the paper's curve method
+  // (key polygons, local coordinates of the flattened points) where asked
+  // for: with key points, its pairing, or --paper.
+  const bool curved = options.keys.has_value() || (has_curves && (options.paper || options.pairing_given));
   // Curve options on two polygons would change nothing: say so.
   if (!has_curves && options.tolerance)
     throw Command_error("--tolerance sets how closely curves are flattened, and SRC and DST have no curves; leave it "
@@ -249,14 +261,26 @@ void run_morph(const Morph_command_options& options) {
     throw Command_error("--pairing pairs the points of curved outlines, and SRC and DST are polygons (without "
                         "--keys); leave it out",
                         exit_usage_error);
+  if (options.tolerance && !(*options.tolerance > 0 && std::isfinite(*options.tolerance)))
+    throw Command_error("--tolerance: expected a positive distance", exit_usage_error);
   // The library's defaults (the paper's for curves, as Curve_morph_options),
   // or the paper's; then what was given.
   Morph_options settings = options.settings(curved, options.options());
+  // The flattened points are no numbering a caller knows.
+  if (has_curves && settings.correspondence.hint)
+    throw Command_error("--hint names vertices of polygons; for curved outlines give key pairs with --keys",
+                        exit_usage_error);
 
   if (!curved) {
     std::optional<Polygon_morpher_2<Kernel>> morpher;
-    run_reporting_files([&] { morpher.emplace(inputs.first.polygon, inputs.second.polygon, settings); },
-                        options.source_path, options.target_path);
+    run_reporting_files(
+        [&] {
+          Flattening_options flattening;
+          if (options.tolerance) flattening.tolerance = *options.tolerance;
+          morpher.emplace(flattened_polygon(inputs.first, flattening, "source"),
+                          flattened_polygon(inputs.second, flattening, "target"), settings);
+        },
+        options.source_path, options.target_path);
     if (morpher->used_multiresolution_fallback())
       note_multiresolution_fallback(morpher->correspondence().source_vertices,
                                     morpher->correspondence().target_vertices);
@@ -274,11 +298,7 @@ void run_morph(const Morph_command_options& options) {
                         exit_usage_error);
   Curve_morph_options curve_settings;
   curve_settings.morph = settings;
-  if (options.tolerance) {
-    if (!(*options.tolerance > 0) || !std::isfinite(*options.tolerance))
-      throw Command_error("--tolerance: expected a positive distance", exit_usage_error);
-    curve_settings.flattening.tolerance = *options.tolerance;
-  }
+  if (options.tolerance) curve_settings.flattening.tolerance = *options.tolerance;
   curve_settings.pairing = options.pairing == "nearest" ? Point_pairing::nearest : Point_pairing::ordered;
   const std::vector<Key_point_pair> keys = options.keys ? parse_key_pairs(*options.keys) : std::vector<Key_point_pair>{};
   std::optional<Curve_morpher_2<Kernel>> morpher;

@@ -23,8 +23,11 @@ void Morph_method_arguments::add_to(CLI::App& command) {
   command.add_option("--method", method,
                      "in-betweens: fuzzy (the paper, default), linear (straight vertex paths), intrinsic (edge\n"
                      "lengths and turning angles blended, Sederberg et al. 1993), fuzzy-intrinsic (the fuzzy\n"
-                     "frame, the shapes inside it blended intrinsically); all take the same correspondence")
-      ->check(CLI::IsMember({"fuzzy", "linear", "intrinsic", "fuzzy-intrinsic"}));
+                     "frame, the shapes inside it blended intrinsically), rigid (as rigid as possible on\n"
+                     "compatible triangulations, Alexa et al. 2000), convex-combination (the triangulations in a\n"
+                     "box morphed by convex combinations, Floater and Gotsman 1999: never folds); all take the\n"
+                     "same correspondence")
+      ->check(CLI::IsMember({"fuzzy", "linear", "intrinsic", "fuzzy-intrinsic", "rigid", "convex-combination"}));
   command.add_option("--intrinsic-closure", intrinsic_closure,
                      "what intrinsic frames correct to close: lengths-and-angles (default: each as much as it\n"
                      "changes between the outlines) or lengths (Sederberg et al. 1993 as published; --paper)")
@@ -35,13 +38,19 @@ void Morph_method_arguments::add_to(CLI::App& command) {
                      "where its morph has fewer invalid frames), fuzzy (the paper: maximal sim_p) or physical\n"
                      "(least stretching and bending work over all starts, Sederberg and Greenwood 1992)")
       ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
+  command.add_option("--position", position,
+                     "where the physical correspondence also pairs by position: auto (default: where the\n"
+                     "outlines lie on each other, as two scales of one coastline), always, or never (by shape\n"
+                     "alone, invariant to moving either outline)")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   command.add_option("--transformation", transformation,
                      "T: affine (default: least squares over every pair), similarity (least squares,\n"
                      "rotation and uniform scale only), triple (the paper: exact on the control triple)")
       ->check(CLI::IsMember({"triple", "affine", "similarity"}));
   command.add_flag("--no-fallback", no_fallback,
                    "keep every frame of --method even where it is not a valid outline (by default such a\n"
-                   "frame is replaced by the first valid one of intrinsic, fuzzy-intrinsic, linear)");
+                   "frame is replaced by the first valid one of intrinsic, fuzzy-intrinsic, linear and\n"
+                   "convex-combination, which cannot fold)");
   command.add_flag("--paper", paper,
                    "Zhang 1996 as printed: fuzzy correspondence, control triple, converging collapse, no\n"
                    "fallback (options given as well still apply)");
@@ -67,6 +76,7 @@ Morph_options Morph_method_arguments::settings(bool curved,
   if (intrinsic_closure)
     settings.intrinsic_closure =
         *intrinsic_closure == "lengths" ? Intrinsic_closure::lengths : Intrinsic_closure::lengths_and_angles;
+  if (position) settings.position = position_rule_named(*position);
   if (no_fallback) settings.fallback.clear();
   return settings;
 }

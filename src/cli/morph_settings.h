@@ -21,11 +21,12 @@ struct Morph_method_arguments {
   std::optional<std::string> correspondence_method;
   std::optional<std::string> transformation;
   std::optional<std::string> intrinsic_closure;
+  std::optional<std::string> position;
   bool paper = false;
   bool no_fallback = false;
 
   /// Registers --matrix-blend, --pivot, --collapse, --area-units, --method,
-  /// --intrinsic-closure, --correspondence, --transformation, --no-fallback
+  /// --intrinsic-closure, --correspondence, --position, --transformation, --no-fallback
   /// and --paper on `command`.
   void add_to(CLI::App& command);
   /// The library's options: its defaults (the paper's for curves, as

@@ -139,7 +139,7 @@ bool flag(const std::string& option, const py::handle& value) {
 const std::vector<std::string> correspondence_keywords = {"correspondence", "solver", "hint", "weights"};
 const std::vector<std::string> morph_keywords = {
     "method", "correspondence", "transformation", "solver", "hint", "weights", "collapse",
-    "matrix_blend", "pivot", "area_units", "intrinsic_closure", "no_fallback", "paper"};
+    "matrix_blend", "pivot", "area_units", "intrinsic_closure", "position", "no_fallback", "paper"};
 
 /// TypeError for a keyword `function` does not take, as Python words it.
 void check_keywords(const py::kwargs& kwargs, const std::vector<std::string>& known, const std::string& function) {
@@ -188,13 +188,15 @@ Morph_options morph_options(const py::kwargs& kwargs) {
   Morph_options o = paper ? Morph_options::paper() : Morph_options{};
   o.correspondence = correspondence_settings(kwargs).options;
   if (auto v = given(kwargs, "method"))
-    o.method = method_named(choice("method", *v, {"fuzzy", "linear", "intrinsic", "fuzzy-intrinsic"}));
+    o.method = method_named(choice("method", *v, {"fuzzy", "linear", "intrinsic", "fuzzy-intrinsic", "rigid", "convex-combination"}));
   if (auto v = given(kwargs, "correspondence")) {
     const std::string name = choice("correspondence", *v, {"auto", "fuzzy", "physical"});
     o.correspondence_method = name == "physical" ? Correspondence_method::physical
                               : name == "fuzzy"  ? Correspondence_method::fuzzy
                                                  : Correspondence_method::automatic;
   }
+  if (auto v = given(kwargs, "position"))
+    o.position = position_rule_named(choice("position", *v, {"auto", "always", "never"}));
   if (auto v = given(kwargs, "transformation")) {
     const std::string name = choice("transformation", *v, {"affine", "similarity", "triple"});
     o.transformation = name == "affine"       ? Transformation_rule::least_squares_affine
@@ -295,6 +297,7 @@ py::dict explanation(const Morpher& m) {
   d["collapse"] = m.options().collapse == Collapse_rule::spread ? "spread" : "converge";
   d["method"] = method_name(m.options().method);
   d["correspondence"] = m.correspondence_method() == Correspondence_method::physical ? "physical" : "fuzzy";
+  d["positional"] = m.used_positional_correspondence();
   d["transformation"] = transformation_name(m.options().transformation);
   d["fallback"] = fallback;
   d["intrinsic_closure"] = m.options().intrinsic_closure == Intrinsic_closure::lengths ? "lengths" : "lengths-and-angles";

@@ -146,6 +146,23 @@ cli_test(morph_method_intrinsic EXIT 0 ARGS morph ${E} ${F} --frames 3 --method 
   STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")
 cli_test(morph_correspondence_physical EXIT 0 ARGS morph ${E} ${F} --explain --correspondence physical --method linear
   STDOUT "\"correspondence\": \"physical\".*\"method\": \"linear\"")
+cli_test(morph_method_rigid EXIT 0 ARGS morph ${E} ${F} --frames 3 --method rigid
+  STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")
+cli_test(morph_method_rigid_explains_its_triangulation EXIT 0 ARGS morph ${E} ${F} --explain --method rigid
+  STDOUT "\"method\": \"rigid\".*\"triangulation\": {[^}]*\"mean_smallest_angle_degrees\": [0-9.e+-]+,[^}]*\"smallest_angle_degrees\": [0-9.e+-]+,[^}]*\"steiner_points\": [0-9]+,[^}]*\"triangles\": [1-9][0-9]*")
+cli_test(morph_method_rigid_needs_spread EXIT 2 ARGS morph ${E} ${F} --t 0.5 --method rigid --collapse converge
+  STDERR "rigid method needs the spread collapse")
+set(italy_coarse "${data}/country_italy_110m.wkt")
+set(italy_fine "${data}/country_italy_10m.wkt")
+cli_test(morph_position_auto_pairs_two_scales_by_position EXIT 0 ARGS morph ${italy_coarse} ${italy_fine} --explain
+  STDOUT "\"theta_degrees\": -?([01]\\.[0-9]*|[0-9.]+e-[0-9]+|0),.*\"positional\": true")
+cli_test(morph_position_never_pairs_by_shape EXIT 0 ARGS morph ${italy_coarse} ${italy_fine} --explain --position never
+  STDOUT "\"positional\": false")
+cli_test(morph_position_auto_keeps_shape_pairing_elsewhere EXIT 0 ARGS morph ${E} ${F} --explain
+  STDOUT "\"positional\": false")
+cli_test(morph_bad_position EXIT 2 ARGS morph ${E} ${F} --t 0.5 --position sometimes STDERR "sometimes")
+cli_test(morph_method_convex_combination EXIT 0 ARGS morph ${E} ${F} --frames 5 --method convex-combination --strict
+  STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")
 cli_test(morph_bad_method EXIT 2 ARGS morph ${E} ${F} --t 0.5 --method spline STDERR "spline")
 cli_test(morph_intrinsic_closure_default EXIT 0 ARGS morph ${E} ${F} --explain
   STDOUT "\"intrinsic_closure\": \"lengths-and-angles\"")

@@ -30,19 +30,23 @@
 #define FUZZYMORPH_INTERPOLATION_POLYGON_MORPHER_2_H
 
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+#include <fuzzymorph/correspondence/outlines_coincide.h>
 #include <fuzzymorph/correspondence/physical_correspondence.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/interpolation/affine_transformation.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/convex_combination_morph.h>
 #include <fuzzymorph/interpolation/fit_affine_transformation.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
+#include <fuzzymorph/interpolation/rigid_interpolation.h>
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
+#include <fuzzymorph/triangulation/compatible_triangulation.h>
 
 #include <CGAL/Aff_transformation_2.h>
 #include <CGAL/Polygon_2.h>
@@ -51,7 +55,10 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <exception>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -85,7 +92,27 @@ enum class Interpolation_method {
   intrinsic,  ///< edge lengths and turning angles blended, closed by length corrections (Sederberg et al. 1993)
   /// the fuzzy frame carried by T_t, and inside it the source and the target
   /// mapped back by T^-1 blended intrinsically instead of linearly
-  fuzzy_intrinsic
+  fuzzy_intrinsic,
+  /// as rigid as possible: the outlines triangulated compatibly
+  /// (`compatible_triangulation`), every triangle's affine map decomposed and
+  /// blended as the paper blends T, the vertices placed in least squares
+  /// (`Rigid_interpolation`; Alexa et al. 2000). Needs `Collapse_rule::spread`.
+  rigid,
+  /// the compatible triangulation and a box around both outlines morphed by
+  /// convex combinations (`Convex_combination_morph`; Floater and Gotsman
+  /// 1999): every frame is an embedding, so the outline cannot cross itself
+  /// (up to rounding, which the exact check sees). Needs `Collapse_rule::spread`.
+  convex_combination
+};
+
+/// Where the correspondence pairs vertices by where they are as well as by
+/// shape (`Physical_work_weights::displacement`).
+enum class Position_rule {
+  /// where the outlines lie on each other (`outlines_coincide`): two scales
+  /// of one coastline, an edited copy; elsewhere by shape alone (default)
+  automatic,
+  always,  ///< always (outlines drawn in one frame of reference)
+  never    ///< by shape alone: invariant to moving, turning and scaling either
 };
 
 /// Which correspondence the morph uses.
@@ -186,13 +213,20 @@ struct Morph_options {
   bool anchor_by_position = true;
   /// Used by `Correspondence_method::physical`.
   Physical_work_weights physical_work{};
+  /// With the physical correspondence (and the automatic one where it takes
+  /// the physical one): where the displacement work
+  /// `positional_displacement_weight` is added to `physical_work`.
+  Position_rule position = Position_rule::automatic;
   Interpolation_method method = Interpolation_method::fuzzy;
   Transformation_rule transformation = Transformation_rule::least_squares_affine;
   /// Methods tried in order at a t where `method` gives a frame that is not
   /// a valid outline (every in-between is then checked exactly, which costs
   /// O(n log n) a frame); the first valid one is used. Empty: no check.
+  /// The convex-combination morph, last, cannot fold: it is built (a
+  /// compatible triangulation of the outlines and of a box around them) only
+  /// where a frame needs it.
   std::vector<Interpolation_method> fallback{Interpolation_method::intrinsic, Interpolation_method::fuzzy_intrinsic,
-                                             Interpolation_method::linear};
+                                             Interpolation_method::linear, Interpolation_method::convex_combination};
   Smoothness_weights smoothness{};
   Matrix_blend blend = Matrix_blend::shoemake_duff;
   Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
@@ -207,6 +241,8 @@ struct Morph_options {
   /// lengths and angles: with lengths only, as published, short edges fold
   /// over and more of the shared pairs have invalid frames (doc/quality.md).
   Intrinsic_closure intrinsic_closure = Intrinsic_closure::lengths_and_angles;
+  /// How the rigid method triangulates the outlines.
+  Compatible_triangulation_options triangulation{};
 
   /// Zhang 1996 as printed: the fuzzy correspondence, T through the control
   /// triple of largest smooth_t, collapsed vertices converging, every frame
@@ -248,13 +284,19 @@ public:
       source_ = internal::normalize_named(source, "source");
       target_ = internal::normalize_named(target, "target");
       const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
+      positional_ = options.position == Position_rule::always ||
+                    (options.position == Position_rule::automatic && outlines_coincide(source_.polygon, target_.polygon));
+      // The positional search bounds its starts and visits few of them, so
+      // it stays fast up to the search's own limit.
+      const double cells = internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value());
       physical_ = options.correspondence_method == Correspondence_method::physical ||
-                  internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value()) <=
-                      automatic_physical_max_cells;
+                  cells <= automatic_physical_max_cells || (positional_ && cells <= internal::physical_max_cells);
+      if (!physical_) positional_ = false;
     }
     if (physical_) {
-      correspondence_ =
-          physical_correspondence(source, target, options.physical_work, options.correspondence.hint);
+      Physical_work_weights work = options.physical_work;
+      if (positional_ && !(work.displacement > 0)) work.displacement = positional_displacement_weight;
+      correspondence_ = physical_correspondence(source, target, work, options.correspondence.hint);
     } else {
       const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
       source_ = problem.source();
@@ -330,6 +372,10 @@ public:
   /// multi-resolution solver found it instead.
   bool used_multiresolution_fallback() const noexcept { return multiresolution_fallback_; }
 
+  /// Whether the correspondence weighed where the vertices are
+  /// (`Morph_options::position`).
+  bool used_positional_correspondence() const noexcept { return positional_; }
+
   Correspondence_method correspondence_method() const noexcept {
     return physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
   }
@@ -347,6 +393,9 @@ public:
   /// The point that travels on a straight line (see `Interpolation_pivot`).
   Point pivot() const noexcept { return pivot_; }
   const Morph_options& options() const noexcept { return options_; }
+  /// The compatible triangulation of the rigid method (its first points are
+  /// the pairs' points, in pair order), or null where it is not used.
+  const Compatible_triangulation* triangulation() const noexcept { return triangulation_.get(); }
 
   /// T_t as a CGAL transformation.
   CGAL::Aff_transformation_2<K> transformation_at(double t) const {
@@ -462,7 +511,8 @@ private:
   /// the morph it leaves, where it counted them.
   std::optional<std::size_t> take_anchored_if_better(const CGAL::Polygon_2<K>& source,
                                                      const CGAL::Polygon_2<K>& target) {
-    if (!options_.anchor_by_position || options_.fallback.empty() || options_.correspondence.hint)
+    // A positional correspondence knows where the outlines are already.
+    if (!options_.anchor_by_position || options_.fallback.empty() || options_.correspondence.hint || positional_)
       return std::nullopt;
     const Morph_options kept = options_;
     std::vector<Polygon_morpher_2> candidates;
@@ -516,11 +566,21 @@ private:
   /// The frame at t in (0, 1), replaced by the first valid fallback where it
   /// is not a valid outline; second: whether the frame returned is valid
   /// (true, unchecked, without a fallback).
-  std::pair<std::vector<Point>, bool> checked_in_between(double t) const {
+  /// With `last_resort` false the convex-combination fallback is left out:
+  /// the automatic choices compare candidates by the frames the other
+  /// methods leave invalid (that morph would make them all valid, and
+  /// building it for every candidate costs more than the choice gains).
+  std::pair<std::vector<Point>, bool> checked_in_between(double t, bool last_resort = true) const {
     std::vector<Point> out = in_between(options_.method, t);
     if (options_.fallback.empty() || is_valid_frame(out)) return {std::move(out), true};
     for (const Interpolation_method method : options_.fallback) {
-      std::vector<Point> candidate = in_between(method, t);
+      if (!last_resort && method == Interpolation_method::convex_combination && method != options_.method) continue;
+      std::vector<Point> candidate;
+      try {
+        candidate = in_between(method, t);
+      } catch (const Error&) {
+        continue;  // a method that cannot be built here (a triangulation too large) gives no frame
+      }
       if (!is_valid_frame(candidate)) continue;
       // Placed where the frame it replaces is, so the vertex paths do not
       // jump to where the other method puts its frames; checked again, as
@@ -543,16 +603,22 @@ private:
   }
 
   /// How many of the frames at t = 0.1, ..., 0.9 are not valid outlines,
-  /// fallback included.
+  /// fallback included, but for its convex-combination last resort.
   std::size_t invalid_sample_frames() const {
     std::size_t invalid = 0;
-    for (int k = 1; k < 10; ++k) invalid += checked_in_between(k / 10.0).second ? 0 : 1;
+    for (int k = 1; k < 10; ++k) invalid += checked_in_between(k / 10.0, false).second ? 0 : 1;
     return invalid;
   }
 
   /// The frame at t in (0, 1) by `method`.
   std::vector<Point> in_between(Interpolation_method method, double t) const {
     if (method == Interpolation_method::linear) return linear_in_between(source_points_, target_points_, t);
+    if (method == Interpolation_method::rigid) {
+      std::vector<Point> out = rigid_->positions_at(t);
+      out.resize(source_points_.size());  // the outline; Steiner points follow it
+      return out;
+    }
+    if (method == Interpolation_method::convex_combination) return convex_morph().ring_at(t);
     if (method == Interpolation_method::intrinsic)
       return with_blended_area(intrinsic_in_between(source_points_, target_points_, t, options_.intrinsic_closure), t);
     const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
@@ -673,6 +739,35 @@ private:
     target_area_ = internal::signed_area(x2);
     source_points_ = std::move(x1);
     target_points_ = std::move(x2);
+    prepare_rigid();
+  }
+
+  bool uses(Interpolation_method method) const {
+    return options_.method == method ||
+           std::find(options_.fallback.begin(), options_.fallback.end(), method) != options_.fallback.end();
+  }
+
+  /// The compatible triangulation and the factored least squares of the
+  /// rigid method, where it is used.
+  void prepare_rigid() {
+    triangulation_.reset();
+    rigid_.reset();
+    convex_ = std::make_shared<Lazy_convex_combination>();
+    const bool rigid = uses(Interpolation_method::rigid);
+    // As a fallback the convex-combination morph waits for a frame that needs it.
+    const bool convex = options_.method == Interpolation_method::convex_combination;
+    if (!rigid && !convex) return;
+    if (options_.collapse != Collapse_rule::spread)
+      throw Invalid_argument_error(std::string("the ") + (rigid ? "rigid" : "convex-combination") +
+                                   " method needs the spread collapse: vertices converging on one point leave no "
+                                   "triangle between them");
+    auto triangulation = std::make_shared<Compatible_triangulation>(
+        compatible_triangulation(source_points_, target_points_, options_.triangulation));
+    if (rigid)
+      rigid_ = std::make_shared<const Rigid_interpolation>(triangulation->source, triangulation->target,
+                                                           triangulation->triangles);
+    triangulation_ = std::move(triangulation);
+    if (convex) convex_morph();
   }
 
   /// Runs of consecutive pairs on one vertex of `outline`: the middle pair
@@ -720,6 +815,7 @@ private:
 
   Morph_options options_;
   bool physical_ = false;
+  bool positional_ = false;
   bool multiresolution_fallback_ = false;
   Normalized_outline<K> source_;
   Normalized_outline<K> target_;
@@ -733,8 +829,37 @@ private:
   internal::Local_frame target_frame_{};
   std::vector<Local> local_;
   std::vector<Point> source_points_, target_points_;
-  std::vector<Point> aligned_target_points_;
-  double source_area_ = 0, target_area_ = 0;  // T^-1 of the target points (fuzzy_intrinsic)
+  std::vector<Point> aligned_target_points_;  // T^-1 of the target points (fuzzy_intrinsic)
+  double source_area_ = 0, target_area_ = 0;
+  // Shared: a morpher is copied freely, and these do not change once made.
+  std::shared_ptr<const Compatible_triangulation> triangulation_;
+  std::shared_ptr<const Rigid_interpolation> rigid_;
+  /// Built once, on first use, by whichever copy of the morpher needs it.
+  struct Lazy_convex_combination {
+    std::once_flag once;
+    std::unique_ptr<const Convex_combination_morph> morph;
+    std::exception_ptr error;
+  };
+  std::shared_ptr<Lazy_convex_combination> convex_ = std::make_shared<Lazy_convex_combination>();
+
+  const Convex_combination_morph& convex_morph() const {
+    std::call_once(convex_->once, [&] {
+      try {
+        if (options_.collapse != Collapse_rule::spread)
+          throw Invalid_argument_error(
+              "the convex-combination method needs the spread collapse: vertices converging on one point leave no "
+              "triangle between them");
+        const Compatible_triangulation interior =
+            triangulation_ ? *triangulation_
+                           : compatible_triangulation(source_points_, target_points_, options_.triangulation);
+        convex_->morph = std::make_unique<const Convex_combination_morph>(source_points_, target_points_, interior);
+      } catch (...) {
+        convex_->error = std::current_exception();
+      }
+    });
+    if (convex_->error) std::rethrow_exception(convex_->error);
+    return *convex_->morph;
+  }
 };
 
 /// The frames of the fuzzy morph of `source` into `target`, at

@@ -16,6 +16,8 @@ inline const char* method_name(Interpolation_method method) {
     case Interpolation_method::linear: return "linear";
     case Interpolation_method::intrinsic: return "intrinsic";
     case Interpolation_method::fuzzy_intrinsic: return "fuzzy-intrinsic";
+    case Interpolation_method::rigid: return "rigid";
+    case Interpolation_method::convex_combination: return "convex-combination";
   }
   return "";
 }
@@ -26,7 +28,22 @@ inline Interpolation_method method_named(const std::string& name) {
   return name == "linear"            ? Interpolation_method::linear
          : name == "intrinsic"       ? Interpolation_method::intrinsic
          : name == "fuzzy-intrinsic" ? Interpolation_method::fuzzy_intrinsic
+         : name == "rigid"           ? Interpolation_method::rigid
+         : name == "convex-combination" ? Interpolation_method::convex_combination
                                      : Interpolation_method::fuzzy;
+}
+
+inline const char* position_rule_name(Position_rule rule) {
+  switch (rule) {
+    case Position_rule::automatic: return "auto";
+    case Position_rule::always: return "always";
+    case Position_rule::never: return "never";
+  }
+  return "";
+}
+
+inline Position_rule position_rule_named(const std::string& name) {
+  return name == "always" ? Position_rule::always : name == "never" ? Position_rule::never : Position_rule::automatic;
 }
 
 inline const char* transformation_name(Transformation_rule rule) {
