@@ -209,8 +209,8 @@ struct Compatible_triangulation_log {
   std::size_t common_diagonal_splits = 0, split_pieces = 0;
   std::size_t triangle_pieces = 0;                       ///< pieces that were one triangle
   std::size_t ear_runs = 0, ear_triangles = 0, ear_complete = 0;
-  std::size_t diagonal_splits = 0;                       ///< step 4, a diagonal found by search
-  std::size_t path_splits = 0, path_steiner = 0;         ///< step 4, corresponding interior paths
+  std::size_t diagonal_splits = 0;                       ///< step 4, a diagonal of both found by search
+  std::size_t path_splits = 0, path_steiner = 0;         ///< step 5, corresponding interior paths
   std::size_t star_pieces = 0, star_triangles = 0;
   std::size_t overlay_pieces = 0, overlay_vertices = 0, overlay_largest = 0, overlay_steiner = 0,
               overlay_triangles = 0;
