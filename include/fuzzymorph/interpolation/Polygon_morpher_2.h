@@ -578,8 +578,11 @@ private:
       std::vector<Point> candidate;
       try {
         candidate = in_between(method, t);
-      } catch (const Error&) {
-        continue;  // a method that cannot be built here (a triangulation too large) gives no frame
+      } catch (const std::exception&) {
+        // A method that cannot be built here (a triangulation too large, or
+        // failing at the limits of double) gives no frame: the frame stays
+        // as it is and is reported invalid, as before the fallback.
+        continue;
       }
       if (!is_valid_frame(candidate)) continue;
       // Placed where the frame it replaces is, so the vertex paths do not
