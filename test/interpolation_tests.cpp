@@ -411,6 +411,9 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_falls_back_to_multiresolution_
   const Ring small = similarity_transform(random_star_polygon(500, random), 0.8, 0, 0.1, 0);
   Morph_options options;
   options.correspondence.max_exact_pairs = 1e5;
+  // The two stars lie on each other; paired by position the physical search
+  // would be allowed at this size.
+  options.position = Position_rule::never;
   const Polygon_morpher_2<Epick> morph(to_polygon<Epick>(big), to_polygon<Epick>(small), options);
   BOOST_TEST(morph.used_multiresolution_fallback());
   BOOST_TEST((morph.correspondence_method() == Correspondence_method::fuzzy));
@@ -1376,6 +1379,7 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_prefers_the_morph_with_valid_f
   const auto n = load<Epick>("glyph_sans_N");
   Morph_options physical;
   physical.correspondence_method = Correspondence_method::physical;
+  physical.fallback.pop_back();  // the convex-combination morph would repair them all
   const Polygon_morpher_2<Epick> forced(m, n, physical);
   BOOST_TEST(check_frames(forced, ts).invalid_count() >= 1u);
   const Polygon_morpher_2<Epick> automatic(m, n);

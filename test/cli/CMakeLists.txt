@@ -155,7 +155,7 @@ cli_test(morph_method_rigid_needs_spread EXIT 2 ARGS morph ${E} ${F} --t 0.5 --m
 set(italy_coarse "${data}/country_italy_110m.wkt")
 set(italy_fine "${data}/country_italy_10m.wkt")
 cli_test(morph_position_auto_pairs_two_scales_by_position EXIT 0 ARGS morph ${italy_coarse} ${italy_fine} --explain
-  STDOUT "\"theta_degrees\": -?([01]\\.[0-9]*|[0-9.]+e-[0-9]+|0),.*\"positional\": true")
+  STDOUT "\"theta_degrees\": -?([01]\\.[0-9]*|[0-9.]+e-[0-9]+|0)\n.*\"positional\": true")
 cli_test(morph_position_never_pairs_by_shape EXIT 0 ARGS morph ${italy_coarse} ${italy_fine} --explain --position never
   STDOUT "\"positional\": false")
 cli_test(morph_position_auto_keeps_shape_pairing_elsewhere EXIT 0 ARGS morph ${E} ${F} --explain
@@ -277,11 +277,12 @@ cli_test(batch_names_utf16 EXIT 3 ARGS batch ${data}/batch/utf16.tsv --out ${out
   STDERR "utf16\\.tsv: the input is UTF-16 \\(little-endian, with a byte order mark\\); save it as UTF-8")
 # Z to S has invalid frames under the default method (2 of 11 at the time of
 # writing); the row and the summary say so, --strict fails the pair alone.
-cli_test(batch_reports_invalid_frames EXIT 0 ARGS batch ${data}/batch/invalid_frames.tsv --out ${out}/invalid
+# Without the fallback (whose last method cannot fold) Z into S has invalid frames.
+cli_test(batch_reports_invalid_frames EXIT 0 ARGS batch ${data}/batch/invalid_frames.tsv --out ${out}/invalid --no-fallback
   STDOUT "\\| z_to_s \\| ok \\| 10 to 158 \\| [0-9.]+ \\| [1-9][0-9]* \\| [0-9.]+ \\| [1-9][0-9]* of 11 frames are not valid outlines; the first at t = [^\n]*\n\\| e_to_f \\| ok \\| 12 to 10 \\| [0-9.]+ \\| 0 \\|.*2 ok, 0 failed, 0 skipped, 1 with invalid frames"
   STDERR "warning: 1 of 2 pairs have frames that are not valid outlines")
 cli_test(batch_strict_fails_the_pair_with_invalid_frames EXIT 5
-  ARGS batch ${data}/batch/invalid_frames.tsv --out ${out}/strict --strict
+  ARGS batch ${data}/batch/invalid_frames.tsv --out ${out}/strict --strict --no-fallback
   STDOUT "\\| z_to_s \\| failed \\|[^\n]*\\(--strict: not written\\).*\\| e_to_f \\| ok \\|.*1 ok, 1 failed"
   STDERR "1 of 2 pairs have frames that are not valid outlines and were not written \\(--strict\\)"
   FILE ${out}/strict/e_to_f.wkt FILE_CONTENT "^${e_wkt}\n")

@@ -14,7 +14,7 @@ from conftest import wkt
 EXPLAIN_KEYS = {
     "similarity", "source_vertices", "target_vertices", "pairs", "control_triple", "affine", "decomposition",
     "pivot", "matrix_blend", "collapse", "method", "correspondence", "transformation", "fallback",
-    "intrinsic_closure",
+    "intrinsic_closure", "positional",
 }
 
 
@@ -56,7 +56,7 @@ def test_explain_has_the_cli_fields_and_reflects_the_options():
     assert set(default) == EXPLAIN_KEYS
     assert default["transformation"] == "affine" and default["collapse"] == "spread"
     assert default["control_triple"] == {"rule": "none (T fitted to all pairs)"}
-    assert default["fallback"] == ["intrinsic", "fuzzy-intrinsic", "linear"]
+    assert default["fallback"] == ["intrinsic", "fuzzy-intrinsic", "linear", "convex-combination"]
     paper = fuzzymorph.morph(e, f, paper=True).explain()
     assert set(paper) == EXPLAIN_KEYS
     assert (paper["correspondence"], paper["transformation"], paper["collapse"], paper["fallback"]) == (
