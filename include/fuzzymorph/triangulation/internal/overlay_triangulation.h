@@ -132,7 +132,8 @@ inline void ct_overlay_triangulation(std::vector<Ct_point>& source, std::vector<
     return std::pair<long, long>(x, x * x);
   };
   for (std::size_t c = 0; c < a_chords.size(); ++c) {
-    const auto [a1, a2] = a_chords[c];
+    // Plain copies: C++17 lambdas cannot capture structured bindings.
+    const std::size_t a1 = a_chords[c].first, a2 = a_chords[c].second;
     const bool scan_inside = a2 - a1 - 1 <= k - (a2 - a1) - 1;
     const auto visit = [&](std::size_t x) {
       for (const auto& [y, d] : b_at[x]) {
