@@ -116,10 +116,6 @@ std::vector<Method> library_methods() {
              o.correspondence_method = C::physical;
              o.method = I::rigid;
              o.fallback.clear();
-           })},
-          {"default/rigid", default_with([](Morph_options& o) {
-             o.method = I::rigid;
-             o.fallback.clear();
            })}};
 }
 
