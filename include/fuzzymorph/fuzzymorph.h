@@ -19,6 +19,7 @@
 
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
+#include <fuzzymorph/correspondence/outlines_coincide.h>
 #include <fuzzymorph/correspondence/physical_correspondence.h>
 #include <fuzzymorph/correspondence/polygon_similarity.h>
 #include <fuzzymorph/correspondence/similarity_graph.h>
@@ -29,12 +30,21 @@
 #include <fuzzymorph/interpolation/angle_smoothness.h>
 #include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/convex_combination_morph.h>
+#include <fuzzymorph/interpolation/fit_affine_transformation.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/morph_interpolator.h>
 #include <fuzzymorph/interpolation/option_names.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
+#include <fuzzymorph/interpolation/rigid_interpolation.h>
+#include <fuzzymorph/curve/Curve_morpher_2.h>
+#include <fuzzymorph/curve/Curved_outline_2.h>
+#include <fuzzymorph/curve/choose_key_points.h>
+#include <fuzzymorph/curve/flatten_curve.h>
+#include <fuzzymorph/triangulation/compatible_triangulation.h>
+#include <fuzzymorph/quality/hausdorff_distance.h>
 
 #include <fuzzymorph/quality/morph_quality.h>
 
