@@ -9,6 +9,7 @@ add_executable(fuzzymorph_tests
   interpolation_tests.cpp
   curve_tests.cpp
   io_tests.cpp
+  multipolygon_tests.cpp
   triangulation_tests.cpp)
 target_link_libraries(fuzzymorph_tests PRIVATE fuzzymorph::fuzzymorph Boost::unit_test_framework)
 target_compile_definitions(fuzzymorph_tests PRIVATE
@@ -25,7 +26,8 @@ set(suites
   polar_decomposition_and_blend affine_transformation_of_three_pairs control_triple in_betweens
   interpolation_methods frame_validity quality_measures
   curve_flattening key_points curve_morph kernel_agreement
-  compatible_triangulation convex_combination_morph)
+  compatible_triangulation convex_combination_morph
+  multipolygon_readers multipolygon_validity multipolygon_real_data)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)

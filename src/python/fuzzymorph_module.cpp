@@ -422,18 +422,7 @@ py::dict correspond(const Outline& source, const Outline& target, const py::kwar
   return correspondence_dict(result, physical, settings.solver);
 }
 
-const char* defect_name(Outline_defect defect) {
-  switch (defect) {
-    case Outline_defect::none: return "none";
-    case Outline_defect::non_finite_coordinate: return "non_finite_coordinate";
-    case Outline_defect::too_few_vertices: return "too_few_vertices";
-    case Outline_defect::zero_area: return "zero_area";
-    case Outline_defect::not_simple: return "not_simple";
-    case Outline_defect::has_holes: return "has_holes";
-    case Outline_defect::out_of_range: return "out_of_range";
-  }
-  return "";
-}
+const char* defect_name(Outline_defect defect) { return outline_defect_name(defect); }
 
 }  // namespace
 }  // namespace fuzzymorph::python

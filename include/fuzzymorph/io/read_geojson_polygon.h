@@ -152,14 +152,19 @@ namespace internal {
 
 /// A ring as read: the positions exactly as written, closing point included.
 using Geojson_ring = Plain_ring;
+/// A polygon as read: its outer ring, then its holes.
+using Geojson_polygon = std::vector<Geojson_ring>;
 
 class Geojson_polygon_reader {
 public:
-  Geojson_polygon_reader(std::string_view text, Feature_selection feature)
-      : text_(text), feature_(std::move(feature)) {}
+  Geojson_polygon_reader(std::string_view text, Feature_selection feature, Polygon_count count = Polygon_count::one)
+      : text_(text), feature_(std::move(feature)), count_(count) {}
 
-  /// Outer ring first, then the holes.
-  std::vector<Geojson_ring> read() {
+  /// Outer ring first, then the holes (of the only polygon, with `Polygon_count::one`).
+  std::vector<Geojson_ring> read() { return read_parts().front(); }
+
+  /// The polygons, each its outer ring first, then its holes; never empty.
+  std::vector<Geojson_polygon> read_parts() {
     const nlohmann::json document = parse();
     if (!document.is_object()) fail("a GeoJSON object", "", describe(document));
     const std::string type = type_of(document, "");
@@ -358,7 +363,7 @@ private:
     return Json::parse(text_.begin(), text_.end());
   }
 
-  std::vector<Geojson_ring> read_collection(const Json& collection) {
+  std::vector<Geojson_polygon> read_collection(const Json& collection) {
     const Json& features = member(collection, "features", "");
     if (!features.is_array()) fail("an array", "features", describe(features));
     const std::size_t count = features.size();
@@ -460,7 +465,7 @@ private:
                                       "); choose by a property whose value is unique, or by index");
   }
 
-  std::vector<Geojson_ring> read_feature(const Json& feature, const std::string& path) {
+  std::vector<Geojson_polygon> read_feature(const Json& feature, const std::string& path) {
     const std::string geometry_path = join(path, "geometry");
     const Json& geometry = member(feature, "geometry", path);
     if (geometry.is_null())
@@ -472,19 +477,24 @@ private:
     return read_geometry(geometry, type, geometry_path);
   }
 
-  std::vector<Geojson_ring> read_geometry(const Json& geometry, const std::string& type,
-                                          const std::string& path) {
+  std::vector<Geojson_polygon> read_geometry(const Json& geometry, const std::string& type,
+                                             const std::string& path) {
     const std::string coordinates_path = join(path, "coordinates");
     const Json& coordinates = member(geometry, "coordinates", path);
-    if (type == "Polygon") return read_rings(coordinates, coordinates_path);
+    if (type == "Polygon") return {read_rings(coordinates, coordinates_path)};
     if (!coordinates.is_array())
       fail("an array of polygons", coordinates_path, describe(coordinates));
+    const bool one = count_ == Polygon_count::one;
     if (coordinates.empty())
-      fail("a MultiPolygon with one polygon", coordinates_path, "an empty array");
-    if (coordinates.size() > 1)
+      fail(one ? "a MultiPolygon with one polygon" : "a MultiPolygon with at least one polygon", coordinates_path,
+           "an empty array");
+    if (one && coordinates.size() > 1)
       fail("a MultiPolygon with one polygon", coordinates_path,
            std::to_string(coordinates.size()) + " polygons (pass the one to morph)");
-    return read_rings(coordinates[0], coordinates_path + "[0]");
+    std::vector<Geojson_polygon> parts;
+    for (std::size_t k = 0; k < coordinates.size(); ++k)
+      parts.push_back(read_rings(coordinates[k], coordinates_path + "[" + std::to_string(k) + "]"));
+    return parts;
   }
 
   std::vector<Geojson_ring> read_rings(const Json& rings, const std::string& path) {
@@ -591,6 +601,7 @@ private:
 
   std::string_view text_;
   Feature_selection feature_;
+  Polygon_count count_;
   Outline_metadata metadata_;
   /// The number of values of the current polygon's first position, and its path.
   std::optional<std::pair<std::size_t, std::string>> first_position_;

@@ -56,12 +56,20 @@ namespace internal {
 
 using Wkt_ring = Plain_ring;
 
+/// How many polygons a MULTIPOLYGON may hold: exactly one (read_wkt_polygon)
+/// or any number (read_wkt_multipolygon).
+using Wkt_parts = Polygon_count;
+
 class Wkt_polygon_parser {
 public:
-  explicit Wkt_polygon_parser(std::string_view text) : text_(text) {}
+  explicit Wkt_polygon_parser(std::string_view text, Wkt_parts parts = Wkt_parts::one)
+      : text_(text), parts_(parts) {}
 
-  /// Outer ring first, then the holes.
-  std::vector<Wkt_ring> parse() {
+  /// Outer ring first, then the holes (the first part, with `Wkt_parts::one` the only one).
+  std::vector<Wkt_ring> parse() { return parse_parts().front(); }
+
+  /// The polygons, each outer ring first, then its holes; never empty.
+  std::vector<std::vector<Wkt_ring>> parse_parts() {
     check_utf8_encoding(text_);
     if (has_utf8_byte_order_mark(text_)) pos_ = 3;
     skip_space();
@@ -86,18 +94,24 @@ public:
         break;
       }
     }
-    std::vector<Wkt_ring> rings;
+    std::vector<std::vector<Wkt_ring>> parts;
     if (keyword == "POLYGON" || keyword == "MULTIPOLYGON") {
       parse_tag(keyword, glued_tag);
       if (keyword == "POLYGON") {
-        rings = parse_polygon_body();
+        parts.push_back(parse_polygon_body());
       } else {
         expect('(', "'(' after MULTIPOLYGON");
-        rings = parse_polygon_body();
+        parts.push_back(parse_polygon_body());
         skip_space();
-        if (peek() == ',')
-          fail("a MULTIPOLYGON with one part (this one has more; pass the part to morph)");
-        expect(')', "')' closing the MULTIPOLYGON");
+        while (peek() == ',') {
+          if (parts_ == Wkt_parts::one)
+            fail("a MULTIPOLYGON with one part (this one has more; pass the part to morph)");
+          ++pos_;
+          parts.push_back(parse_polygon_body());
+          skip_space();
+        }
+        expect(')', parts_ == Wkt_parts::one ? "')' closing the MULTIPOLYGON"
+                                             : "',' or ')' after a polygon of the MULTIPOLYGON");
       }
     } else if (keyword.empty()) {
       fail(!at_end() ? "the keyword POLYGON"
@@ -109,7 +123,7 @@ public:
     if (!at_end()) fail("end of input after the polygon");
     metadata_.had_z = dimension_.z;
     metadata_.had_m = dimension_.m;
-    return rings;
+    return parts;
   }
 
   /// What `parse()` found beside the rings: Z or M dropped, the SRID.
@@ -311,6 +325,7 @@ private:
   }
 
   std::string_view text_;
+  Wkt_parts parts_;
   std::size_t pos_ = 0;
   Dimension dimension_;
   Outline_metadata metadata_;

@@ -1,13 +1,16 @@
 // What every reader shares: reading a whole file (bounded_read.h), and
 // turning the rings it parsed into a CGAL::Polygon_2 (holes rejected,
-// closing point dropped).
+// closing point dropped) or a Multipolygon_with_holes_2.
 #ifndef FUZZYMORPH_IO_INTERNAL_RING_INPUT_H
 #define FUZZYMORPH_IO_INTERNAL_RING_INPUT_H
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/io/internal/bounded_read.h>
 
+#include <fuzzymorph/polygon/Multipolygon_with_holes_2.h>
+
 #include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
 
 #include <array>
 #include <optional>
@@ -31,6 +34,10 @@ namespace internal {
 
 /// A ring as read: the points exactly as written, closing point included if written.
 using Plain_ring = std::vector<std::array<double, 2>>;
+
+/// How many polygons a reader accepts in a multipolygon: exactly one (the
+/// polygon readers) or any number (the multipolygon readers).
+enum class Polygon_count { one, any };
 
 /// True when `text` starts with the UTF-8 byte order mark.
 inline bool has_utf8_byte_order_mark(std::string_view text) { return text.substr(0, 3) == "\xEF\xBB\xBF"; }
@@ -74,6 +81,17 @@ inline void check_utf8_encoding(std::string_view text) {
   if (encoding) throw Parse_error(std::string("the input is ") + encoding + "; save it as UTF-8", 1, 1);
 }
 
+/// One ring as a polygon: vertex k is point k as written, a closing point
+/// equal to the first dropped.
+template <class K>
+CGAL::Polygon_2<K> polygon_of_ring(const Plain_ring& ring) {
+  CGAL::Polygon_2<K> polygon;
+  std::size_t count = ring.size();
+  if (count > 1 && ring.front() == ring.back()) --count;
+  for (std::size_t k = 0; k < count; ++k) polygon.push_back(typename K::Point_2(ring[k][0], ring[k][1]));
+  return polygon;
+}
+
 /// The outer ring as a polygon (vertex k = point k as written, a closing
 /// point equal to the first dropped). More rings are holes: rejected with
 /// `Invalid_outline_error` (`has_holes`).
@@ -84,13 +102,22 @@ CGAL::Polygon_2<K> polygon_from_rings(const std::vector<Plain_ring>& rings) {
         Outline_defect::has_holes,
         "the polygon has " + std::to_string(rings.size() - 1) +
             " interior ring(s); holes are not supported, pass the outer ring only");
-  CGAL::Polygon_2<K> polygon;
-  if (rings.empty()) return polygon;
-  const Plain_ring& ring = rings.front();
-  std::size_t count = ring.size();
-  if (count > 1 && ring.front() == ring.back()) --count;
-  for (std::size_t k = 0; k < count; ++k) polygon.push_back(typename K::Point_2(ring[k][0], ring[k][1]));
-  return polygon;
+  if (rings.empty()) return CGAL::Polygon_2<K>();
+  return polygon_of_ring<K>(rings.front());
+}
+
+/// Polygons as read, each its outer ring first, then its holes, into a
+/// multipolygon (closing points dropped as above; not validated).
+template <class K>
+Multipolygon_with_holes_2<K> multipolygon_from_parts(const std::vector<std::vector<Plain_ring>>& parts) {
+  Multipolygon_with_holes_2<K> multipolygon;
+  for (const std::vector<Plain_ring>& rings : parts) {
+    if (rings.empty()) continue;
+    CGAL::Polygon_with_holes_2<K> polygon(polygon_of_ring<K>(rings.front()));
+    for (std::size_t k = 1; k < rings.size(); ++k) polygon.add_hole(polygon_of_ring<K>(rings[k]));
+    multipolygon.add_polygon_with_holes(std::move(polygon));
+  }
+  return multipolygon;
 }
 
 }  // namespace internal

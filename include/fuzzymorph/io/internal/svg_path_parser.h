@@ -18,6 +18,7 @@
 #include <fuzzymorph/io/internal/ring_input.h>
 
 #include <algorithm>
+#include <optional>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -449,7 +450,39 @@ using Svg_attribute_range = std::pair<std::size_t, std::size_t>;
 struct Svg_path_location {
   Svg_attribute_range d{0, 0};
   std::vector<Svg_attribute_range> transforms;
+  /// The `fill-rule` values declared on the path and the elements around it
+  /// (by attribute or in `style`, the latter winning on one element),
+  /// outermost first: the value text, trimmed.
+  std::vector<Svg_attribute_range> fill_rules;
 };
+
+/// The value of the declaration `property` in the CSS declarations
+/// [begin, end) of `s` (a `style` attribute), trimmed; the last one counts,
+/// as in CSS. None when it is not there.
+inline std::optional<Svg_attribute_range> find_css_declaration(std::string_view s, std::size_t begin, std::size_t end,
+                                                               std::string_view property) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; };
+  std::optional<Svg_attribute_range> found;
+  std::size_t pos = begin;
+  while (pos < end) {
+    std::size_t stop = s.find(';', pos);
+    if (stop == std::string_view::npos || stop > end) stop = end;
+    const std::size_t colon = s.find(':', pos);
+    if (colon != std::string_view::npos && colon < stop) {
+      std::size_t name_begin = pos, name_end = colon;
+      while (name_begin < name_end && is_space(s[name_begin])) ++name_begin;
+      while (name_end > name_begin && is_space(s[name_end - 1])) --name_end;
+      if (s.substr(name_begin, name_end - name_begin) == property) {
+        std::size_t value_begin = colon + 1, value_end = stop;
+        while (value_begin < value_end && is_space(s[value_begin])) ++value_begin;
+        while (value_end > value_begin && is_space(s[value_end - 1])) --value_end;
+        found = Svg_attribute_range{value_begin, value_end};
+      }
+    }
+    pos = stop + 1;
+  }
+  return found;
+}
 
 /// Finds the `d` attribute of the first `path` element of an SVG document.
 class Svg_document_scanner {
@@ -463,6 +496,7 @@ public:
       std::string_view name;
       bool has_transform;
       Svg_attribute_range transform;
+      std::optional<Svg_attribute_range> fill_rule;
     };
     std::vector<Open_element> open_elements;
     for (;;) {
@@ -499,11 +533,20 @@ public:
         const bool is_path = (colon == std::string_view::npos ? name : name.substr(colon + 1)) == "path";
         Svg_attribute_range d{0, 0}, transform{0, 0};
         bool has_d = false, has_transform = false;
+        std::optional<Svg_attribute_range> fill_rule_attribute, fill_rule_style;
         const bool closed = scan_attributes([&](std::string_view attribute, std::size_t begin, std::size_t end) {
           if (is_path && !has_d && attribute == "d") {
             d = {begin, end};
             has_d = true;
           }
+          if (!fill_rule_attribute && attribute == "fill-rule") {
+            std::size_t value_begin = begin, value_end = end;
+            while (value_begin < value_end && is_space(s[value_begin])) ++value_begin;
+            while (value_end > value_begin && is_space(s[value_end - 1])) --value_end;
+            fill_rule_attribute = Svg_attribute_range{value_begin, value_end};
+          }
+          if (!fill_rule_style && attribute == "style")
+            fill_rule_style = find_css_declaration(s, begin, end, "fill-rule");
           if (!has_transform && attribute == "transform") {
             transform = {begin, end};
             has_transform = true;
@@ -516,9 +559,15 @@ public:
           for (const Open_element& element : open_elements)
             if (element.has_transform) location.transforms.push_back(element.transform);
           if (has_transform) location.transforms.push_back(transform);
+          for (const Open_element& element : open_elements)
+            if (element.fill_rule) location.fill_rules.push_back(*element.fill_rule);
+          if (fill_rule_style || fill_rule_attribute)
+            location.fill_rules.push_back(fill_rule_style ? *fill_rule_style : *fill_rule_attribute);
           return location;
         }
-        if (!closed) open_elements.push_back({name, has_transform, transform});
+        if (!closed)
+          open_elements.push_back(
+              {name, has_transform, transform, fill_rule_style ? fill_rule_style : fill_rule_attribute});
       }
     }
     text_.fail_at(s.size(), "a <path> element with a 'd' attribute, found none");
@@ -741,17 +790,26 @@ inline Curve_segment transform_segment(const Curve_segment& segment, const Svg_a
   return Curve_segment::elliptical_arc(m(segment.start()), mapped, m(segment.end()));
 }
 
+/// The first path of an SVG document, and where its fill rules are.
+struct Svg_document_path {
+  Svg_path path;
+  Svg_path_location location;
+};
+
 /// Parses the path data of the first `path` element of an SVG document
 /// (positions in the document), mapped by the `transform` attributes of the
 /// element and of the elements around it.
-inline Svg_path parse_svg_document_path(std::string_view document, Svg_curves curves = Svg_curves::accepted) {
+inline Svg_path parse_svg_document_path(std::string_view document, Svg_curves curves = Svg_curves::accepted);
+
+/// As `parse_svg_document_path`, with the path's location in the document.
+inline Svg_document_path parse_svg_document(std::string_view document, Svg_curves curves = Svg_curves::accepted) {
   check_utf8_encoding(document);
   const Svg_path_location location = Svg_document_scanner(document).find_path_data();
   Svg_path path = Svg_path_parser(document, location.d.first, location.d.second).parse(curves);
   const Svg_text text(document);
   Svg_affine transform;
   for (const auto& [begin, end] : location.transforms) transform = transform * parse_svg_transform_list(text, begin, end);
-  if (transform.is_identity()) return path;
+  if (transform.is_identity()) return {std::move(path), location};
   const auto finite = [](const Plane_point& point) { return std::isfinite(point[0]) && std::isfinite(point[1]); };
   for (Svg_subpath& subpath : path) {
     subpath.start = transform(subpath.start);
@@ -770,7 +828,11 @@ inline Svg_path parse_svg_document_path(std::string_view document, Svg_curves cu
       text.fail_at(location.transforms.front().first,
                    "a transform that keeps the path within the range of a double (this one maps it beyond)");
   }
-  return path;
+  return {std::move(path), location};
+}
+
+inline Svg_path parse_svg_document_path(std::string_view document, Svg_curves curves) {
+  return parse_svg_document(document, curves).path;
 }
 
 /// Parses a file's text: an SVG document when it starts with '<', bare path data otherwise.
