@@ -54,13 +54,15 @@ const CGAL::Polygon_2<K>& hole(const Multipolygon_with_holes_2<K>& multipolygon,
   return *it;
 }
 
-/// Every shell counter-clockwise, every hole clockwise (exact, on Epick).
+/// Every shell counter-clockwise, every hole clockwise (the sign of the area
+/// in double, far from zero here; Polygon_2::orientation() refuses repeated vertices).
 template <class K>
 bool oriented(const Multipolygon_with_holes_2<K>& multipolygon) {
+  const auto sign = [](const auto& ring) { return CGAL::sign(to_polygon<Epick>(ring_of(ring)).area()); };
   for (const auto& polygon : multipolygon) {
-    if (to_polygon<Epick>(ring_of(polygon.outer_boundary())).orientation() != CGAL::COUNTERCLOCKWISE) return false;
+    if (sign(polygon.outer_boundary()) != CGAL::POSITIVE) return false;
     for (auto h = polygon.holes_begin(); h != polygon.holes_end(); ++h)
-      if (to_polygon<Epick>(ring_of(*h)).orientation() != CGAL::CLOCKWISE) return false;
+      if (sign(*h) != CGAL::NEGATIVE) return false;
   }
   return true;
 }

@@ -5,8 +5,9 @@
 // (Polygon/Multipolygon_with_holes_2.h) that fuzzymorph uses: the same
 // template parameters, typedefs and member names, so that code written
 // against this class compiles against CGAL's once Debian ships CGAL 6 (its
-// 5.5 has none). Two additions CGAL 6 lacks are marked; `begin()`/`end()`
-// iterate over the polygons with holes, so a range-for works on both.
+// 5.5 has none). The members CGAL 6.0 does not document are marked (the
+// one-polygon constructor, `begin()`/`end()`, `is_empty()`); code meant to
+// switch should iterate with `polygons_with_holes()`.
 //
 // The class stores; it does not validate. `check_multipolygon()` says
 // whether the polygons form a valid OGC MultiPolygon, and the readers
@@ -71,6 +72,7 @@ public:
   Size number_of_polygons_with_holes() const { return polygons_.size(); }
   Size number_of_polygons_wih_holes() const { return polygons_.size(); }
 
+  /// No polygon (not in CGAL 6.0's documentation).
   bool is_empty() const { return polygons_.empty(); }
 
 private:
