@@ -6,14 +6,20 @@
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/version.h>
 
+#include <fuzzymorph/io/read_geojson_multipolygon.h>
 #include <fuzzymorph/io/read_geojson_polygon.h>
+#include <fuzzymorph/io/read_multipolygon_outline.h>
 #include <fuzzymorph/io/read_outline.h>
 #include <fuzzymorph/io/read_svg_path_curve.h>
+#include <fuzzymorph/io/read_svg_path_multipolygon.h>
 #include <fuzzymorph/io/read_svg_path_polygon.h>
+#include <fuzzymorph/io/read_wkt_multipolygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
 #include <fuzzymorph/io/write_frames.h>
 #include <fuzzymorph/io/write_wkt_polygon.h>
 
+#include <fuzzymorph/polygon/Multipolygon_with_holes_2.h>
+#include <fuzzymorph/polygon/check_multipolygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 

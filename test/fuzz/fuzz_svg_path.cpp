@@ -1,6 +1,7 @@
 // Fuzz target: bytes -> the SVG readers, as bare path data and as a document:
 // read_svg_path_polygon / read_svg_polygon -> check_outline, and
-// read_svg_path_curve / read_svg_curve -> flatten_curve. Flattening is capped
+// read_svg_path_curve / read_svg_curve -> flatten_curve, and the
+// multipolygon readers (both fill rules) -> check_multipolygon. Flattening is capped
 // at 20,000 points: beyond that the library must refuse (an
 // Invalid_argument_error), never allocate without end. A curve that flattens
 // to at most 2,000 points is also morphed into a circle (Curve_morpher_2):
@@ -11,7 +12,9 @@
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/curve/flatten_curve.h>
 #include <fuzzymorph/io/read_svg_path_curve.h>
+#include <fuzzymorph/io/read_svg_path_multipolygon.h>
 #include <fuzzymorph/io/read_svg_path_polygon.h>
+#include <fuzzymorph/polygon/check_multipolygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
 
 #include <cmath>
@@ -56,6 +59,18 @@ void check_curve(const Svg_curve& curve) {
     for (const auto& p : morph.polygon_at(t)) FUZZ_CHECK(std::isfinite(p.x()) && std::isfinite(p.y()));
 }
 
+/// A multipolygon the reader returns is one the check accepts, with a part.
+void check_multi(const Multipolygon_with_holes_2<Epick>& multipolygon) {
+  FUZZ_CHECK(multipolygon.number_of_polygons_with_holes() >= 1);
+  FUZZ_CHECK(check_multipolygon(multipolygon).is_valid());
+}
+
+Flattening_options capped_flattening() {
+  Flattening_options options;
+  options.max_points = 20000;
+  return options;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -64,5 +79,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::expecting_errors(text, [&] { check_polygon(read_svg_polygon<Epick>(text)); });
   fuzz::expecting_errors(text, [&] { check_curve(read_svg_path_curve(text)); });
   fuzz::expecting_errors(text, [&] { check_curve(read_svg_curve(text)); });
+  for (const Fill_rule rule : {Fill_rule::nonzero, Fill_rule::evenodd})
+    fuzz::expecting_errors(text, [&] { check_multi(read_svg_path_multipolygon<Epick>(text, rule, capped_flattening())); });
+  fuzz::expecting_errors(text, [&] { check_multi(read_svg_multipolygon<Epick>(text, std::nullopt, capped_flattening())); });
   return 0;
 }

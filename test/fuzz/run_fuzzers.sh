@@ -33,7 +33,7 @@ targets=("$@")
 # folders, so each target starts from its own format only.
 seeds_of() {
   case "$1" in
-    wkt) printf '%s\n' "$data"/*.wkt "$data"/io/*.wkt "$data"/bad/*.wkt ;;
+    wkt) printf '%s\n' "$data"/*.wkt "$data"/io/*.wkt "$data"/bad/*.wkt "$data"/multi/*.wkt ;;
     geojson) printf '%s\n' "$data"/io/*.geojson "$data"/bad/*.geojson ;;
     svg_path) printf '%s\n' "$data"/*.svgpath "$data"/io/*.svgpath "$data"/io/*.svg "$data"/bad/*.svgpath ;;
     pipeline) ;;  # binary input, see make_pipeline_seeds
