@@ -198,10 +198,19 @@ BENCHMARK_CAPTURE(intrinsic_frames_20k, lengths_and_angles, Intrinsic_closure::l
 class Recording_reporter : public ::benchmark::ConsoleReporter {
 public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) seconds[run.benchmark_name()] = run.GetAdjustedRealTime() / 1e3;  // ms -> s
+    // Every benchmark here is timed in ms. With --benchmark_repetitions the
+    // median stands for the benchmark (the runs of one machine shared with
+    // others' builds spread widely); the mean and the spread keep their names.
+    for (const Run& run : runs) {
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (run.run_type == Run::RT_Aggregate && !median) continue;
+      const std::string name = median ? run.run_name.str() : run.benchmark_name();
+      seconds[name] = run.GetAdjustedRealTime() / 1e3;  // ms -> s
+      cpu_seconds[name] = run.GetAdjustedCPUTime() / 1e3;
+    }
     ConsoleReporter::ReportRuns(runs);
   }
-  std::map<std::string, double> seconds;
+  std::map<std::string, double> seconds, cpu_seconds;
 };
 
 }  // namespace
@@ -234,6 +243,26 @@ int main(int argc, char** argv) {
     if (s.count(name) && s.count("kernel/morph_400x300/Epick"))
       std::printf("%-60s %10.2f\n", ("time of " + std::string(kernel) + " / Epick").c_str(),
                   s.at(name) / s.at("kernel/morph_400x300/Epick"));
+  }
+  // The rigid method against the default, each case measured in this run
+  // (rigid_benchmark.cpp); targets at 2,000 vertices: setup under 1 s, 100
+  // frames under 50 ms. In CPU time: the benchmarks are single-threaded, and
+  // on this shared machine the wall time of a run also counts the other
+  // builds' turns on the cores (up to 6 times the CPU time under a load of 9).
+  const auto& cpu = reporter.cpu_seconds;
+  for (const char* name : {"italy_10m_to_110m", "italy_to_honshu", "cow_to_deer"}) {
+    const auto against = [&](const std::string& what, const std::string& rigid, const std::string& baseline,
+                             double target_seconds) {
+      if (!cpu.count(rigid) || !cpu.count(baseline)) return;
+      std::printf("%-60s %10.1f  (CPU %.1f ms against %.2f ms; target %.0f ms: %s)\n",
+                  ("rigid / default, " + what + ", " + name).c_str(), cpu.at(rigid) / cpu.at(baseline),
+                  cpu.at(rigid) * 1e3, cpu.at(baseline) * 1e3, target_seconds * 1e3,
+                  cpu.at(rigid) < target_seconds ? "met" : "NOT met");
+    };
+    const std::string n(name);
+    against("setup", "rigid/setup/" + n, "default/setup/" + n, 1.0);
+    against("100 frames checked", "rigid/100_frames/checked/" + n, "default/100_frames/checked/" + n, 0.05);
+    against("100 frames unchecked", "rigid/100_frames/unchecked/" + n, "default/100_frames/unchecked/" + n, 0.05);
   }
   ::benchmark::Shutdown();
 }
