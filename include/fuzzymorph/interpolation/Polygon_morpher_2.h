@@ -623,7 +623,7 @@ private:
     }
     if (method == Interpolation_method::convex_combination) return convex_morph().ring_at(t);
     if (method == Interpolation_method::intrinsic)
-      return with_blended_area(intrinsic_in_between(source_points_, target_points_, t, options_.intrinsic_closure), t);
+      return with_blended_area(intrinsic_between(source_points_, target_points_, intrinsic_outlines().target, t), t);
     const Matrix_2 m = blend_matrix(decomposition_, t, options_.blend);
     const std::array<double, 2> image = map_(pivot_[0], pivot_[1]);
     const Point moved_pivot{(1 - t) * pivot_[0] + t * image[0], (1 - t) * pivot_[1] + t * image[1]};
@@ -632,7 +632,8 @@ private:
       return Point{moved_pivot[0] + m[0][0] * dx + m[0][1] * dy, moved_pivot[1] + m[1][0] * dx + m[1][1] * dy};
     };
     if (method == Interpolation_method::fuzzy_intrinsic) {
-      std::vector<Point> out = intrinsic_in_between(source_points_, aligned_target_points_, t, options_.intrinsic_closure);
+      std::vector<Point> out =
+          intrinsic_between(source_points_, aligned_target_points_, intrinsic_outlines().aligned_target, t);
       for (Point& x : out) x = carry(x);
       return with_blended_area(std::move(out), t);
     }
@@ -658,11 +659,24 @@ private:
     return frame;
   }
 
-  /// Whether the frame is a valid outline, decided exactly (`check_outline`).
+  /// `intrinsic_in_between` of the source points and `target` (the target
+  /// points or their image under T^-1), from their intrinsic quantities
+  /// computed once (`intrinsic_outlines`): the same frame, without redoing
+  /// the t-independent part at every frame.
+  std::vector<Point> intrinsic_between(const std::vector<Point>& source, const std::vector<Point>& target,
+                                       const internal::Intrinsic_outline& target_outline, double t) const {
+    if (t == 0.0) return source;
+    if (t == 1.0) return target;
+    return internal::intrinsic_in_between(intrinsic_outlines().source, target_outline, t, options_.intrinsic_closure);
+  }
+
+  /// Whether the frame is a valid outline, decided exactly (`check_outline`;
+  /// the verdict only, which for a frame that is not simple saves the search
+  /// for where it meets itself).
   static bool is_valid_frame(const std::vector<Point>& points) {
     CGAL::Polygon_2<K> polygon;
     for (const Point& p : points) polygon.push_back(typename K::Point_2(p[0], p[1]));
-    return check_outline(polygon).is_valid();
+    return is_valid_outline(polygon);
   }
 
 
@@ -742,6 +756,7 @@ private:
     target_area_ = internal::signed_area(x2);
     source_points_ = std::move(x1);
     target_points_ = std::move(x2);
+    intrinsic_ = std::make_shared<Lazy_intrinsic_outlines>();
     prepare_rigid();
   }
 
@@ -844,6 +859,26 @@ private:
     std::exception_ptr error;
   };
   std::shared_ptr<Lazy_convex_combination> convex_ = std::make_shared<Lazy_convex_combination>();
+  /// The intrinsic quantities of the source, target and T^-1 target points,
+  /// made on the first intrinsic or fuzzy-intrinsic frame (only a fallback by
+  /// default, so most morphs never need them), shared like the above.
+  struct Lazy_intrinsic_outlines {
+    std::once_flag once;
+    std::optional<internal::Intrinsic_outline> source, target, aligned_target;
+  };
+  std::shared_ptr<Lazy_intrinsic_outlines> intrinsic_ = std::make_shared<Lazy_intrinsic_outlines>();
+
+  struct Intrinsic_outlines {
+    const internal::Intrinsic_outline &source, &target, &aligned_target;
+  };
+  Intrinsic_outlines intrinsic_outlines() const {
+    std::call_once(intrinsic_->once, [&] {
+      intrinsic_->source.emplace(source_points_);
+      intrinsic_->target.emplace(target_points_);
+      intrinsic_->aligned_target.emplace(aligned_target_points_);
+    });
+    return {*intrinsic_->source, *intrinsic_->target, *intrinsic_->aligned_target};
+  }
 
   const Convex_combination_morph& convex_morph() const {
     std::call_once(convex_->once, [&] {

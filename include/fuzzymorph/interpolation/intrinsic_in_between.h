@@ -346,6 +346,28 @@ private:
 
 }  // namespace internal
 
+namespace internal {
+
+/// `intrinsic_in_between` of two outlines whose intrinsic quantities are
+/// given, at t other than 0 and 1: they do not depend on t, so a caller making
+/// many frames of one pair computes them once (each costs an atan2 and a hypot
+/// per edge, a third of a frame's cost at 2,000 points).
+inline std::vector<std::array<double, 2>> intrinsic_in_between(const Intrinsic_outline& a, const Intrinsic_outline& b,
+                                                               double t, Intrinsic_closure closure) {
+  if (a.length.size() != b.length.size() || a.length.size() < 3)
+    throw Invalid_argument_error("intrinsic_in_between: needs two sequences of the same length >= 3, got " +
+                                 std::to_string(a.length.size()) + " and " + std::to_string(b.length.size()));
+  if (!a.has_extent || !b.has_extent) throw Invalid_argument_error("intrinsic_in_between: all points coincide");
+  const Intrinsic_blend blend = blend_intrinsic(a, b, t);
+  if (closure == Intrinsic_closure::lengths_and_angles) {
+    std::vector<std::array<double, 2>> closed = Lengths_and_angles_closure(blend).close();
+    if (!closed.empty()) return closed;
+  }
+  return close_by_lengths(blend);
+}
+
+}  // namespace internal
+
 /// Positions at t of the corresponding points `source[k]` -> `target[k]`
 /// (same length >= 3, one per corresponding pair, both closed outlines in
 /// the same orientation), closed as `closure` says. Where the steps of
@@ -360,14 +382,8 @@ inline std::vector<std::array<double, 2>> intrinsic_in_between(const std::vector
                                  std::to_string(source.size()) + " and " + std::to_string(target.size()));
   if (t == 0.0) return source;
   if (t == 1.0) return target;
-  const internal::Intrinsic_outline a(source), b(target);
-  if (!a.has_extent || !b.has_extent) throw Invalid_argument_error("intrinsic_in_between: all points coincide");
-  const internal::Intrinsic_blend blend = internal::blend_intrinsic(a, b, t);
-  if (closure == Intrinsic_closure::lengths_and_angles) {
-    std::vector<std::array<double, 2>> closed = internal::Lengths_and_angles_closure(blend).close();
-    if (!closed.empty()) return closed;
-  }
-  return internal::close_by_lengths(blend);
+  return internal::intrinsic_in_between(internal::Intrinsic_outline(source), internal::Intrinsic_outline(target), t,
+                                        closure);
 }
 
 }  // namespace fuzzymorph

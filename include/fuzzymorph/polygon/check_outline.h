@@ -127,12 +127,14 @@ std::pair<double, double> meeting_point(const Segment& a, const Segment& b) {
 
 }  // namespace internal
 
-/// Checks `polygon` (vertices in input order, either orientation) and returns
-/// the first defect found, in this order: non-finite coordinate, coordinate
-/// beyond `max_outline_coordinate`, fewer than 3 distinct vertices, extent
-/// below `min_outline_extent`, zero area, not simple.
+namespace internal {
+
+/// `check_outline`; with `locate` false, a ring that is not simple is only
+/// reported so ("the ring is not simple", no edges, no point): finding two
+/// edges that meet is a second sweep, which callers wanting the verdict alone
+/// (every frame of a checked morph) need not pay for.
 template <class K>
-Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
+Outline_check outline_verdict(const CGAL::Polygon_2<K>& polygon, bool locate) {
   using P = internal::Predicate_kernel<K>;
   Outline_check result;
   for (std::size_t k = 0; k < polygon.size(); ++k) {
@@ -184,7 +186,7 @@ Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
   if (CGAL::is_simple_2(q.begin(), q.end(), P())) return result;
 
   result.defect = Outline_defect::not_simple;
-  const auto edges = internal::find_meeting_edges<P>(q);
+  const auto edges = locate ? internal::find_meeting_edges<P>(q) : std::nullopt;
   if (!edges) {
     result.reason = "the ring is not simple";
     return result;
@@ -208,11 +210,23 @@ Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
   return result;
 }
 
+}  // namespace internal
+
+/// Checks `polygon` (vertices in input order, either orientation) and returns
+/// the first defect found, in this order: non-finite coordinate, coordinate
+/// beyond `max_outline_coordinate`, fewer than 3 distinct vertices, extent
+/// below `min_outline_extent`, zero area, not simple.
+template <class K>
+Outline_check check_outline(const CGAL::Polygon_2<K>& polygon) {
+  return internal::outline_verdict(polygon, true);
+}
+
 /// True when `check_outline(polygon)` finds no defect; the reason otherwise
-/// goes to `*reason` when given.
+/// goes to `*reason` when given (without a reason asked for, the meeting edges
+/// of a ring that is not simple are not looked for).
 template <class K>
 bool is_valid_outline(const CGAL::Polygon_2<K>& polygon, std::string* reason = nullptr) {
-  Outline_check check = check_outline(polygon);
+  Outline_check check = internal::outline_verdict(polygon, reason != nullptr);
   if (reason) *reason = check.reason;
   return check.is_valid();
 }
