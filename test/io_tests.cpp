@@ -53,14 +53,6 @@ Feature_selection_error selection_error_of(const std::function<void()>& read, co
   return Feature_selection_error(Feature_selection_error::Reason::none_given, 0, 0, "");
 }
 
-/// The vertices of `polygon` as doubles, in order.
-template <class K>
-Ring ring_of(const CGAL::Polygon_2<K>& polygon) {
-  Ring ring;
-  for (const auto& p : polygon) ring.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
-  return ring;
-}
-
 /// Same vertices in the same order (not merely cyclically equal).
 template <class K>
 bool same_vertices(const CGAL::Polygon_2<K>& a, const CGAL::Polygon_2<K>& b) {

@@ -32,13 +32,6 @@ namespace {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-template <class K>
-Ring ring_of(const CGAL::Polygon_2<K>& polygon) {
-  Ring ring;
-  for (const auto& p : polygon) ring.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
-  return ring;
-}
-
 /// Parts and holes in all.
 template <class K>
 std::pair<std::size_t, std::size_t> counts(const Multipolygon_with_holes_2<K>& multipolygon) {

@@ -55,6 +55,14 @@ CGAL::Polygon_2<K> to_polygon(const Ring& ring) {
   return polygon;
 }
 
+/// The vertices of `polygon` as doubles, in order (the inverse of to_polygon).
+template <class K>
+Ring ring_of(const CGAL::Polygon_2<K>& polygon) {
+  Ring ring;
+  for (const auto& p : polygon) ring.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+  return ring;
+}
+
 template <class K>
 CGAL::Polygon_2<K> load(const std::string& name) {
   return to_polygon<K>(load_ring(name));
