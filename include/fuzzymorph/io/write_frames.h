@@ -290,36 +290,30 @@ inline Smil_timing smil_timing(std::size_t frames, const Svg_easing& e) {
 
 }  // namespace internal
 
-/// One SVG whose outline animates through the frames (SMIL `<animate
-/// attributeName="d">`, which plays in browsers): there and back, looping,
-/// or once, ending on the last frame (`Svg_style::loop`), timed by
-/// `Svg_style::easing` over each way. Every frame must have the same number
-/// of points, and the frames are taken to lie at evenly spaced t.
-inline std::string write_svg_animation(const std::vector<Frame_points>& frames, const Svg_style& style = {}) {
-  if (frames.size() < 2) throw Invalid_argument_error("write_svg_animation: at least 2 frames needed");
-  for (const Frame_points& f : frames)
-    if (f.size() != frames.front().size() || f.size() < 3)
-      throw Invalid_argument_error("write_svg_animation: every frame needs the same number (>= 3) of points");
+namespace internal {
+
+/// The animated SVG of write_svg_animation from each frame's path data
+/// (`paths`, in the viewport of the whole animation); `fill_rule` empty for
+/// the SVG default (nonzero).
+inline std::string svg_path_animation(const std::vector<std::string>& paths, const Svg_style& style,
+                                      const std::string& fill_rule = "") {
   const Svg_easing& e = style.easing;
   for (const double v : {e.x1, e.y1, e.x2, e.y2})
     if (!(v >= 0 && v <= 1))
       throw Invalid_argument_error("write_svg_animation: the easing's control values must lie in [0, 1] (SMIL keySplines)");
   if (!(style.animation_seconds > 0) || !std::isfinite(style.animation_seconds))
     throw Invalid_argument_error("write_svg_animation: the duration must be a positive number of seconds");
-  std::vector<const Frame_points*> all;
-  for (const Frame_points& f : frames) all.push_back(&f);
-  const internal::Svg_viewport view(all, style.cell_size);
   std::string values;
-  for (std::size_t k = 0; k < frames.size(); ++k) values += (k ? ";" : "") + view.path(frames[k]);
+  for (std::size_t k = 0; k < paths.size(); ++k) values += (k ? ";" : "") + paths[k];
   if (style.loop)
-    for (std::size_t k = frames.size() - 1; k-- > 0;) values += ";" + view.path(frames[k]);
+    for (std::size_t k = paths.size() - 1; k-- > 0;) values += ";" + paths[k];
   char duration[32];
   std::snprintf(duration, sizeof duration, "%gs", (style.loop ? 2 : 1) * style.animation_seconds);
   std::string timing;
   if (!e.is_linear()) {
     // Each way follows the easing: the way back reaches frame N-1-j when the
     // way there reaches frame j, so its times and pieces are the same.
-    const internal::Smil_timing one_way = internal::smil_timing(frames.size(), e);
+    const Smil_timing one_way = smil_timing(paths.size(), e);
     std::string times, splines;
     char number[64];
     const auto add_time = [&](double value) {
@@ -341,12 +335,33 @@ inline std::string write_svg_animation(const std::vector<Frame_points>& frames, 
     }
     timing = "\" calcMode=\"spline\" keyTimes=\"" + times + "\" keySplines=\"" + splines;
   }
-  std::string out = internal::svg_header(style.cell_size, style.cell_size);
-  out += "<path d=\"" + view.path(frames.front()) + "\" fill=\"" + style.fill + "\" stroke=\"" + style.stroke +
+  std::string out = svg_header(style.cell_size, style.cell_size);
+  out += "<path d=\"" + paths.front() + "\" fill=\"" + style.fill + "\"" +
+         (fill_rule.empty() ? "" : " fill-rule=\"" + fill_rule + "\"") + " stroke=\"" + style.stroke +
          "\">\n<animate attributeName=\"d\" dur=\"" + duration +
          (style.loop ? "\" repeatCount=\"indefinite" : "\" fill=\"freeze") + timing + "\" values=\"" + values +
          "\"/>\n</path>\n</svg>\n";
   return out;
+}
+
+}  // namespace internal
+
+/// One SVG whose outline animates through the frames (SMIL `<animate
+/// attributeName="d">`, which plays in browsers): there and back, looping,
+/// or once, ending on the last frame (`Svg_style::loop`), timed by
+/// `Svg_style::easing` over each way. Every frame must have the same number
+/// of points, and the frames are taken to lie at evenly spaced t.
+inline std::string write_svg_animation(const std::vector<Frame_points>& frames, const Svg_style& style = {}) {
+  if (frames.size() < 2) throw Invalid_argument_error("write_svg_animation: at least 2 frames needed");
+  for (const Frame_points& f : frames)
+    if (f.size() != frames.front().size() || f.size() < 3)
+      throw Invalid_argument_error("write_svg_animation: every frame needs the same number (>= 3) of points");
+  std::vector<const Frame_points*> all;
+  for (const Frame_points& f : frames) all.push_back(&f);
+  const internal::Svg_viewport view(all, style.cell_size);
+  std::vector<std::string> paths;
+  for (const Frame_points& f : frames) paths.push_back(view.path(f));
+  return internal::svg_path_animation(paths, style);
 }
 
 }  // namespace fuzzymorph

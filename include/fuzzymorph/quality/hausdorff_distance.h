@@ -50,6 +50,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -99,18 +100,29 @@ public:
 
   explicit Ring_distance_2(const std::vector<Ring_point_2>& ring,
                            const std::string& what = "boundary_hausdorff_distance")
+      : Ring_distance_2(std::vector<std::vector<Ring_point_2>>{ring}, what) {}
+
+  /// Several rings as one boundary (the rings of a multipolygon).
+  explicit Ring_distance_2(const std::vector<std::vector<Ring_point_2>>& rings,
+                           const std::string& what = "boundary_hausdorff_distance")
       : diagonal_(0) {
-    check_distance_ring(ring, what);
-    diagonal_ = ring_diagonal(ring);
-    const std::size_t n = ring.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Ring_point_2 &s = ring[k], &e = ring[(k + 1) % n];
-      // A zero-length edge adds nothing its neighbours do not: its point ends
-      // them. Only a ring of one place keeps one, as a point.
-      if (s != e) edges_.push_back({s, e});
+    if (rings.empty()) throw Invalid_argument_error(what + ": no rings");
+    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+    for (const std::vector<Ring_point_2>& ring : rings) {
+      check_distance_ring(ring, what);
+      for (const Ring_point_2& p : ring)
+        x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+      const std::size_t n = ring.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const Ring_point_2 &s = ring[k], &e = ring[(k + 1) % n];
+        // A zero-length edge adds nothing its neighbours do not: its point ends
+        // them. Only a boundary of one place keeps one, as a point.
+        if (s != e) edges_.push_back({s, e});
+      }
     }
+    diagonal_ = std::hypot(x1 - x0, y1 - y0);
     if (edges_.empty()) {
-      edges_.push_back({ring[0], ring[0]});
+      edges_.push_back({rings[0][0], rings[0][0]});
       return;
     }
     segments_.reserve(edges_.size());

@@ -102,6 +102,37 @@ inline double morph_detour(const std::vector<std::vector<std::array<double, 2>>>
   return detour;
 }
 
+/// The detour of a morph of outlines with holes or several parts: each
+/// frame is every ring of every part (holes included), its boundary their
+/// union; the ring counts may differ from frame to frame.
+inline double multipolygon_detour(const std::vector<std::vector<std::vector<std::array<double, 2>>>>& frames) {
+  using Rings = std::vector<std::vector<std::array<double, 2>>>;
+  if (frames.size() < 2) throw Invalid_argument_error("multipolygon_detour: needs a first and a last frame");
+  const Rings &first = frames.front(), &last = frames.back();
+  const internal::Ring_distance_2 to_first(first, "multipolygon_detour: the first frame");
+  const internal::Ring_distance_2 to_last(last, "multipolygon_detour: the last frame");
+  if (frames.size() == 2) return 1;
+  const auto directed = [](const internal::Ring_distance_2& to, const Rings& from, double size) {
+    double d = 0;
+    for (const auto& ring : from) d = std::max(d, to.directed_from(ring, size, "multipolygon_detour"));
+    return d;
+  };
+  const auto distance = [&](const internal::Ring_distance_2& pa, const Rings& a, const internal::Ring_distance_2& pb,
+                            const Rings& b) {
+    const double size = std::max(pa.diagonal(), pb.diagonal());
+    return std::max(directed(pb, a, size), directed(pa, b, size));
+  };
+  const double apart = std::max(distance(to_first, first, to_last, last),
+                                1e-3 * std::max(to_first.diagonal(), to_last.diagonal()));
+  double detour = -std::numeric_limits<double>::infinity();
+  for (std::size_t f = 1; f + 1 < frames.size(); ++f) {
+    const internal::Ring_distance_2 to_frame(frames[f], "multipolygon_detour: frame " + std::to_string(f));
+    const double way = distance(to_frame, frames[f], to_first, first) + distance(to_frame, frames[f], to_last, last);
+    detour = std::max(detour, apart > 0 ? way / apart : (way > 0 ? std::numeric_limits<double>::infinity() : 0.0));
+  }
+  return detour;
+}
+
 /// The measures above for `frames` at `ts` (same sizes; ts increasing from 0
 /// to 1; every frame with the same number >= 3 of points).
 inline Morph_quality morph_quality(const std::vector<std::vector<std::array<double, 2>>>& frames,
