@@ -15,6 +15,8 @@ fuzzymorph_embed_files(
     ${demo_dir}/prim_circle64.svgpath ${demo_dir}/prim_hexagon.wkt
     ${demo_dir}/glyph_sans_C.svgpath ${demo_dir}/glyph_sans_G.svgpath
     ${demo_dir}/country_italy_110m.wkt ${demo_dir}/country_italy_10m.wkt
+    ${demo_dir}/glyph_sans_P.wkt ${demo_dir}/glyph_sans_R.wkt
+    ${demo_dir}/country_denmark_110m.wkt ${demo_dir}/country_denmark_50m.wkt
     ${demo_dir}/SOURCES.md)
 
 add_executable(fuzzymorph_cli
@@ -23,6 +25,7 @@ add_executable(fuzzymorph_cli
   cli/atomic_file.cpp
   cli/correspond_command.cpp
   cli/morph_command.cpp
+  cli/multipolygon_morph.cpp
   cli/morph_settings.cpp
   cli/frames_output.cpp
   cli/demo_command.cpp

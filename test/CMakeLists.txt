@@ -27,7 +27,8 @@ set(suites
   interpolation_methods frame_validity quality_measures
   curve_flattening key_points curve_morph kernel_agreement
   compatible_triangulation convex_combination_morph
-  multipolygon_readers multipolygon_validity multipolygon_real_data)
+  multipolygon_readers multipolygon_validity multipolygon_real_data
+  part_matching multipolygon_morph multipolygon_frame_writers)
 foreach(suite IN LISTS suites)
   add_test(NAME unit.${suite} COMMAND fuzzymorph_tests --run_test=${suite} --log_level=warning)
   set_tests_properties(unit.${suite} PROPERTIES LABELS unit)

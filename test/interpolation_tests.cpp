@@ -16,6 +16,13 @@
 #include <fuzzymorph/quality/morph_quality.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
+#include <fuzzymorph/correspondence/match_parts.h>
+#include <fuzzymorph/interpolation/Multipolygon_morpher_2.h>
+#include <fuzzymorph/io/read_geojson_multipolygon.h>
+#include <fuzzymorph/io/read_multipolygon_outline.h>
+#include <fuzzymorph/io/read_wkt_multipolygon.h>
+#include <fuzzymorph/io/write_multipolygon_frames.h>
+#include <fuzzymorph/polygon/check_multipolygon.h>
 
 #include <boost/test/unit_test.hpp>
 
@@ -23,7 +30,9 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <numeric>
 #include <random>
+#include <set>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -1605,6 +1614,362 @@ BOOST_AUTO_TEST_CASE(detour_of_a_straight_and_of_a_swelling_morph) {
   BOOST_CHECK_THROW(morph_detour({}), Invalid_argument_error);
   BOOST_CHECK_THROW(morph_detour({unit_square}), Invalid_argument_error);
   BOOST_CHECK_THROW(morph_detour({unit_square, {}, shifted}), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// ---------------------------------------------------------------------------
+// Outlines with holes and several parts: the matching of parts and holes,
+// and the multipolygon morph.
+
+namespace {
+
+template <class K>
+Multipolygon_with_holes_2<K> multi_from(const std::vector<std::vector<Ring>>& parts) {
+  Multipolygon_with_holes_2<K> m;
+  for (const auto& rings : parts) {
+    CGAL::Polygon_with_holes_2<K> p(to_polygon<K>(rings.front()));
+    for (std::size_t k = 1; k < rings.size(); ++k) p.add_hole(to_polygon<K>(rings[k]));
+    m.add_polygon_with_holes(p);
+  }
+  return m;
+}
+
+template <class K>
+Multipolygon_with_holes_2<K> load_multi(const std::string& name) {
+  return read_multipolygon_outline_file<K>(data_path("multi/" + name + ".wkt"));
+}
+
+Ring square_ring(double x, double y, double side, bool clockwise = false) {
+  Ring r{{x, y}, {x + side, y}, {x + side, y + side}, {x, y + side}};
+  if (clockwise) std::reverse(r.begin(), r.end());
+  return r;
+}
+
+template <class K>
+Multipolygon_with_holes_2<K> transformed(const Multipolygon_with_holes_2<K>& m, double angle, double dx, double dy) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const auto map = [&](const CGAL::Polygon_2<K>& ring) {
+    Ring r;
+    for (const auto& p : ring) {
+      const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y());
+      r.push_back({c * x - s * y + dx, s * x + c * y + dy});
+    }
+    return to_polygon<K>(r);
+  };
+  Multipolygon_with_holes_2<K> out;
+  for (const auto& part : m) {
+    CGAL::Polygon_with_holes_2<K> p(map(part.outer_boundary()));
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) p.add_hole(map(*h));
+    out.add_polygon_with_holes(p);
+  }
+  return out;
+}
+
+/// The (source, target) part pairs of a matching, with unmatched ones as -1.
+std::set<std::pair<long, long>> pairs_of(const Part_matching& m) {
+  std::set<std::pair<long, long>> pairs;
+  for (const Part_match& p : m.parts)
+    pairs.insert({p.source ? static_cast<long>(*p.source) : -1L, p.target ? static_cast<long>(*p.target) : -1L});
+  return pairs;
+}
+
+template <class K>
+bool same_rings(const Multipolygon_with_holes_2<K>& a, const Multipolygon_with_holes_2<K>& b) {
+  if (a.number_of_polygons_with_holes() != b.number_of_polygons_with_holes()) return false;
+  for (std::size_t k = 0; k < a.number_of_polygons_with_holes(); ++k) {
+    const auto &pa = a.polygons_with_holes()[k], &pb = b.polygons_with_holes()[k];
+    if (pa.outer_boundary().container() != pb.outer_boundary().container()) return false;
+    if (pa.number_of_holes() != pb.number_of_holes()) return false;
+    for (auto ha = pa.holes_begin(), hb = pb.holes_begin(); ha != pa.holes_end(); ++ha, ++hb)
+      if (ha->container() != hb->container()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(part_matching)
+
+BOOST_AUTO_TEST_CASE(the_assignment_is_optimal_on_random_matrices) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> cost(0, 10);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::size_t n = 1 + trial % 6;
+    std::vector<double> c(n * n);
+    for (double& v : c) v = cost(random);
+    const std::vector<std::size_t> found = internal::min_cost_assignment(c, n);
+    std::vector<std::size_t> perm(n);
+    std::iota(perm.begin(), perm.end(), std::size_t{0});
+    double best = std::numeric_limits<double>::infinity();
+    do {
+      double total = 0;
+      for (std::size_t i = 0; i < n; ++i) total += c[i * n + perm[i]];
+      best = std::min(best, total);
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    double total = 0;
+    std::vector<bool> used(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+      BOOST_REQUIRE(found[i] < n);
+      BOOST_REQUIRE(!used[found[i]]);  // a permutation
+      used[found[i]] = true;
+      total += c[i * n + found[i]];
+    }
+    BOOST_TEST(total == best, tt::tolerance(1e-9));
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_moved_copy_matches_each_part_and_hole_to_itself, K, Kernels) {
+  // Denmark's 8 parts and a glyph with a counter, together.
+  Multipolygon_with_holes_2<K> source = load_multi<K>("country_denmark_50m");
+  for (const auto& part : transformed(load_multi<K>("glyph_sans_0"), 0, 20, 50)) source.add_polygon_with_holes(part);
+  for (const double scale_shift : {0.0, 1.0}) {
+    const auto target = transformed(source, 0, 100 + scale_shift * 13, -40);
+    const Part_matching m = match_parts(source, target);
+    BOOST_TEST_REQUIRE(m.parts.size() == source.number_of_polygons_with_holes());
+    for (std::size_t k = 0; k < m.parts.size(); ++k) {
+      BOOST_TEST(*m.parts[k].source == k);
+      BOOST_TEST(*m.parts[k].target == k);
+      for (std::size_t h = 0; h < m.parts[k].holes.size(); ++h) BOOST_TEST(*m.parts[k].holes[h].target == h);
+    }
+    BOOST_TEST(m.cost < 1e-9);
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(shuffled_parts_give_the_same_matching, K, Kernels) {
+  const auto source = load_multi<K>("country_denmark_110m");
+  const auto target = load_multi<K>("country_denmark_50m");
+  const std::set<std::pair<long, long>> plain = pairs_of(match_parts(source, target));
+  std::vector<std::size_t> order(target.number_of_polygons_with_holes());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::mt19937 random(3);
+  for (int trial = 0; trial < 3; ++trial) {
+    std::shuffle(order.begin(), order.end(), random);
+    Multipolygon_with_holes_2<K> shuffled;
+    for (std::size_t k : order) shuffled.add_polygon_with_holes(target.polygons_with_holes()[k]);
+    std::set<std::pair<long, long>> back;  // target indices mapped back to the file's order
+    for (const auto& [s, t] : pairs_of(match_parts(source, shuffled)))
+      back.insert({s, t < 0 ? -1L : static_cast<long>(order[static_cast<std::size_t>(t)])});
+    BOOST_TEST((back == plain));
+    // The source shuffled too: the same pairs of parts.
+    Multipolygon_with_holes_2<K> reversed_source;
+    for (std::size_t k = source.number_of_polygons_with_holes(); k-- > 0;)
+      reversed_source.add_polygon_with_holes(source.polygons_with_holes()[k]);
+    std::set<std::pair<long, long>> both;
+    const long last = static_cast<long>(source.number_of_polygons_with_holes()) - 1;
+    for (const auto& [s, t] : pairs_of(match_parts(reversed_source, shuffled)))
+      both.insert({s < 0 ? -1L : last - s, t < 0 ? -1L : static_cast<long>(order[static_cast<std::size_t>(t)])});
+    BOOST_TEST((both == plain));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(denmark_keeps_its_islands_partners) {
+  // 1:110m has Jutland and Zealand; 1:50m adds Funen, Lolland, Bornholm...
+  // Each matched 1:110m part's centroid lies inside its 1:50m partner, and the
+  // six islands only 1:50m has are without partners.
+  const auto source = load_multi<Epick>("country_denmark_110m");
+  const auto target = load_multi<Epick>("country_denmark_50m");
+  const Part_matching m = match_parts(source, target);
+  BOOST_TEST(m.matched_parts() == 2u);
+  BOOST_TEST(m.parts.size() == 8u);
+  for (const Part_match& p : m.parts) {
+    if (!p.is_matched()) continue;
+    const auto region = internal::region_of(source.polygons_with_holes()[*p.source]);
+    const auto& shell = target.polygons_with_holes()[*p.target].outer_boundary();
+    BOOST_TEST(shell.bounded_side(Epick::Point_2(region.centroid[0], region.centroid[1])) == CGAL::ON_BOUNDED_SIDE);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(hints_pin_a_pairing_and_bad_ones_are_refused) {
+  const auto source = load_multi<Epick>("country_denmark_110m");
+  const auto target = load_multi<Epick>("country_denmark_50m");
+  const Part_matching plain = match_parts(source, target);
+  const std::size_t partner_of_0 = *plain.parts[0].target;
+  const std::size_t other = partner_of_0 == 2 ? 3 : 2;  // a part 0 is not matched with
+  Part_matching_options options;
+  options.hints = {{0, other}};
+  const Part_matching pinned = match_parts(source, target, options);
+  BOOST_TEST(*pinned.parts[0].target == other);
+  BOOST_TEST(pinned.cost > plain.cost);
+  options.hints = {{0, 8}};
+  BOOST_CHECK_EXCEPTION(match_parts(source, target, options), Invalid_argument_error,
+                        [](const Invalid_argument_error& e) { return std::string(e.what()).find("the target 8") != std::string::npos; });
+  options.hints = {{0, 1}, {1, 1}};
+  BOOST_CHECK_THROW(match_parts(source, target, options), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(multipolygon_morph)
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(endpoints_are_the_inputs_exactly, K, Kernels) {
+  const auto source = load_multi<K>("country_denmark_110m");
+  const auto target = load_multi<K>("country_denmark_50m");
+  const Multipolygon_morpher_2<K> morpher(source, target);
+  BOOST_TEST(same_rings(morpher.multipolygon_at(0.0), source));
+  BOOST_TEST(same_rings(morpher.multipolygon_at(1.0), target));
+  const auto frames = morpher.frames(5);
+  BOOST_TEST(same_rings(frames.front(), source));
+  BOOST_TEST(same_rings(frames.back(), target));
+  // In between, every part of both: 2 matched, 6 growing.
+  BOOST_TEST(frames[2].number_of_polygons_with_holes() == 8u);
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(per_ring_rigid_motions_stay_rigid, K, Kernels) {
+  // A glyph with its counter and a square beside it, turned by 20 degrees and
+  // moved: every ring of every frame keeps its edge lengths.
+  const Multipolygon_with_holes_2<K> source =
+      multi_from<K>({{square_ring(0, 0, 4), square_ring(1, 1, 2, true)}, {square_ring(6, 0, 2)}});
+  const auto target = transformed(source, 20 * 3.14159265358979323846 / 180, 30, 10);
+  const Multipolygon_morpher_2<K> morpher(source, target);
+  BOOST_TEST(morpher.matching().matched_parts() == 2u);
+  for (const double t : {0.25, 0.5, 0.75}) {
+    const auto frame = morpher.multipolygon_at(t);
+    BOOST_TEST(check_multipolygon(frame).is_valid());
+    for (std::size_t p = 0; p < 2; ++p) {
+      const auto& part = frame.polygons_with_holes()[p];
+      const auto& original = source.polygons_with_holes()[p];
+      const auto lengths = [](const CGAL::Polygon_2<K>& ring) {
+        std::vector<double> l;
+        for (std::size_t k = 0; k < ring.size(); ++k) {
+          const auto &a = ring[k], &b = ring[(k + 1) % ring.size()];
+          l.push_back(std::hypot(CGAL::to_double(a.x() - b.x()), CGAL::to_double(a.y() - b.y())));
+        }
+        std::sort(l.begin(), l.end());
+        return l;
+      };
+      const auto a = lengths(part.outer_boundary()), b = lengths(original.outer_boundary());
+      BOOST_TEST_REQUIRE(a.size() == b.size());
+      for (std::size_t k = 0; k < a.size(); ++k) BOOST_TEST(a[k] == b[k], tt::tolerance(1e-6));
+      if (p == 0) {
+        BOOST_TEST_REQUIRE(part.number_of_holes() == 1u);
+        const auto ha = lengths(*part.holes_begin()), hb = lengths(*original.holes_begin());
+        for (std::size_t k = 0; k < ha.size(); ++k) BOOST_TEST(ha[k] == hb[k], tt::tolerance(1e-6));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_hole_that_appears_grows_from_deep_inside_itself, K, Kernels) {
+  const auto source = multi_from<K>({{square_ring(0, 0, 10)}});
+  const Ring hole = square_ring(2, 3, 4, true);
+  const auto target = multi_from<K>({{square_ring(0, 0, 10), hole}});
+  const Multipolygon_morpher_2<K> morpher(source, target);
+  BOOST_TEST_REQUIRE(morpher.matching().parts.size() == 1u);
+  BOOST_TEST_REQUIRE(morpher.matching().parts[0].holes.size() == 1u);
+  BOOST_TEST(!morpher.matching().parts[0].holes[0].source.has_value());
+  // The anchor: deep inside the hole (the square's centre height band).
+  const auto& track = morpher.tracks()[morpher.parts()[0][1]];
+  BOOST_TEST(!track.morpher);
+  BOOST_TEST(track.anchor[0] > 3.0);
+  BOOST_TEST(track.anchor[0] < 5.0);
+  BOOST_TEST(track.anchor[1] > 4.0);
+  BOOST_TEST(track.anchor[1] < 6.0);
+  for (const double t : {0.1, 0.3, 0.5, 0.9}) {
+    const auto frame = morpher.multipolygon_at(t);
+    BOOST_TEST(check_multipolygon(frame).is_valid());
+    const auto& h = *frame.polygons_with_holes()[0].holes_begin();
+    // Scaled by t about the anchor: area t^2 of the hole's, and the anchor inside.
+    BOOST_TEST(std::abs(shoelace_area(points_of(h))) == 16 * t * t, tt::tolerance(1e-9));
+    BOOST_TEST(h.bounded_side(typename K::Point_2(track.anchor[0], track.anchor[1])) == CGAL::ON_BOUNDED_SIDE);
+  }
+}
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_part_that_vanishes_shrinks_in_place_or_toward_its_neighbour, K, Kernels) {
+  const auto source = multi_from<K>({{square_ring(0, 0, 4)}, {square_ring(10, 0, 2)}});
+  const auto target = multi_from<K>({{square_ring(0, 0, 4)}});
+  for (const Unmatched_rule rule : {Unmatched_rule::shrink, Unmatched_rule::toward_nearest}) {
+    Multipolygon_morph_options options;
+    options.unmatched = rule;
+    const Multipolygon_morpher_2<K> morpher(source, target, options);
+    BOOST_TEST(morpher.matching().matched_parts() == 1u);
+    const auto& track = morpher.tracks()[morpher.parts()[1][0]];
+    BOOST_TEST(track.in_source);
+    if (rule == Unmatched_rule::shrink) {
+      BOOST_TEST(track.anchor[0] > 10.5);  // inside the small square
+      BOOST_TEST(track.anchor[0] < 11.5);
+    } else {
+      BOOST_TEST(track.anchor[0] == 10.0);  // its side facing the big square
+    }
+    for (const double t : {0.2, 0.6, 0.95}) {
+      const auto frame = morpher.multipolygon_at(t);
+      BOOST_TEST(check_multipolygon(frame).is_valid());
+      BOOST_TEST_REQUIRE(frame.number_of_polygons_with_holes() == 2u);
+      const auto vanishing = points_of(frame.polygons_with_holes()[1].outer_boundary());
+      BOOST_TEST(shoelace_area(vanishing) == 4 * (1 - t) * (1 - t), tt::tolerance(1e-9));
+    }
+    BOOST_TEST(morpher.multipolygon_at(1.0).number_of_polygons_with_holes() == 1u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(invalid_inputs_are_refused_with_the_reason) {
+  // A hole outside its shell.
+  const auto bad = multi_from<Epick>({{square_ring(0, 0, 4), square_ring(10, 10, 1, true)}});
+  const auto good = multi_from<Epick>({{square_ring(0, 0, 4)}});
+  BOOST_CHECK_EXCEPTION((Multipolygon_morpher_2<Epick>(bad, good)), Invalid_outline_error, [](const Invalid_outline_error& e) {
+    return e.defect() == Outline_defect::hole_outside_shell && std::string(e.what()).find("source") != std::string::npos;
+  });
+  BOOST_CHECK_THROW((Multipolygon_morpher_2<Epick>(good, good).multipolygon_at(1.5)), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE(shared_pairs_morph_with_parts_kept_apart) {
+  // Denmark at two scales, P to R and ! to ?: every in-between certified
+  // valid, and the islands of Denmark travel little (detour near 1).
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"country_denmark_110m", "country_denmark_50m"}, {"glyph_sans_P", "glyph_sans_R"},
+      {"glyph_sans_exclam", "glyph_sans_question"}};
+  for (const auto& [a, b] : cases) {
+    const Multipolygon_morpher_2<Epick> morpher(load_multi<Epick>(a), load_multi<Epick>(b));
+    std::vector<std::vector<std::vector<Point>>> rings;
+    for (int k = 0; k <= 10; ++k) {
+      const double t = k / 10.0;
+      const auto frame = morpher.multipolygon_at(t);
+      BOOST_TEST(check_multipolygon(frame).is_valid(), a << " to " << b << " at t = " << t);
+      std::vector<std::vector<Point>> all;
+      for (const auto& part : frame) {
+        all.push_back(points_of(part.outer_boundary()));
+        for (auto h = part.holes_begin(); h != part.holes_end(); ++h) all.push_back(points_of(*h));
+      }
+      rings.push_back(all);
+    }
+    if (a == "country_denmark_110m") BOOST_TEST(multipolygon_detour(rings) < 1.5);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(multipolygon_frame_writers)
+
+BOOST_AUTO_TEST_CASE(wkt_and_geojson_frames_read_back_as_the_same_multipolygons) {
+  const auto source = load_multi<Epick>("country_denmark_50m");
+  const auto glyph = load_multi<Epick>("glyph_sans_0");
+  const std::vector<Multipolygon_frame_points> frames = {multipolygon_frame_points(source),
+                                                         multipolygon_frame_points(glyph)};
+  const std::string wkt = write_wkt_multipolygon_frames(frames);
+  const auto second_line = wkt.find('\n') + 1;
+  BOOST_TEST(wkt.rfind("MULTIPOLYGON (((", 0) == 0);
+  BOOST_TEST(wkt.compare(second_line, 10, "POLYGON ((") == 0);  // one part: a POLYGON with its hole
+  BOOST_TEST(same_rings(read_wkt_multipolygon<Epick>(wkt.substr(0, second_line)), source));
+  BOOST_TEST(same_rings(read_wkt_multipolygon<Epick>(wkt.substr(second_line)), glyph));
+  const std::string geojson = write_geojson_multipolygon_frames(frames, {0.0, 1.0});
+  const auto json = nlohmann::json::parse(geojson);
+  BOOST_TEST(json["features"][0]["geometry"]["type"] == "MultiPolygon");
+  BOOST_TEST(json["features"][1]["geometry"]["type"] == "Polygon");
+  BOOST_TEST(same_rings(read_geojson_multipolygon<Epick>(json["features"][0]["geometry"].dump()), source));
+  BOOST_TEST(same_rings(read_geojson_multipolygon<Epick>(json["features"][1]["geometry"].dump()), glyph));
+}
+
+BOOST_AUTO_TEST_CASE(svg_frames_draw_holes_evenodd_and_animations_need_one_structure) {
+  const auto glyph = multipolygon_frame_points(load_multi<Epick>("glyph_sans_0"));
+  const std::string strip = write_svg_multipolygon_filmstrip({glyph, glyph}, glyph, glyph, {0.0, 1.0});
+  BOOST_TEST(strip.find("fill-rule=\"evenodd\"") != std::string::npos);
+  const std::string animation = write_svg_multipolygon_animation({glyph, glyph});
+  BOOST_TEST(animation.find("fill-rule=\"evenodd\"") != std::string::npos);
+  BOOST_TEST(animation.find("<animate attributeName=\"d\"") != std::string::npos);
+  auto fewer = glyph;
+  fewer[0].pop_back();  // the counter gone
+  BOOST_CHECK_THROW(write_svg_multipolygon_animation({glyph, fewer}), Invalid_argument_error);
+  BOOST_CHECK_THROW(write_wkt_multipolygon_frames({Multipolygon_frame_points{}}), Invalid_argument_error);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -4,6 +4,7 @@
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/internal/format_number.h>
+#include <fuzzymorph/io/read_multipolygon_outline.h>
 #include <fuzzymorph/io/read_outline.h>
 #include <fuzzymorph/io/read_svg_path_curve.h>
 
@@ -278,12 +279,18 @@ std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> Correspondence_argum
   return {std::move(source_polygon), std::move(target_polygon)};
 }
 
-std::pair<Outline_input, Outline_input> Correspondence_arguments::read_outline_inputs() const {
+std::pair<Outline_input, Outline_input> Correspondence_arguments::read_outline_inputs(
+    bool multipolygons, std::optional<Fill_rule> fill_rule) const {
   check_feature_options();
   if (source_path == "-" && target_path == "-")
     throw Command_error("only one of SRC and DST can be read from standard input", exit_usage_error);
-  Outline_input source = read_outline_input(source_path, input_format, feature_choice(true), max_input_bytes);
-  Outline_input target = read_outline_input(target_path, input_format, feature_choice(false), max_input_bytes);
+  const auto read = [&](const std::string& path, bool source) {
+    return multipolygons
+               ? read_outline_or_multipolygon_input(path, input_format, feature_choice(source), fill_rule, max_input_bytes)
+               : read_outline_input(path, input_format, feature_choice(source), max_input_bytes);
+  };
+  Outline_input source = read(source_path, true);
+  Outline_input target = read(target_path, false);
   reconcile_srids(source, target);
   return {std::move(source), std::move(target)};
 }
@@ -371,8 +378,41 @@ Outline_input read_outline_input(const std::string& path, const std::string& for
                             max_input_bytes);
 }
 
+Outline_input read_outline_input_as(const std::string& path, const std::string& format, const Feature_choice& feature,
+                                    std::size_t max_input_bytes, bool multipolygons,
+                                    std::optional<Fill_rule> fill_rule);
+
 Outline_input read_outline_input(const std::string& path, const std::string& format, const Feature_choice& feature,
                                  std::size_t max_input_bytes) {
+  return read_outline_input_as(path, format, feature, max_input_bytes, false, std::nullopt);
+}
+
+Outline_input read_outline_or_multipolygon_input(const std::string& path, const std::string& format,
+                                                 const Feature_choice& feature, std::optional<Fill_rule> fill_rule,
+                                                 std::size_t max_input_bytes) {
+  return read_outline_input_as(path, format, feature, max_input_bytes, true, fill_rule);
+}
+
+namespace {
+
+/// Whether the defect is one that only outlines of several rings have.
+bool is_multipolygon_defect(Outline_defect defect) {
+  switch (defect) {
+    case Outline_defect::rings_cross:
+    case Outline_defect::rings_overlap:
+    case Outline_defect::hole_outside_shell:
+    case Outline_defect::nested_holes:
+    case Outline_defect::parts_overlap:
+    case Outline_defect::disconnected_interior: return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+Outline_input read_outline_input_as(const std::string& path, const std::string& format, const Feature_choice& feature,
+                                    std::size_t max_input_bytes, bool multipolygons,
+                                    std::optional<Fill_rule> fill_rule) {
   const std::string name = path == "-" ? "standard input" : path;
   try {
     std::string text;
@@ -388,13 +428,59 @@ Outline_input read_outline_input(const std::string& path, const std::string& for
       chosen = format.empty() ? outline_format_of(path) : outline_format_named(format);
     }
     Outline_input input;
+    const auto several = [](const Multipolygon_with_holes_2<Kernel>& m) {
+      return m.number_of_polygons_with_holes() > 1 || m.polygons_with_holes().front().has_holes();
+    };
     if (chosen == Outline_format::svg || chosen == Outline_format::svg_path) {
       const Svg_curve read = chosen == Outline_format::svg ? read_svg_curve(text) : read_svg_path_curve(text);
+      if (multipolygons && read.ignored_subpaths > 0) {
+        // Several subpaths: parts and holes by the fill rule, curves flattened.
+        Multipolygon_with_holes_2<Kernel> m =
+            chosen == Outline_format::svg
+                ? read_svg_multipolygon<Kernel>(text, fill_rule)
+                : read_svg_path_multipolygon<Kernel>(text, fill_rule.value_or(Fill_rule::nonzero));
+        if (several(m)) {
+          input.multipolygon = std::move(m);
+          return input;
+        }
+      }
       if (read.ignored_subpaths > 0)
         std::cerr << "fuzzymorph: note: " << name << ": the outline is the first subpath; " << read.ignored_subpaths
                   << " more ignored\n";
       if (!read.outline.is_polygonal()) {
         input.curve = read.outline;
+        return input;
+      }
+    }
+    if (multipolygons && (chosen == Outline_format::wkt || chosen == Outline_format::geojson)) {
+      Outline_metadata metadata;
+      std::optional<Multipolygon_with_holes_2<Kernel>> m;
+      try {
+        m = read_multipolygon_outline<Kernel>(text, chosen, feature.selection, &metadata);
+      } catch (const Invalid_outline_error& e) {
+        if (is_multipolygon_defect(e.defect())) throw;
+        // One ring's defect: the polygon reader says it as before, unless the
+        // input has several rings, which only this reader's message names.
+        try {
+          (void)fuzzymorph::read_outline<Kernel>(text, chosen, feature.selection, nullptr);
+        } catch (const Invalid_outline_error& single) {
+          if (single.defect() == Outline_defect::has_holes) throw e;
+        } catch (const Parse_error&) {
+          throw e;
+        }
+      } catch (const Parse_error&) {
+        // Malformed: the polygon reader below gives its message.
+      }
+      if (m && several(*m)) {
+        input.multipolygon = std::move(*m);
+        input.srid = metadata.srid;
+        input.had_z = metadata.had_z;
+        if (metadata.had_z || metadata.had_m)
+          std::cerr << "fuzzymorph: warning: " << name << ": "
+                    << (metadata.had_z && metadata.had_m ? "Z coordinates and M values"
+                        : metadata.had_z                 ? "Z coordinates"
+                                                         : "M values")
+                    << " dropped (fuzzymorph morphs in 2D)\n";
         return input;
       }
     }

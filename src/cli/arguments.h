@@ -11,6 +11,8 @@
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/io/internal/bounded_read.h>
 #include <fuzzymorph/io/read_geojson_polygon.h>
+#include <fuzzymorph/io/read_svg_path_multipolygon.h>
+#include <fuzzymorph/polygon/Multipolygon_with_holes_2.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
@@ -71,8 +73,11 @@ struct Correspondence_arguments {
   /// usage error when their SRIDs differ (see `reconcile_srids`).
   std::pair<CGAL::Polygon_2<Kernel>, CGAL::Polygon_2<Kernel>> read_outlines() const;
   /// The same, keeping curves (SVG inputs with curve commands); both carry the
-  /// pair's SRID (`reconcile_srids`).
-  std::pair<Outline_input, Outline_input> read_outline_inputs() const;
+  /// pair's SRID (`reconcile_srids`). With `multipolygons`, an input with
+  /// holes or several parts is read as a multipolygon (SVG: its subpaths by
+  /// `fill_rule`, else the document's).
+  std::pair<Outline_input, Outline_input> read_outline_inputs(bool multipolygons = false,
+                                                              std::optional<Fill_rule> fill_rule = std::nullopt) const;
 };
 
 /// An outline as read: a polygon, or a curved outline when an SVG input has
@@ -80,6 +85,9 @@ struct Correspondence_arguments {
 struct Outline_input {
   CGAL::Polygon_2<Kernel> polygon;
   std::optional<Curved_outline_2> curve;
+  /// An outline with holes or several parts, where the command takes them
+  /// (then `polygon` and `curve` are empty).
+  std::optional<Multipolygon_with_holes_2<Kernel>> multipolygon;
   /// The SRID of an EWKT input (`SRID=4326;POLYGON ...`), for the outputs to
   /// write; after `reconcile_srids` the pair's.
   std::optional<long> srid;
@@ -104,6 +112,13 @@ CGAL::Polygon_2<Kernel> flattened_polygon(const Outline_input& input, const Flat
 /// a collection of several features without one, the options of `side`).
 Outline_input read_outline_input(const std::string& path, const std::string& format, const Feature_choice& feature,
                                  std::size_t max_input_bytes = default_max_input_bytes);
+
+/// The same, reading an input with holes or several parts (WKT, GeoJSON, or
+/// an SVG path of several subpaths, by `fill_rule` or the document's) as a
+/// multipolygon; one part without holes is read as above.
+Outline_input read_outline_or_multipolygon_input(const std::string& path, const std::string& format,
+                                                 const Feature_choice& feature, std::optional<Fill_rule> fill_rule,
+                                                 std::size_t max_input_bytes = default_max_input_bytes);
 
 /// As above, with the feature by index (or none) and no options to name.
 Outline_input read_outline_input(const std::string& path, const std::string& format = "",

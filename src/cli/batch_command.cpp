@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
+#include "multipolygon_morph.h"
 #include "morph_settings.h"
 #include "pairs_file.h"
 
@@ -20,10 +21,12 @@
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -92,21 +95,72 @@ Feature_choice feature_of(const Batch_pair& pair, const std::string& index_colum
   return choice;
 }
 
+/// A pair with holes or several parts: the multipolygon morph, checked and
+/// written as run_pair does; the similarity column is left empty.
+Batch_result run_multipolygon_pair(const Batch_pair& pair, const Batch_options& options, const Outline_input& source,
+                                   const Outline_input& target, std::chrono::steady_clock::time_point started) {
+  Batch_result result;
+  result.similarity = std::numeric_limits<double>::quiet_NaN();
+  Multipolygon_morph_request request;
+  request.source = source.multipolygon ? *source.multipolygon : as_multipolygon(source.polygon);
+  request.target = target.multipolygon ? *target.multipolygon : as_multipolygon(target.polygon);
+  result.source_vertices = vertex_count(request.source);
+  result.target_vertices = vertex_count(request.target);
+  const auto finish = [&] {
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return result;
+  };
+  if (result.source_vertices > options.max_vertices || result.target_vertices > options.max_vertices) {
+    result.status = Batch_result::skipped;
+    result.message = "more than --max-vertices " + std::to_string(options.max_vertices) + " vertices";
+    return finish();
+  }
+  if (!pair.hint.empty()) {
+    result.message = "the hint names a vertex pair of two polygons, and this pair has holes or several parts";
+    return finish();
+  }
+  request.source_path = pair.source;
+  request.target_path = pair.target;
+  request.ring = options.settings(false, Correspondence_options{});
+  request.ts = frame_times(options.frames);
+  request.format = options.format;
+  const Multipolygon_frames_text frames = render_multipolygon_morph(request);
+  result.invalid_frames = frames.invalid;
+  if (frames.invalid > 0) {
+    std::ostringstream note;
+    note << frames.invalid << " of " << request.ts.size() << " frames are not valid multipolygons; "
+         << frames.first_invalid;
+    result.message = note.str();
+    if (options.strict) {
+      result.message += " (--strict: not written)";
+      result.failed_by_strict = true;
+      return finish();
+    }
+  }
+  write_output(frames.text, pair.output);
+  result.status = Batch_result::ok;
+  return finish();
+}
+
 Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
   Batch_result result;
   const auto started = std::chrono::steady_clock::now();
   try {
-    const auto polygon_of = [&](const std::string& path, const Feature_choice& feature) {
-      Outline_input input = read_outline_input(path, "", feature, options.max_input_bytes);
+    const auto input_of = [&](const std::string& path, const Feature_choice& feature) {
+      Outline_input input = read_outline_or_multipolygon_input(path, "", feature, std::nullopt, options.max_input_bytes);
       if (input.is_curved())
         throw Command_error(path + ": the outline has curves; batch takes polygons ('fuzzymorph morph' takes curves)",
                             exit_input_error);
-      return input.polygon;
+      return input;
     };
-    const auto source =
-        polygon_of(pair.source, feature_of(pair, pair.source_feature, pair.source_where, "source"));
-    const auto target =
-        polygon_of(pair.target, feature_of(pair, pair.target_feature, pair.target_where, "target"));
+    const Outline_input source_input =
+        input_of(pair.source, feature_of(pair, pair.source_feature, pair.source_where, "source"));
+    const Outline_input target_input =
+        input_of(pair.target, feature_of(pair, pair.target_feature, pair.target_where, "target"));
+    if (source_input.multipolygon || target_input.multipolygon)
+      return run_multipolygon_pair(pair, options, source_input, target_input, started);
+    const auto& source = source_input.polygon;
+    const auto& target = target_input.polygon;
     result.source_vertices = source.size();
     result.target_vertices = target.size();
     if (source.size() > options.max_vertices || target.size() > options.max_vertices) {
@@ -201,7 +255,7 @@ void run_batch(const Batch_options& options) {
     const bool morphed = r.status == Batch_result::ok || r.failed_by_strict;
     char vertices[64] = "-", similarity[32] = "-", invalid[32] = "-", row[256];
     if (read) std::snprintf(vertices, sizeof vertices, "%zu to %zu", r.source_vertices, r.target_vertices);
-    if (morphed) std::snprintf(similarity, sizeof similarity, "%.4f", r.similarity);
+    if (morphed && !std::isnan(r.similarity)) std::snprintf(similarity, sizeof similarity, "%.4f", r.similarity);
     if (morphed) std::snprintf(invalid, sizeof invalid, "%zu", r.invalid_frames);
     std::snprintf(row, sizeof row, "| %s | %s | %s | %s | %s | %.2f | ", pairs[k].id.c_str(), status, vertices,
                   similarity, invalid, r.seconds);

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
+#include "multipolygon_morph.h"
 #include "pairs_file.h"
 
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
@@ -420,6 +421,7 @@ void run_bench_quality(const Bench_options& options) {
 
   std::vector<Result> results;
   std::vector<std::string> pairs_run;
+  std::vector<Multipolygon_bench_pair> multipolygon_pairs;
   std::size_t skipped = 0;
   for (const Pairs_file_entry& entry : entries) {
     if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), entry.id) == options.only.end())
@@ -428,14 +430,31 @@ void run_bench_quality(const Bench_options& options) {
       ++skipped;
       continue;
     }
+    // Outlines with holes or several parts have their own section.
+    Outline_input source_input = read_outline_or_multipolygon_input(entry.source, "", Feature_choice{}, std::nullopt);
+    Outline_input target_input = read_outline_or_multipolygon_input(entry.target, "", Feature_choice{}, std::nullopt);
+    if (source_input.multipolygon || target_input.multipolygon) {
+      const auto multipolygon_of = [](const Outline_input& input, const std::string& path) {
+        if (input.is_curved())
+          throw Command_error(path + ": curves beside outlines of several parts are not benchmarked", exit_input_error);
+        return input.multipolygon ? *input.multipolygon : as_multipolygon(input.polygon);
+      };
+      multipolygon_pairs.push_back({entry.id, multipolygon_of(source_input, entry.source),
+                                    multipolygon_of(target_input, entry.target)});
+      continue;
+    }
     const CGAL::Polygon_2<Kernel> source = read_outline(entry.source), target = read_outline(entry.target);
     pairs_run.push_back(entry.id);
     for (const Method& method : methods) results.push_back(run_method(entry, source, target, method, ts));
     for (const Peer& peer : peers) results.push_back(run_peer(peer, entry.id));
   }
-  if (pairs_run.empty()) throw Command_error(options.pairs_path + ": no pairs to run", exit_input_error);
+  if (pairs_run.empty() && multipolygon_pairs.empty())
+    throw Command_error(options.pairs_path + ": no pairs to run", exit_input_error);
 
-  std::string report = markdown_report(method_names, results, pairs_run.size(), options.frames);
+  std::string report = pairs_run.empty() ? "" : markdown_report(method_names, results, pairs_run.size(), options.frames);
+  std::string multipolygon_csv;
+  if (!multipolygon_pairs.empty())
+    report += (report.empty() ? "" : "\n") + multipolygon_bench_report(multipolygon_pairs, ts, multipolygon_csv);
   if (skipped > 0)
     report += "\n(" + std::to_string(skipped) + " large pairs skipped; --all runs them)\n";
   std::cout << report << std::flush;
@@ -446,8 +465,11 @@ void run_bench_quality(const Bench_options& options) {
   if (error) throw Command_error("cannot create '" + options.out_dir + "': " + error.message(), exit_output_error);
   const std::filesystem::path dir(options.out_dir);
   write_file(dir / "quality.md", report);
-  write_file(dir / "quality.csv", csv_report(results));
-  write_file(dir / "quality.html", html_report(pairs_run, results, report.substr(0, report.find("### Per pair"))));
+  if (!pairs_run.empty()) {
+    write_file(dir / "quality.csv", csv_report(results));
+    write_file(dir / "quality.html", html_report(pairs_run, results, report.substr(0, report.find("### Per pair"))));
+  }
+  if (!multipolygon_pairs.empty()) write_file(dir / "multipolygon_quality.csv", multipolygon_csv);
 }
 
 }  // namespace
@@ -460,7 +482,8 @@ Command_action add_bench_quality_command(CLI::App& app) {
       "pair of PAIRS.tsv and report, per pair and method: invalid frames (decided exactly), area\n"
       "deviation from the blend of the end areas, least area ratio, edge-length and turning-angle\n"
       "distortion against their blends, path roughness, turn, detour (how far the frames stray from the\n"
-      "two outlines, by Hausdorff distance) and time; then medians per method.");
+      "two outlines, by Hausdorff distance) and time; then medians per method. Pairs with holes or\n"
+      "several parts get their own section (invalid frames, rings shrunk and left out, detour, time).");
   command->add_option("pairs", options->pairs_path, "pairs file (pair_id, source_file, target_file, note)")
       ->capture_default_str();
   command->add_option("--frames", options->frames, "frames per morph, t = k / (N - 1)")

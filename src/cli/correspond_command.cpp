@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
+#include "multipolygon_morph.h"
 
 #include <fuzzymorph/correspondence/compute_vertex_correspondence.h>
 #include <fuzzymorph/exceptions.h>
@@ -25,9 +26,37 @@ struct Correspond_options : Correspondence_arguments {
 void run_correspond(const Correspond_options& options) {
   const Correspondence_options settings = options.options();
 
-  const auto outlines = options.read_outlines();
-  const auto& source = outlines.first;
-  const auto& target = outlines.second;
+  // Outlines with holes or several parts: which part becomes which.
+  const auto inputs = options.read_outline_inputs(true);
+  {
+    if (inputs.first.multipolygon || inputs.second.multipolygon) {
+      if (settings.hint)
+        throw Command_error("--hint names a vertex pair of two polygons, and SRC or DST has holes or several parts; "
+                            "leave it out",
+                            exit_usage_error);
+      const auto multipolygon_of = [](const Outline_input& input, const std::string& path) {
+        if (input.is_curved())
+          throw Command_error(path + ": the outline has curves; correspond takes polygons ('fuzzymorph morph' takes "
+                                     "curves)",
+                              exit_input_error);
+        return input.multipolygon ? *input.multipolygon : as_multipolygon(input.polygon);
+      };
+      write_output(part_matching_json(multipolygon_of(inputs.first, options.source_path),
+                                      multipolygon_of(inputs.second, options.target_path)) +
+                       "\n",
+                   "");
+      return;
+    }
+  }
+  const auto polygon_of = [](const Outline_input& input, const std::string& path) -> const CGAL::Polygon_2<Kernel>& {
+    if (input.is_curved())
+      throw Command_error((path == "-" ? std::string("standard input") : path) +
+                              ": the outline has curves; this command takes polygons ('fuzzymorph morph' takes curves)",
+                          exit_input_error);
+    return input.polygon;
+  };
+  const auto& source = polygon_of(inputs.first, options.source_path);
+  const auto& target = polygon_of(inputs.second, options.target_path);
 
   // The fuzzy search alone, or the morph's own choice (the one `morph` uses
   // with the same options), which may be the physical correspondence.
@@ -82,7 +111,9 @@ Command_action add_correspond_command(CLI::App& app) {
       "and print it as JSON: {\"source_vertices\":M,\"target_vertices\":N,\"pairs\":[[i,j],...],\n"
       "\"similarity\":S,\"cost\":C,\"correspondence\":\"physical\"|\"fuzzy\",...} with 0-based vertex indices\n"
       "in input order (closing point excluded). similarity is sim_p of the pairs whichever search found\n"
-      "them; cost is what that search minimized (the sum of 1 - sim_t, or the physical work).");
+      "them; cost is what that search minimized (the sum of 1 - sim_t, or the physical work).\n"
+      "Outlines with holes or several parts: the matching of parts and holes instead,\n"
+      "{\"parts\":[{\"source\":I,\"target\":J,\"cost\":C,\"holes\":[...]},...],...} (null: no partner).");
   options->add_to(*command);
   command->add_option("--correspondence", options->correspondence,
                       "auto (default: what morph uses), fuzzy (the paper: maximal sim_p; --solver applies) or\n"

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "frames_output.h"
+#include "multipolygon_morph.h"
 
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
@@ -169,6 +170,39 @@ void run_demo(const std::string& out_dir) {
                 "</section>\n";
     summary += std::string("  ") + pair.id + ": " + facts + "\n";
   }
+  // Outlines with holes and several parts (doc/multipolygons.md).
+  struct Multi_pair {
+    const char *id, *title, *source, *target, *note;
+  };
+  const Multi_pair multi_pairs[] = {
+      {"p-to-r", "P to R, with their counters", "glyph_sans_P.wkt", "glyph_sans_R.wkt",
+       "DejaVu Sans letters with holes: the counters are matched to each other and stay inside the letters."},
+      {"denmark-110m-to-50m", "Denmark, 1:110m to 1:50m", "country_denmark_110m.wkt", "country_denmark_50m.wkt",
+       "A country of islands at two scales: Jutland and Zealand keep their partners, the islands only 1:50m has "
+       "grow out of the sea where they will be."}};
+  std::size_t morphs = demo_pairs().size();
+  for (const Multi_pair& pair : multi_pairs) {
+    const auto started = std::chrono::steady_clock::now();
+    const Multipolygon_demo demo = multipolygon_demo(embedded(pair.source), embedded(pair.target));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const fs::path dir = fs::path(out_dir) / pair.id;
+    fs::create_directories(dir, error);
+    if (error) throw Command_error("cannot create '" + dir.string() + "': " + error.message(), exit_output_error);
+    write_output(demo.filmstrip, (dir / "filmstrip.svg").string());
+    write_output(demo.animation, (dir / "animation.svg").string());
+    write_output(demo.wkt, (dir / "frames.wkt").string());
+    char time[32];
+    std::snprintf(time, sizeof time, "; %.2f s", seconds);
+    const std::string facts = demo.facts + time;
+    sections += "<section id=\"" + std::string(pair.id) + "\">\n<h2>" + html_escape(pair.title) + "</h2>\n<p>" +
+                html_escape(pair.note) + "<br><small>" + html_escape(facts) + "</small></p>\n" +
+                "<div class=\"filmstrip\">\n" + demo.filmstrip + "</div>\n<div class=\"animation\">\n" +
+                demo.animation + "</div>\n<p><a href=\"" + pair.id + "/frames.wkt\">frames as WKT</a> &middot; <a href=\"" +
+                pair.id + "/filmstrip.svg\">filmstrip.svg</a> &middot; <a href=\"" + pair.id +
+                "/animation.svg\">animation.svg</a></p>\n</section>\n";
+    summary += std::string("  ") + pair.id + ": " + facts + "\n";
+    ++morphs;
+  }
   write_output(std::string(embedded("SOURCES.md")), (fs::path(out_dir) / "SOURCES.md").string());
   const std::string page =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>fuzzymorph demo</title>\n"
@@ -183,7 +217,7 @@ void run_demo(const std::string& out_dir) {
       "See <a href=\"SOURCES.md\">SOURCES.md</a>.</p></footer>\n</body>\n</html>\n";
   const std::string index = (fs::path(out_dir) / "index.html").string();
   write_output(page, index);
-  std::cout << "fuzzymorph demo: wrote " << index << " (" << demo_pairs().size() << " morphs)\n" << summary << std::flush;
+  std::cout << "fuzzymorph demo: wrote " << index << " (" << morphs << " morphs)\n" << summary << std::flush;
 }
 
 }  // namespace

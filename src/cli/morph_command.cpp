@@ -5,12 +5,14 @@
 #include "exit_codes.h"
 #include "frames_output.h"
 #include "morph_settings.h"
+#include "multipolygon_morph.h"
 
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/interpolation/option_names.h>
+#include <fuzzymorph/io/read_outline.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -52,6 +54,8 @@ struct Morph_command_options : Correspondence_arguments, Morph_method_arguments 
   /// to some formats or inputs.
   bool pairing_given = false, format_given = false;
   bool strict = false;
+  std::vector<std::string> part_hints;
+  std::optional<std::string> unmatched, fill_rule;
 };
 
 /// Checks the frames at `ts` exactly; a summary on stderr when any is not a
@@ -232,6 +236,46 @@ Render_options render_options(const Morph_command_options& options, const std::o
   return render;
 }
 
+/// SRC or DST has holes or several parts: each matched ring morphs by the
+/// polygon method the options choose; a polygon or curve on the other side
+/// is a multipolygon of one part.
+void run_morph_multipolygons(const Morph_command_options& options, const std::pair<Outline_input, Outline_input>& inputs,
+                             const std::vector<double>& ts, const Render_options& render) {
+  const auto refuse = [](const std::string& option, const std::string& why) {
+    throw Command_error(option + " " + why + ", and SRC or DST has holes or several parts; leave it out",
+                        exit_usage_error);
+  };
+  if (options.keys) refuse("--keys", "pairs key points of two curved outlines");
+  if (options.pairing_given) refuse("--pairing", "pairs the points of two curved outlines");
+  if (options.hint) refuse("--hint", "names a vertex pair of two polygons (--part-hint I:J pairs parts)");
+  if (options.lines) refuse("--lines", "draws the correspondence of two polygons");
+  if (options.paired_endpoints) refuse("--paired-endpoints", "writes the end frames of two polygons in pair form");
+  Multipolygon_morph_request request;
+  Flattening_options flattening;
+  if (options.tolerance) flattening.tolerance = *options.tolerance;
+  const auto multipolygon_of = [&](const Outline_input& input, const char* role) {
+    return input.multipolygon ? *input.multipolygon : as_multipolygon(flattened_polygon(input, flattening, role));
+  };
+  run_reporting_files(
+      [&] {
+        request.source = multipolygon_of(inputs.first, "source");
+        request.target = multipolygon_of(inputs.second, "target");
+      },
+      options.source_path, options.target_path);
+  request.source_path = options.source_path;
+  request.target_path = options.target_path;
+  request.ring = options.settings(false, options.options());
+  for (const std::string& hint : options.part_hints) request.hints.push_back(parse_part_hint(hint));
+  if (options.unmatched) request.unmatched = *options.unmatched;
+  request.ts = ts;
+  request.format = options.format;
+  request.render = render;
+  request.explain = options.explain;
+  request.strict = options.strict;
+  request.output = options.output;
+  run_multipolygon_morph(request);
+}
+
 void run_morph(const Morph_command_options& options) {
   if (!options.explain && options.frames.has_value() == options.t.has_value())
     throw Command_error("morph: give exactly one of --frames N and --t T (or --explain)", exit_usage_error);
@@ -240,13 +284,39 @@ void run_morph(const Morph_command_options& options) {
   if (options.t && !(*options.t >= 0.0 && *options.t <= 1.0))
     throw Command_error("--t: expected a number in [0, 1]", exit_usage_error);
 
-  const auto inputs = options.read_outline_inputs();
+  if (options.fill_rule) {
+    const auto is_svg = [&](const std::string& path) {
+      try {
+        const Outline_format f = !options.input_format.empty() ? outline_format_named(options.input_format)
+                                 : path == "-"                 ? Outline_format::wkt
+                                                               : outline_format_of(path);
+        return f == Outline_format::svg || f == Outline_format::svg_path;
+      } catch (const Error&) {
+        return false;  // the reading below reports it
+      }
+    };
+    if (!is_svg(options.source_path) && !is_svg(options.target_path))
+      throw Command_error("--fill-rule decides the holes of SVG paths, and SRC and DST are not SVG; leave it out",
+                          exit_usage_error);
+  }
+  std::optional<Fill_rule> fill_rule;
+  if (options.fill_rule) fill_rule = *options.fill_rule == "evenodd" ? Fill_rule::evenodd : Fill_rule::nonzero;
+  const auto inputs = options.read_outline_inputs(true, fill_rule);
   // An SRID read (EWKT) is written back (EWKT, GeoJSON crs); the inputs
   // agree on it or the read refused them.
   render.text.srid = inputs.first.srid ? inputs.first.srid : inputs.second.srid;
   const std::vector<double> ts = options.t ? std::vector<double>{*options.t}
                                  : options.frames ? frame_times(*options.frames)
                                                   : std::vector<double>{};
+  if (inputs.first.multipolygon || inputs.second.multipolygon) {
+    run_morph_multipolygons(options, inputs, ts, render);
+    return;
+  }
+  if (!options.part_hints.empty() || options.unmatched)
+    throw Command_error(std::string(options.unmatched ? "--unmatched" : "--part-hint") +
+                            " applies to outlines with holes or several parts, and SRC and DST have one part each; "
+                            "leave it out",
+                        exit_usage_error);
   const bool has_curves = inputs.first.is_curved() || inputs.second.is_curved();
   // Curves take the polygon pipeline, flattened; the paper's curve method
   // (key polygons, local coordinates of the flattened points) where asked
@@ -324,11 +394,12 @@ Command_action add_morph_command(CLI::App& app) {
   auto options = std::make_shared<Morph_command_options>();
   CLI::App* command = app.add_subcommand(
       "morph",
-      "Morph SRC into DST and print the frames, one WKT POLYGON per line,\n"
+      "Morph SRC into DST and print the frames, one WKT POLYGON (MULTIPOLYGON for several parts) per line,\n"
       "for t = k / (N - 1), k = 0..N-1 (or the one frame at --t). Frame 0 is SRC and the last DST,\n"
       "exactly; in between there is one vertex per corresponding pair. SVG inputs with curves are\n"
       "morphed through key points (see --keys); their frames are the outlines flattened within\n"
-      "--tolerance.");
+      "--tolerance. Outlines with holes or several parts morph ring by ring, parts matched to parts\n"
+      "and holes to holes (see --part-hint, --unmatched).");
   options->Correspondence_arguments::add_to(*command);
   auto* frames = command->add_option("--frames", options->frames, "number of frames N")
                      ->check(whole_number_in(2, max_frames));
@@ -373,6 +444,19 @@ Command_action add_morph_command(CLI::App& app) {
   command->add_flag("--strict", options->strict,
                     "fail (exit 5, nothing written) when an in-between is not a valid outline; without it a\n"
                     "warning on stderr says how many frames are not (every frame is checked exactly)");
+  command->add_option("--part-hint", options->part_hints,
+                      "outlines with holes or several parts: source part I becomes target part J (from 0, in the\n"
+                      "order of the files; repeatable); the other parts are matched around it")
+      ->take_all();
+  command->add_option("--unmatched", options->unmatched,
+                      "outlines with holes or several parts: a part or hole without a partner shrinks to (or\n"
+                      "grows out of) a point deep inside itself (shrink, the default) or the point of its outline\n"
+                      "nearest the nearest matched part (toward-nearest), travelling with that part's coast")
+      ->check(CLI::IsMember({"shrink", "toward-nearest"}));
+  command->add_option("--fill-rule", options->fill_rule,
+                      "svg inputs of several subpaths: which are holes, nonzero (the SVG default) or evenodd\n"
+                      "(default: the document's fill-rule)")
+      ->check(CLI::IsMember({"nonzero", "evenodd"}));
   command->add_flag("--explain", options->explain,
                     "print the control triple, the transformation and its decomposition as JSON instead");
   command->footer(exit_codes_help);

@@ -37,7 +37,7 @@ sections=$(grep -c '<section id=' "$work/dom.html" || true)
 animations=$(grep -o '<animate attributeName="d"' "$work/dom.html" | wc -l)
 filmstrips=$(grep -o '<div class="filmstrip">' "$work/dom.html" | wc -l)
 echo "gallery: $sections sections, $filmstrips filmstrips, $animations animations"
-[ "$sections" -ge 7 ] || { echo "FAILED: expected 7 sections in the rendered page" >&2; exit 1; }
+[ "$sections" -ge 9 ] || { echo "FAILED: expected 9 sections in the rendered page" >&2; exit 1; }
 [ "$animations" -eq "$sections" ] || { echo "FAILED: an animation is missing" >&2; exit 1; }
 [ "$filmstrips" -eq "$sections" ] || { echo "FAILED: a filmstrip is missing" >&2; exit 1; }
 

@@ -98,7 +98,6 @@ foreach(case IN ITEMS
     "not_wkt|expected POLYGON or MULTIPOLYGON"
     "nan|line 1, column 25: expected a number"
     "huge_number|range of a double"
-    "holes|interior ring"
     "two_vertices|2 distinct vertices"
     "collinear|zero area"
     "bow_tie|edge 0-1 and edge 2-3 intersect at \\(1, 1\\)"
@@ -241,7 +240,7 @@ cli_test(morph_unwritable_output EXIT 4 ARGS morph ${E} ${F} --frames 2 -o /proc
 
 # demo and batch.
 cli_test(demo EXIT 0 ARGS demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo
-  STDOUT "wrote [^\n]*/demo/index\\.html \\(7 morphs\\)\n  e-to-f: 12 to 10 vertices"
+  STDOUT "wrote [^\n]*/demo/index\\.html \\(9 morphs\\)\n  e-to-f: 12 to 10 vertices"
   FILE ${CMAKE_CURRENT_BINARY_DIR}/demo/e-to-f/frames.wkt FILE_CONTENT "^${e_wkt}\n")
 cli_test(demo_unwritable EXIT 4 ARGS demo --out /proc/no/such/dir STDERR "cannot create '/proc/no/such/dir'")
 cli_test(batch_ok EXIT 0 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_ok --jobs 2 --max-vertices 100
@@ -367,8 +366,9 @@ cli_test(morph_curves_keys_out_of_order EXIT 2 ARGS morph ${circle} ${hexagon} -
   STDERR "not in the same order along both outlines")
 cli_test(morph_curves_no_hint EXIT 2 ARGS morph ${circle} ${hexagon} --hint 0:0 --t 0.5
   STDERR "--hint names vertices of polygons")
-cli_test(morph_curves_more_subpaths_noted EXIT 0 ARGS morph ${io}/two_subpaths.svgpath ${hexagon} --t 0.5
-  STDERR "two_subpaths\\.svgpath: the outline is the first subpath; 1 more ignored")
+# morph reads every subpath: two parts here, the curved one flattened.
+cli_test(morph_svg_subpaths_are_parts EXIT 0 ARGS morph ${io}/two_subpaths.svgpath ${hexagon} --t 0.5
+  STDOUT "^MULTIPOLYGON \\(\\(\\([^\n]+\\)\\), \\(\\([^\n]+\\)\\)\\)\n$")
 cli_test(morph_curves_malformed_path EXIT 3 ARGS morph ${data}/bad/truncated_cubic.svgpath ${hexagon} --t 0.5
   STDERR "truncated_cubic\\.svgpath: line 3, column 1: expected")
 include("${CMAKE_CURRENT_SOURCE_DIR}/gis_inputs.cmake")
@@ -425,3 +425,48 @@ cli_test(morph_keeps_the_srid EXIT 0 ARGS morph ${io}/glyph_sans_E_srid4326.wkt 
   STDOUT "^SRID=4326;POLYGON \\(\\(201 0, ")
 cli_test(morph_keeps_the_srid_in_geojson EXIT 0 ARGS morph ${io}/glyph_sans_E_srid4326.wkt ${F} --t 0 --format geojson
   STDOUT "\"crs\":{\"properties\":{\"name\":\"urn:ogc:def:crs:EPSG::4326\"},\"type\":\"name\"}")
+
+# Outlines with holes and several parts: frames, matching, options.
+set(multi "${data}/multi")
+set(dk110 "${multi}/country_denmark_110m.wkt")
+set(dk50 "${multi}/country_denmark_50m.wkt")
+string(REPEAT "MULTIPOLYGON \\(\\(\\([^\n]+\\)\\)\\)\n" 3 three_multipolygons)
+cli_test(morph_multipolygon_frames EXIT 0 ARGS morph ${dk110} ${dk50} --frames 3 --strict
+  STDOUT "^${three_multipolygons}$")
+cli_test(morph_polygon_with_hole EXIT 0 ARGS morph ${multi}/glyph_sans_P.wkt ${multi}/glyph_sans_R.wkt --t 0.5 --strict
+  STDOUT "^POLYGON \\(\\([^()]+\\), \\([^()]+\\)\\)\n$")
+cli_test(morph_multipolygon_explain EXIT 0 ARGS morph ${dk110} ${dk50} --explain
+  STDOUT "\"matched_parts\": 2,.*\"exists_in\": \"target\".*\"unmatched\": \"shrink\"")
+cli_test(morph_part_hint_pins_a_pair EXIT 0 ARGS morph ${dk110} ${dk50} --explain --part-hint 0:3
+  STDOUT "\"parts\": \\[\n *{\n *\"cost\": [0-9.e-]+,\n *\"holes\": \\[\\],\n *\"source\": 0,\n *\"target\": 3\n")
+cli_test(morph_part_hint_malformed EXIT 2 ARGS morph ${dk110} ${dk50} --t 0.5 --part-hint 0-3
+  STDERR "--part-hint: expected I:J")
+cli_test(morph_part_hint_out_of_range EXIT 2 ARGS morph ${dk110} ${dk50} --t 0.5 --part-hint 0:9
+  STDERR "the source has 2 part\\(s\\) and the target 8")
+cli_test(morph_unmatched_toward_nearest EXIT 0 ARGS morph ${dk110} ${dk50} --explain --unmatched toward-nearest
+  STDOUT "\"unmatched\": \"toward-nearest\"")
+cli_test(morph_unmatched_needs_several_parts EXIT 2 ARGS morph ${E} ${F} --t 0.5 --unmatched shrink
+  STDERR "--unmatched applies to outlines with holes or several parts")
+cli_test(morph_multipolygon_no_vertex_hint EXIT 2 ARGS morph ${dk110} ${dk50} --t 0.5 --hint 0:0
+  STDERR "--hint names a vertex pair of two polygons")
+cli_test(morph_fill_rule_needs_svg EXIT 2 ARGS morph ${dk110} ${dk50} --t 0.5 --fill-rule evenodd
+  STDERR "--fill-rule decides the holes of SVG paths")
+cli_test(morph_multipolygon_geojson EXIT 0 ARGS morph ${dk110} ${dk50} --frames 2 --format geojson
+  STDOUT "\"type\":\"MultiPolygon\"")
+cli_test(morph_multipolygon_svg_anim EXIT 0 ARGS morph ${multi}/glyph_sans_P.wkt ${multi}/glyph_sans_R.wkt --frames 5
+  --format svg-anim STDOUT "fill-rule=\"evenodd\".*<animate attributeName=\"d\"")
+cli_test(morph_multipolygon_svg_filmstrip EXIT 0 ARGS morph ${dk110} ${dk50} --frames 3 --format svg
+  STDOUT "<path d=\"M[^\"]+ Z M[^\"]+\" fill=\"#9ecae1\" fill-rule=\"evenodd\"")
+cli_test(morph_multipolygon_defect EXIT 3 ARGS morph ${data}/bad/hole_outside.wkt ${dk50} --t 0.5
+  STDERR "hole_outside\\.wkt: .*a hole must lie inside the outer ring of its polygon")
+cli_test(correspond_prints_the_part_matching EXIT 0 ARGS correspond ${dk110} ${dk50}
+  STDOUT "^{\"cost\":[0-9.e-]+,\"matched_parts\":2,\"parts\":\\[{\"cost\":[0-9.e-]+,\"holes\":\\[\\],\"source\":0,\"target\":[0-9]}")
+cli_test(correspond_matches_a_hole_with_none EXIT 0 ARGS correspond ${multi}/glyph_sans_P.wkt ${E}
+  STDOUT "\"holes\":\\[{\"cost\":[0-9.e-]+,\"source\":0,\"target\":null}\\]")
+cli_test(bench_quality_multipolygon_section EXIT 0 ARGS bench-quality ${multi}/pairs.tsv --frames 3
+  --only glyph_sans_P_to_sans_R --only country_denmark_110m_to_denmark_50m
+  STDOUT "Outlines with holes and several parts: summary over 2 pairs, 3 frames each.*\\| default \\| 2 \\| 2 \\| 0 \\|")
+cli_test(batch_multipolygons EXIT 0 ARGS batch ${data}/batch/multi.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_multi
+  --frames 5 --strict
+  STDOUT "\\| p_to_r \\| ok \\| [0-9]+ to [0-9]+ \\| - \\| 0 \\|.*\\| denmark \\| ok \\|.*2 ok, 0 failed"
+  FILE ${CMAKE_CURRENT_BINARY_DIR}/batch_multi/p_to_r.wkt FILE_CONTENT "^POLYGON \\(\\([^()]+\\), \\([^()]+\\)\\)\n")

@@ -15,10 +15,13 @@
 //    coast as it moves. A scaled copy of a valid part is valid, so the part
 //    itself never folds; an island that only the target has grows in the sea
 //    where it will be, not inside another part.
-// Every in-between is then certified exactly by `check_multipolygon` (OGC's
-// rules: rings simple, holes inside their shells, parts and holes disjoint):
-// `check_frame(t)` says whether and why not. Frames at t = 0 and t = 1 are
-// the inputs exactly, as given.
+// 4. Every in-between is certified exactly by `check_multipolygon` (OGC's
+//    rules: rings simple, holes inside their shells, parts and holes
+//    disjoint). Where two rings meet, one is shrunk about a point inside it
+//    just enough to part them, or, without a partner, left out of that frame
+//    (`frame_at`): only two matched rings that no shrinking parts can leave
+//    a frame invalid, and `frame_at(t).check` then says why.
+// Frames at t = 0 and t = 1 are the inputs exactly, as given.
 //
 // Kernel requirements: those of Polygon_morpher_2 and check_multipolygon.
 #ifndef FUZZYMORPH_INTERPOLATION_MULTIPOLYGON_MORPHER_2_H
@@ -42,6 +45,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -234,37 +238,69 @@ public:
   /// For each part of the frames (matching order), its tracks: the outer ring first.
   const std::vector<std::vector<std::size_t>>& parts() const noexcept { return parts_; }
 
-  /// Every ring at t, in the frames' structure, one point per corresponding
-  /// pair (unmatched rings: one per vertex, all at the anchor at the end
-  /// where the ring does not exist), so every t has the same point counts
-  /// (for animation). Outer rings counter-clockwise, holes clockwise.
-  Multipolygon_frame_points rings_at(double t) const {
+  /// A frame and its certificate.
+  struct Frame {
+    Multipolygon multipolygon;
+    /// check_multipolygon's verdict on it: valid unless the repair below
+    /// could not make it so.
+    Multipolygon_check check;
+    /// Rings (parts or holes) shrunk, and rings without a partner left out,
+    /// to keep the frame valid.
+    std::size_t rings_shrunk = 0, rings_dropped = 0;
+  };
+
+  /// The frame at t in [0, 1], certified. Exactly the source at 0 and the
+  /// target at 1 (as given, orientation included). In between, every part
+  /// and hole of the frame's structure; those without a partner at their
+  /// size there. Where two rings of it meet (a coast running into an island,
+  /// a hole into its shell), one of them is shrunk about a point deep inside
+  /// it, just enough (bisection) for the two to be apart: a ring without a
+  /// partner before a matched one, a hole before an outer ring (an outer
+  /// ring with its holes), the smaller before the larger. A ring without a
+  /// partner that even a thousandth of its size would not fit is left out of
+  /// that frame. A scaled copy of a valid ring is valid, and a part or hole
+  /// left out cannot make a valid frame invalid, so only matched rings can
+  /// keep a frame invalid: then `check` says why.
+  Frame frame_at(double t) const {
     check_t(t);
-    const auto matched = matched_at(t);
-    Multipolygon_frame_points frame;
-    for (const auto& part : parts_) {
-      std::vector<std::vector<Point>> rings;
-      for (std::size_t track : part) rings.push_back(track_at(track, t, matched));
-      frame.push_back(std::move(rings));
+    Frame frame;
+    if (t == 0.0 || t == 1.0) {
+      frame.multipolygon = t == 0.0 ? source_ : target_;
+      frame.check = check_multipolygon(frame.multipolygon);
+      return frame;
     }
+    Ring_state state = repaired_rings(t, frame);
+    frame.multipolygon = assemble(state).first;
     return frame;
   }
 
-  /// The in-between at t in [0, 1]: exactly the source at 0 and the target
-  /// at 1 (as given, orientation included). In between, every part and hole
-  /// of the frame's structure; those without a partner at their size there.
-  Multipolygon multipolygon_at(double t) const {
+  /// The in-between at t: `frame_at(t).multipolygon`.
+  Multipolygon multipolygon_at(double t) const { return frame_at(t).multipolygon; }
+
+  /// Every ring at t in the frames' structure, as `frame_at` makes them, one
+  /// point per corresponding pair (unmatched rings: one per vertex, all at
+  /// the anchor at the end where the ring does not exist, or where a frame
+  /// leaves it out), so every t has the same point counts (for animation).
+  /// Outer rings counter-clockwise, holes clockwise.
+  Multipolygon_frame_points rings_at(double t) const {
     check_t(t);
-    if (t == 0.0) return source_;
-    if (t == 1.0) return target_;
-    const auto matched = matched_at(t);
-    Multipolygon result;
-    for (const auto& part : parts_) {
-      Polygon_with_holes polygon(to_polygon(track_at(part.front(), t, matched)));
-      for (std::size_t k = 1; k < part.size(); ++k) polygon.add_hole(to_polygon(track_at(part[k], t, matched)));
-      result.add_polygon_with_holes(std::move(polygon));
+    Ring_state state;
+    if (t == 0.0 || t == 1.0) {
+      state = base_rings(t);
+    } else {
+      Frame unused;
+      state = repaired_rings(t, unused);
     }
-    return result;
+    Multipolygon_frame_points frame;
+    for (std::size_t m = 0; m < parts_.size(); ++m) {
+      std::vector<std::vector<Point>> rings;
+      for (std::size_t r = 0; r < parts_[m].size(); ++r) {
+        const bool kept = state.scale[m][0] > 0 && (r == 0 || state.scale[m][r] > 0);
+        rings.push_back(kept ? state.shown(m, r) : std::vector<Point>(state.points[m][r].size(), state.anchor(m, r)));
+      }
+      frame.push_back(std::move(rings));
+    }
+    return frame;
   }
 
   /// `count` >= 2 frames at t = k / (count - 1).
@@ -277,7 +313,7 @@ public:
   }
 
   /// The exact verdict on the frame at t (OGC validity, check_multipolygon).
-  Multipolygon_check check_frame(double t) const { return check_multipolygon(multipolygon_at(t)); }
+  Multipolygon_check check_frame(double t) const { return frame_at(t).check; }
 
 private:
   static void check_t(double t) {
@@ -357,6 +393,140 @@ private:
     return {options_.unmatched == Unmatched_rule::shrink || !carrier ? inside : shore, carrier};
   }
 
+  /// The rings of a frame before assembly: each ring's points as its track
+  /// gives them, and the extra scale the repair applied (per part to its
+  /// outer ring and holes, per hole to itself; 0: left out) about a point.
+  struct Ring_state {
+    std::vector<std::vector<std::vector<Point>>> points;  // [part][ring]
+    std::vector<std::vector<double>> scale;               // [part][ring]
+    std::vector<std::vector<Point>> centre;               // [part][ring]: where ring r (0: the part) shrinks to
+
+    Point anchor(std::size_t m, std::size_t r) const { return centre[m][r]; }
+    static Point scaled(const Point& p, const Point& c, double f) {
+      return {c[0] + f * (p[0] - c[0]), c[1] + f * (p[1] - c[1])};
+    }
+    std::vector<Point> shown(std::size_t m, std::size_t r) const {
+      std::vector<Point> out = points[m][r];
+      for (Point& p : out) {
+        if (r > 0 && scale[m][r] != 1.0) p = scaled(p, centre[m][r], scale[m][r]);
+        if (scale[m][0] != 1.0) p = scaled(p, centre[m][0], scale[m][0]);
+      }
+      return out;
+    }
+  };
+
+  Ring_state base_rings(double t) const {
+    const auto matched = matched_at(t);
+    Ring_state state;
+    for (std::size_t m = 0; m < parts_.size(); ++m) {
+      std::vector<std::vector<Point>> rings;
+      std::vector<Point> centres;
+      for (std::size_t track : parts_[m]) {
+        rings.push_back(track_at(track, t, matched));
+        centres.push_back(tracks_[track].morpher ? Point{0, 0} : anchor_at(tracks_[track], matched));
+      }
+      state.points.push_back(std::move(rings));
+      state.scale.emplace_back(parts_[m].size(), 1.0);
+      state.centre.push_back(std::move(centres));
+    }
+    return state;
+  }
+
+  /// The frame's multipolygon, and for each of its parts and rings the part
+  /// and ring of the structure (those left out are skipped). With `only`,
+  /// just the parts and holes it lists (a part's outer ring always).
+  std::pair<Multipolygon, std::vector<std::pair<std::size_t, std::vector<std::size_t>>>> assemble(
+      const Ring_state& state, const std::vector<std::pair<std::size_t, std::size_t>>& only = {}) const {
+    Multipolygon result;
+    std::vector<std::pair<std::size_t, std::vector<std::size_t>>> index;
+    const auto wanted = [&](std::size_t m, std::size_t r) {
+      if (only.empty()) return true;
+      return std::any_of(only.begin(), only.end(), [&](const auto& o) { return o.first == m && (r == 0 || o.second == r); });
+    };
+    for (std::size_t m = 0; m < parts_.size(); ++m) {
+      if (!(state.scale[m][0] > 0) || !wanted(m, 0)) continue;
+      Polygon_with_holes polygon(to_polygon(state.shown(m, 0)));
+      std::vector<std::size_t> rings{0};
+      for (std::size_t r = 1; r < parts_[m].size(); ++r)
+        if (state.scale[m][r] > 0 && wanted(m, r)) polygon.add_hole(to_polygon(state.shown(m, r))), rings.push_back(r);
+      result.add_polygon_with_holes(std::move(polygon));
+      index.push_back({m, std::move(rings)});
+    }
+    return {std::move(result), std::move(index)};
+  }
+
+  /// The rings at t with the repair of frame_at applied; `frame` gets the
+  /// final check and the counts.
+  Ring_state repaired_rings(double t, Frame& frame) const {
+    Ring_state state = base_rings(t);
+    const auto is_unmatched = [&](std::size_t m, std::size_t r) { return !tracks_[parts_[m][r]].morpher; };
+    const auto area_of = [&](std::size_t m, std::size_t r) { return std::abs(internal::signed_ring_area(state.shown(m, r))); };
+    // Where ring r of part m shrinks to: an unmatched ring's own anchor (it
+    // already shrinks about it), else a point deep inside it at t.
+    const auto set_centre = [&](std::size_t m, std::size_t r) {
+      if (!tracks_[parts_[m][r]].morpher) return;  // its anchor, already in centre
+      std::vector<internal::Ring_points_2> rings{state.points[m][r]};
+      if (r == 0)
+        for (std::size_t h = 1; h < parts_[m].size(); ++h) rings.push_back(state.points[m][h]);
+      state.centre[m][r] = internal::deep_interior_point(rings);
+    };
+    std::vector<std::vector<bool>> centred(parts_.size());
+    for (std::size_t m = 0; m < parts_.size(); ++m) centred[m].assign(parts_[m].size(), false);
+    const std::size_t ring_count = tracks_.size();
+    for (std::size_t round = 0; round < 3 * ring_count + 4; ++round) {
+      auto [multipolygon, index] = assemble(state);
+      frame.check = check_multipolygon(multipolygon);
+      if (frame.check.is_valid()) break;
+      const Multipolygon_check& c = frame.check;
+      const bool pair = c.defect == Outline_defect::rings_cross || c.defect == Outline_defect::rings_overlap ||
+                        c.defect == Outline_defect::hole_outside_shell || c.defect == Outline_defect::nested_holes ||
+                        c.defect == Outline_defect::parts_overlap || c.defect == Outline_defect::disconnected_interior;
+      if (!pair) break;  // a ring's own defect: shrinking does not mend it
+      const std::size_t m1 = index[c.part].first, r1 = index[c.part].second[c.ring];
+      const std::size_t m2 = index[c.other_part].first, r2 = index[c.other_part].second[c.other_ring];
+      // Which to shrink: unmatched first, then a hole, then the smaller.
+      const auto rank = [&](std::size_t m, std::size_t r) {
+        return std::make_tuple(is_unmatched(m, r) ? 0 : 1, r > 0 ? 0 : 1, area_of(m, r));
+      };
+      const bool first = rank(m1, r1) <= rank(m2, r2);
+      const std::size_t m = first ? m1 : m2, r = first ? r1 : r2;
+      if (!centred[m][r]) set_centre(m, r), centred[m][r] = true;
+      // The two rings alone (with their outer rings): whether they are apart.
+      const std::vector<std::pair<std::size_t, std::size_t>> only{{m1, r1}, {m2, r2}};
+      const auto apart = [&](double f) {
+        const double kept = state.scale[m][r];
+        state.scale[m][r] = f;
+        const bool valid = check_multipolygon(assemble(state, only).first).is_valid();
+        state.scale[m][r] = kept;
+        return valid;
+      };
+      double low = 0, high = state.scale[m][r];
+      for (int step = 0; step < 14; ++step) {
+        const double mid = (low + high) / 2;
+        (apart(mid) ? low : high) = mid;
+      }
+      constexpr double smallest = 1e-3;
+      if (low >= smallest && apart(low)) {
+        if (state.scale[m][r] == 1.0) ++frame.rings_shrunk;
+        state.scale[m][r] = low;
+      } else if (is_unmatched(m, r)) {
+        if (state.scale[m][r] != 1.0) --frame.rings_shrunk;
+        state.scale[m][r] = 0;
+        ++frame.rings_dropped;
+      } else {
+        break;  // two matched rings that no shrinking parts: the check says why
+      }
+    }
+    return state;
+  }
+
+  /// Where an unmatched ring's anchor is at t: moved as its carrier point.
+  Point anchor_at(const Ring_track& track, const std::vector<std::vector<Point>>& matched) const {
+    if (!track.carrier) return track.anchor;
+    const Point& here = matched[*track.carrier][track.carrier_point];
+    return {track.anchor[0] + here[0] - track.carrier_from[0], track.anchor[1] + here[1] - track.carrier_from[1]};
+  }
+
   /// The points of every matched track at t (empty for the others), each
   /// computed once: unmatched rings read their carrier's.
   std::vector<std::vector<Point>> matched_at(double t) const {
@@ -374,17 +544,11 @@ private:
     } else {
       // The scale: 1 where the ring exists, 0 at the other end.
       const double s = track.in_source ? 1 - t : t;
-      // The anchor's displacement: its carrier point's, from the end where
-      // the ring exists.
-      Point shift{0, 0};
-      if (track.carrier) {
-        const Point& here = matched[*track.carrier][track.carrier_point];
-        shift = {here[0] - track.carrier_from[0], here[1] - track.carrier_from[1]};
-      }
+      // The anchor moves as its carrier point does.
+      const Point centre = anchor_at(track, matched);
       points.reserve(track.points.size());
       for (const Point& p : track.points)
-        points.push_back({track.anchor[0] + shift[0] + s * (p[0] - track.anchor[0]),
-                          track.anchor[1] + shift[1] + s * (p[1] - track.anchor[1])});
+        points.push_back({centre[0] + s * (p[0] - track.anchor[0]), centre[1] + s * (p[1] - track.anchor[1])});
     }
     // Ring morphers give counter-clockwise rings; OGC wants holes clockwise.
     // A ring whose points have met (area 0) keeps its order.
