@@ -32,7 +32,7 @@ endif()
 
 set(FUZZYMORPH_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.<target> CTest entry fuzzes")
 
-set(fuzz_targets wkt geojson svg_path pipeline pairs_file)
+set(fuzz_targets wkt geojson svg_path pipeline pairs_file multipolygon)
 # The pairs file target fuzzes the command line tool's batch planning, which
 # it compiles in (the fuzz build has no CLI target); CLI11 for its errors.
 find_package(CLI11 REQUIRED)

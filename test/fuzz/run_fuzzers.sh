@@ -3,7 +3,7 @@
 #
 #   test/fuzz/run_fuzzers.sh BUILD_DIR SECONDS [TARGET...]
 #
-# TARGETs are wkt, geojson, svg_path, pipeline and pairs_file (default: all). For each:
+# TARGETs are wkt, geojson, svg_path, pipeline, pairs_file and multipolygon (default: all). For each:
 # 1. the saved crash inputs of test/fuzz/regressions/TARGET/ run once each
 #    (a regression that crashes again fails at once, with its file name);
 # 2. the target fuzzes for SECONDS (-max_total_time), starting from the
@@ -15,7 +15,7 @@
 set -euo pipefail
 
 if [ $# -lt 2 ]; then
-  echo "usage: $0 BUILD_DIR SECONDS [wkt|geojson|svg_path|pipeline|pairs_file ...]" >&2
+  echo "usage: $0 BUILD_DIR SECONDS [wkt|geojson|svg_path|pipeline|pairs_file|multipolygon ...]" >&2
   exit 2
 fi
 build=$(cd "$1" && pwd)
@@ -27,7 +27,7 @@ esac
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 data="$source_dir/test/data"
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(wkt geojson svg_path pipeline pairs_file)
+[ ${#targets[@]} -gt 0 ] || targets=(wkt geojson svg_path pipeline pairs_file multipolygon)
 
 # Seeds: the test inputs of each format (valid and malformed). Globs, not
 # folders, so each target starts from its own format only.
@@ -38,6 +38,7 @@ seeds_of() {
     svg_path) printf '%s\n' "$data"/*.svgpath "$data"/io/*.svgpath "$data"/io/*.svg "$data"/bad/*.svgpath ;;
     pipeline) ;;  # binary input, see make_pipeline_seeds
     pairs_file) printf '%s\n' "$data"/batch/*.tsv ;;
+    multipolygon) ;;  # binary input, see make_multipolygon_seeds
   esac
 }
 
@@ -55,9 +56,22 @@ make_pipeline_seeds() {
   printf '\x03\x00\x00\x00\x00\x64\x00\x00\x00\x64\x00\x32\x00\x32\x00\x32\x00\x32\x00\x64\x00\x00\x00\x64\x00''\x02\x00\x00\x00\x00\x50\x00\x00\x00\x64\x00\x3c\x00\x32\x00\x64\x00\x00\x00\x3c\x00''\x20\x01\x01\x27' >"$dir/l_hexagon_pentagon_physical"
 }
 
+# Multipolygon seeds (see fuzz_multipolygon.cpp): a square with a square hole
+# and a square beside it, into one square with a hole (a part shrinks), and
+# the reverse with the toward-nearest rule.
+make_multipolygon_seeds() {
+  local dir=$1
+  local shell='\x01\x00\x00\x00\x00\x64\x00\x00\x00\x64\x00\x64\x00\x00\x00\x64\x00'
+  local hole='\x01\x14\x00\x14\x00\x14\x00\x28\x00\x28\x00\x28\x00\x28\x00\x14\x00'
+  local beside='\x01\xc8\x00\x00\x00\xf4\x01\x00\x00\xf4\x01\x64\x00\xc8\x00\x64\x00'
+  printf "\x01${shell}\x01${hole}${beside}\x00""\x00${shell}\x01${hole}" >"$dir/two_parts_to_one"
+  printf "\x00${shell}\x00""\x01${shell}\x01${hole}${beside}\x00""\x01" >"$dir/one_to_two_toward_nearest"
+}
+
 max_len_of() {
   case "$1" in
     pipeline) echo 256 ;;  # two polygons of 24 vertices and the options take 198 bytes
+    multipolygon) echo 600 ;;  # the largest layout takes about 1,060 bytes; most inputs are far below
     *) echo 4096 ;;        # parsers: long enough for every grammar rule, short enough to stay fast
   esac
 }
@@ -87,6 +101,7 @@ for target in "${targets[@]}"; do
     if [ -f "$seed" ]; then cp "$seed" "$seeds/"; fi  # an unmatched glob stays a pattern
   done < <(seeds_of "$target")
   if [ "$target" = pipeline ]; then make_pipeline_seeds "$seeds"; fi
+  if [ "$target" = multipolygon ]; then make_multipolygon_seeds "$seeds"; fi
   common=(-max_len="$(max_len_of "$target")" -timeout=10 -rss_limit_mb=2048 -artifact_prefix="$artifacts/")
 
   regressions=()
