@@ -2,6 +2,8 @@
 
 #include "exit_codes.h"
 
+#include <fuzzymorph/correspondence/triangle_similarity.h>
+#include <fuzzymorph/curve/flatten_curve.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/io/read_outline.h>

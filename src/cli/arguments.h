@@ -6,11 +6,12 @@
 
 #include "commands.h"
 
-#include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
-#include <fuzzymorph/curve/Curve_morpher_2.h>
+// The options' headers, not the algorithms': every CLI file includes this one.
+#include <fuzzymorph/correspondence/correspondence_options.h>
 #include <fuzzymorph/curve/Curved_outline_2.h>
+#include <fuzzymorph/curve/curve_morph_options.h>
+#include <fuzzymorph/io/feature_selection.h>
 #include <fuzzymorph/io/internal/bounded_read.h>
-#include <fuzzymorph/io/read_geojson_polygon.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>

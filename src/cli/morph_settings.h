@@ -3,7 +3,7 @@
 #ifndef FUZZYMORPH_CLI_MORPH_SETTINGS_H
 #define FUZZYMORPH_CLI_MORPH_SETTINGS_H
 
-#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/interpolation/morph_options.h>
 
 #include <CLI/CLI.hpp>
 

@@ -9,6 +9,7 @@
 #ifndef FUZZYMORPH_CORRESPONDENCE_FUZZY_CORRESPONDENCE_2_H
 #define FUZZYMORPH_CORRESPONDENCE_FUZZY_CORRESPONDENCE_2_H
 
+#include <fuzzymorph/correspondence/correspondence_options.h>
 #include <fuzzymorph/correspondence/internal/cyclic_path.h>
 #include <fuzzymorph/correspondence/internal/dijkstra_solver.h>
 #include <fuzzymorph/correspondence/internal/divide_and_conquer_solver.h>
@@ -31,53 +32,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-/// Which shortest-path search finds the correspondence. Both return the same
-/// optimal cost; paths may differ only where several paths are optimal.
-enum class Correspondence_solver {
-  divide_and_conquer,   ///< all starts at once, Maes' divide and conquer, O(M N log N) (default)
-  dynamic_programming,  ///< one banded dynamic program per start, O(N M (M - N + 1))
-  dijkstra,             ///< boost::dijkstra_shortest_paths per start, the paper's search (reference)
-  multiresolution       ///< approximate: exact on a coarse copy, refined in a band (largest outlines)
-};
-
-/// A pair known to correspond: input indices of a source and a target vertex.
-struct Vertex_pair {
-  std::size_t source = 0;
-  std::size_t target = 0;
-  friend bool operator==(const Vertex_pair& a, const Vertex_pair& b) {
-    return a.source == b.source && a.target == b.target;
-  }
-  friend bool operator!=(const Vertex_pair& a, const Vertex_pair& b) { return !(a == b); }
-};
-
-struct Correspondence_options {
-  Similarity_weights weights{};
-  /// With a hint, only paths through this pair are considered.
-  std::optional<Vertex_pair> hint;
-  Correspondence_solver solver = Correspondence_solver::divide_and_conquer;
-  /// multiresolution: the exact solver runs once the larger outline has at
-  /// most this many vertices; each finer level searches this many columns
-  /// around the projected path and start; the coarsest level hands up the
-  /// best start of this many equal ranges of start columns.
-  std::size_t multiresolution_base = 1500;
-  std::size_t multiresolution_radius = 32;
-  std::size_t multiresolution_candidates = 16;
-  /// The exact solvers refuse work of more than this many cells: m n over
-  /// all starts (Russia and Canada at 1:10m are 4.6e8: 8 s for the divide
-  /// and conquer, growing as m n log n), m (m - n + 1) through a known
-  /// pair. A fast, clear failure is better than an hour of work; the
-  /// multi-resolution solver without a known pair has no such limit.
-  double max_exact_pairs = 1e9;
-  /// Per-solver limits on the work of the slower exact solvers over all
-  /// starts, so that none runs for minutes without a word: the dynamic
-  /// program fills m min(m - n + 1, n + 1) cells a start (2e9 cells: about
-  /// 17 s at -O1 on one core), the Dijkstra reference visits 2 (m + 1) n
-  /// nodes a start (5e7 nodes: about 17 s). Beyond them the error names the
-  /// divide and conquer solver, which finds the same optimum in O(mn log n).
-  double max_dynamic_programming_cells = 2e9;
-  double max_dijkstra_nodes = 5e7;
-};
 
 /// The result, from the caller's point of view (source first, input indices).
 struct Vertex_correspondence {

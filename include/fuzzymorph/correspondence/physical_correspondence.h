@@ -102,6 +102,7 @@
 #define FUZZYMORPH_CORRESPONDENCE_PHYSICAL_CORRESPONDENCE_H
 
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
+#include <fuzzymorph/correspondence/correspondence_options.h>
 #include <fuzzymorph/correspondence/internal/cyclic_path.h>
 #include <fuzzymorph/correspondence/triangle_similarity.h>
 #include <fuzzymorph/exceptions.h>
@@ -120,50 +121,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-/// The constants of Sederberg and Greenwood's work terms (exponents e_s =
-/// e_b = 2). Lengths are fractions of the perimeter and angles are in
-/// radians, so the defaults weigh a fully collapsed edge of a tenth of the
-/// perimeter (work 0.2) like a 0.45-radian difference of turns. A turn that
-/// changes sign costs (1 + m_b)^2 = 121 times as much: between unlike outlines
-/// these terms dominate (works of hundreds for the 250-vertex icons).
-struct Physical_work_weights {
-  /// k_s: stiffness against stretching; finite, >= 0.
-  double stretching = 1;
-  /// k_b: stiffness against bending; finite, >= 0.
-  double bending = 1;
-  /// c_s, in (0, 1]: how the stretched edge is measured in the denominator of
-  /// the stretching work, (1 - c_s) min(L0, L1) + c_s max(L0, L1). Small
-  /// values make collapsing an edge expensive (collapsing an edge of length L
-  /// costs k_s L / c_s); 0 would forbid it and is refused.
-  double stretch_blend = 0.5;
-  /// m_b: extra bending work when an angle's turn changes sign (a convex
-  /// vertex becomes reflex or the other way round); finite, >= 0.
-  double sign_change = 10;
-  /// k_d: stiffness against displacement, the work of moving a vertex to
-  /// its partner in the input coordinates (see the header comment); finite,
-  /// >= 0. 0, the default, is Sederberg and Greenwood's model, blind to where
-  /// the outlines are (and invariant to moving either);
-  /// `positional_displacement_weight` is the strength chosen for outlines
-  /// that share a frame of reference (`outlines_coincide`).
-  double displacement = 0;
-};
-
-/// k_d for outlines in one frame of reference that lie on each other (two
-/// scales of one coastline: `outlines_coincide`). Chosen by measuring on the
-/// shared shapes: with it, an outline against its copy with every edge split
-/// at its midpoint pairs every vertex with itself (all 47 shapes of the pairs
-/// of ../shared/shapes/pairs.tsv up to 400 vertices, both ways; 9e3 is the
-/// least that does, for Great Britain 1:110m, where an edge of 0.05% of the
-/// perimeter next to an almost straight vertex is the hardest case; without
-/// displacement 26 of the 47 shapes do not); the four generalization pairs
-/// (1:110m to 1:10m) pair vertices 1.3 to 4.7% of the bounding-box diagonal
-/// apart on average, within 4% of the nearest-vertex distance no pairing can
-/// beat (26 to 50% without), and their morphs turn by at most 2 degrees
-/// instead of 47 to 133. Ten times more changes those distances by less than
-/// 3% but weighs shape less: at 3e4 two more of the 47 shapes, against their
-/// copies turned by 20 degrees, are no longer paired vertex to image.
-constexpr double positional_displacement_weight = 1e4;
 
 /// Throws `Invalid_argument_error` unless the weights lie in their domains.
 inline void check_physical_work_weights(const Physical_work_weights& w) {

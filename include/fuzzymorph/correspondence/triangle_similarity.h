@@ -18,6 +18,7 @@
 #ifndef FUZZYMORPH_CORRESPONDENCE_TRIANGLE_SIMILARITY_H
 #define FUZZYMORPH_CORRESPONDENCE_TRIANGLE_SIMILARITY_H
 
+#include <fuzzymorph/correspondence/correspondence_options.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/polygon/internal/predicate_kernel.h>
@@ -32,13 +33,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-/// The weights of sim_t: w1 for the edge ratio term, w2 for the angle term.
-/// Each in [0, 1], summing to 1; the paper uses 0.5 and 0.5.
-struct Similarity_weights {
-  double edge_ratio = 0.5;  ///< w1
-  double angle = 0.5;       ///< w2
-};
 
 /// Throws `Invalid_argument_error` unless both weights are finite, in [0, 1],
 /// and sum to 1 (within 1e-9).

@@ -34,6 +34,7 @@
 
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/curve/choose_key_points.h>
+#include <fuzzymorph/curve/curve_morph_options.h>
 #include <fuzzymorph/curve/flatten_curve.h>
 #include <fuzzymorph/curve/internal/point_pairing.h>
 #include <fuzzymorph/exceptions.h>
@@ -55,38 +56,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-enum class Point_pairing {
-  ordered,  ///< nearest local coordinates, in boundary order (every point paired)
-  nearest   ///< each source point with its nearest target point, as in the paper
-};
-
-struct Curve_morph_options {
-  /// Correspondence, smoothness, blend and pivot, used on the key polygons;
-  /// the method blends the point pairs. The paper's settings: the polygon
-  /// defaults (physical correspondence, fitted T, fallback) were chosen on
-  /// polygons, and on the few key points of a curve the paper's rules did as
-  /// well or better (doc/quality.md); the fallback does not apply to curves.
-  Morph_options morph = Morph_options::paper();
-  Flattening_options flattening{};
-  Key_point_options key_points{};
-  Point_pairing pairing = Point_pairing::ordered;
-};
-
-/// A key point the caller gives: the joint at the start of segment `joint`,
-/// or the boundary point nearest to `point`.
-struct Key_point {
-  std::optional<std::size_t> joint;
-  Plane_point point{0, 0};
-
-  static Key_point at_joint(std::size_t segment) { return {segment, {0, 0}}; }
-  static Key_point near(const Plane_point& p) { return {std::nullopt, p}; }
-};
-
-struct Key_point_pair {
-  Key_point source;
-  Key_point target;
-};
 
 template <class K>
 class Curve_morpher_2 {

@@ -24,6 +24,7 @@
 #define FUZZYMORPH_CURVE_CHOOSE_KEY_POINTS_H
 
 #include <fuzzymorph/curve/Curved_outline_2.h>
+#include <fuzzymorph/curve/curve_morph_options.h>
 #include <fuzzymorph/curve/flatten_curve.h>
 #include <fuzzymorph/exceptions.h>
 
@@ -35,14 +36,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-struct Key_point_options {
-  /// A joint whose tangent turns by more than this (degrees) is a corner.
-  double corner_angle = 25;
-  /// A stretch between key points turning more than this (degrees) is split.
-  double max_turning = 90;
-  std::size_t minimum = 3;
-};
 
 namespace internal {
 

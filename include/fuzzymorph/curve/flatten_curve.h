@@ -22,6 +22,7 @@
 #define FUZZYMORPH_CURVE_FLATTEN_CURVE_H
 
 #include <fuzzymorph/curve/Curved_outline_2.h>
+#include <fuzzymorph/curve/curve_morph_options.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/polygon/check_outline.h>
@@ -35,16 +36,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-struct Flattening_options {
-  /// Absolute distance tolerance; 0 means `relative_tolerance` times the
-  /// outline's size.
-  double tolerance = 0;
-  double relative_tolerance = 1e-3;
-  /// More points than this is an error (a tolerance far too small for the
-  /// outline) rather than an allocation that never ends.
-  std::size_t max_points = 2'000'000;
-};
 
 /// Where a point of a flattened outline lies: segment and parameter.
 struct Curve_location {

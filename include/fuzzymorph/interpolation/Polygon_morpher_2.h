@@ -42,6 +42,7 @@
 #include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
+#include <fuzzymorph/interpolation/morph_options.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 #include <fuzzymorph/interpolation/rigid_interpolation.h>
 #include <fuzzymorph/polygon/check_outline.h>
@@ -77,84 +78,6 @@ auto sample_frames(const Morpher& morpher, std::size_t count) {
     result.push_back(morpher.polygon_at(k + 1 == count ? 1.0 : static_cast<double>(k) / static_cast<double>(count - 1)));
   return result;
 }
-
-}  // namespace internal
-
-enum class Collapse_rule {
-  converge,  ///< vertices mapped to one vertex meet on it (the paper)
-  spread     ///< they end spread along the edges next to it
-};
-
-/// How the in-between positions are made from the corresponding pairs.
-enum class Interpolation_method {
-  fuzzy,     ///< the paper: the control frame carried by T_t, local coordinates blended (default)
-  linear,    ///< every vertex on a straight line (baseline)
-  intrinsic,  ///< edge lengths and turning angles blended, closed by length corrections (Sederberg et al. 1993)
-  /// the fuzzy frame carried by T_t, and inside it the source and the target
-  /// mapped back by T^-1 blended intrinsically instead of linearly
-  fuzzy_intrinsic,
-  /// as rigid as possible: the outlines triangulated compatibly
-  /// (`compatible_triangulation`), every triangle's affine map decomposed and
-  /// blended as the paper blends T, the vertices placed in least squares
-  /// (`Rigid_interpolation`; Alexa et al. 2000). Needs `Collapse_rule::spread`.
-  rigid,
-  /// the compatible triangulation and a box around both outlines morphed by
-  /// convex combinations (`Convex_combination_morph`; Floater and Gotsman
-  /// 1999): every frame is an embedding, so the outline cannot cross itself
-  /// (up to rounding, which the exact check sees). Needs `Collapse_rule::spread`.
-  convex_combination
-};
-
-/// Where the correspondence pairs vertices by where they are as well as by
-/// shape (`Physical_work_weights::displacement`).
-enum class Position_rule {
-  /// where the outlines lie on each other (`outlines_coincide`): two scales
-  /// of one coastline, an edited copy; elsewhere by shape alone (default)
-  automatic,
-  always,  ///< always (outlines drawn in one frame of reference)
-  never    ///< by shape alone: invariant to moving, turning and scaling either
-};
-
-/// Which correspondence the morph uses.
-enum class Correspondence_method {
-  fuzzy,     ///< the paper's: maximal sim_p
-  physical,  ///< least stretching and bending work (Sederberg and Greenwood 1992)
-  /// physical where its search stays within `automatic_physical_max_cells`
-  /// (a few seconds), fuzzy beyond; and fuzzy where the physical morph has
-  /// frames at t = 0.1, ..., 0.9 that are not valid outlines, fallback
-  /// included, and the fuzzy morph has fewer (default; doc/quality.md says
-  /// why). Within the physical search's size, the search (and that of the
-  /// fuzzy candidate) is also run through pairs of vertices at the same
-  /// place of both outlines (`internal::positional_anchors`): of the morphs
-  /// with the fewest invalid sample frames, the one that turns least among
-  /// those costing at most `automatic_anchor_work_ratio` times the least is
-  /// taken where it turns at least `automatic_anchor_least_turn_saved`
-  /// degrees less than the least-cost one.
-  automatic
-};
-
-/// `Correspondence_method::automatic` uses the physical correspondence up to
-/// this many cells of dynamic programming (M (M - N + 1) per start, N starts).
-constexpr double automatic_physical_max_cells = 5e8;
-
-/// How much more work than the least over all starts a correspondence
-/// through a positional anchor may cost and still be preferred for turning
-/// less. The stretching and bending work does not see where the outlines
-/// are: where they are alike up to a turn (two rectangles, a Z and an S) or
-/// unlike, the least-work start can turn the morph by 90 to 180 degrees.
-/// With a copy turned on purpose, the anchored search costs far more than
-/// the least work and the turn stays.
-constexpr double automatic_anchor_work_ratio = 1.5;
-
-/// How many degrees less than the least-work morph's T an anchored morph's T
-/// must turn to be preferred for it. Correspondences of nearly equal work
-/// differ in their fitted turn by a few degrees, and such a difference is no
-/// reason to give up the least work (on the shared pairs, L into T turns 73
-/// instead of 78 degrees through an anchor, with an area deviation of 0.35
-/// instead of 0.03).
-constexpr double automatic_anchor_least_turn_saved = 20.0;
-
-namespace internal {
 
 /// Up to 8 pairs (input indices) of the outlines' vertices at the same
 /// place: the source vertices farthest in 8 directions, each with the target
@@ -193,82 +116,6 @@ std::vector<Vertex_pair> positional_anchors(const Normalized_outline<K>& source,
 }
 
 }  // namespace internal
-
-/// Where the affine transformation T comes from.
-enum class Transformation_rule {
-  control_triple,            ///< the paper: exact on three control pairs (smooth_t)
-  least_squares_affine,      ///< fitted to every pair (`fit_affine_transformation`)
-  least_squares_similarity   ///< the same, restricted to rotation and uniform scale
-};
-
-/// The defaults are the settings the quality benchmark found best over the
-/// shared pairs (doc/quality.md); `Morph_options::paper()` gives the paper's
-/// method exactly.
-struct Morph_options {
-  Correspondence_options correspondence{};
-  Correspondence_method correspondence_method = Correspondence_method::automatic;
-  /// With `Correspondence_method::automatic`: also search through vertices
-  /// at the same place of both outlines, for a morph that turns less (see
-  /// `automatic_anchor_work_ratio`). false: the least work over all starts.
-  bool anchor_by_position = true;
-  /// Used by `Correspondence_method::physical`.
-  Physical_work_weights physical_work{};
-  /// With the physical correspondence (and the automatic one where it takes
-  /// the physical one): where the displacement work
-  /// `positional_displacement_weight` is added to `physical_work`.
-  Position_rule position = Position_rule::automatic;
-  Interpolation_method method = Interpolation_method::fuzzy;
-  Transformation_rule transformation = Transformation_rule::least_squares_affine;
-  /// Methods tried in order at a t where `method` gives a frame that is not
-  /// a valid outline (every in-between is then checked exactly, which costs
-  /// O(n log n) a frame); the first valid one is used. Empty: no check.
-  /// The convex-combination morph, last, cannot fold: it is built (a
-  /// compatible triangulation of the outlines and of a box around them) only
-  /// where a frame needs it.
-  std::vector<Interpolation_method> fallback{Interpolation_method::intrinsic, Interpolation_method::fuzzy_intrinsic,
-                                             Interpolation_method::linear, Interpolation_method::convex_combination};
-  Smoothness_weights smoothness{};
-  Matrix_blend blend = Matrix_blend::shoemake_duff;
-  Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
-  Collapse_rule collapse = Collapse_rule::spread;
-  /// Intrinsic and fuzzy-intrinsic frames scaled about their centroid to the
-  /// blend of the end areas, (1 - t) A0 + t A1: the intrinsic blend keeps
-  /// lengths and angles but not area, and a uniform scale keeps a valid frame
-  /// valid. false: Sederberg et al. as published.
-  bool blend_intrinsic_area = true;
-  /// What intrinsic and fuzzy-intrinsic frames correct to close
-  /// (`intrinsic_in_between`). The default shares the correction between
-  /// lengths and angles: with lengths only, as published, short edges fold
-  /// over and more of the shared pairs have invalid frames (doc/quality.md).
-  Intrinsic_closure intrinsic_closure = Intrinsic_closure::lengths_and_angles;
-  /// How the rigid method triangulates the outlines.
-  Compatible_triangulation_options triangulation{};
-
-  /// Zhang 1996 as printed: the fuzzy correspondence, T through the control
-  /// triple of largest smooth_t, collapsed vertices converging, every frame
-  /// from the blended local coordinates (no check, no fallback).
-  static Morph_options paper() {
-    Morph_options o;
-    o.correspondence_method = Correspondence_method::fuzzy;
-    o.transformation = Transformation_rule::control_triple;
-    o.collapse = Collapse_rule::converge;
-    o.fallback.clear();
-    o.blend_intrinsic_area = false;
-    o.intrinsic_closure = Intrinsic_closure::lengths;
-    return o;
-  }
-};
-
-/// What `Polygon_morpher_2::vertices_at(t, Extrapolation)` does with t
-/// outside [0, 1] (easings that overshoot, as flubber's interpolators allow).
-enum class Extrapolation {
-  none,      ///< t must lie in [0, 1]: `Invalid_argument_error` otherwise
-  /// the in-between method's formula continued past the ends, linear in t
-  /// where the method is: T_t and the blended local coordinates (fuzzy),
-  /// the vertex paths (linear), the blended lengths, turns and area
-  /// (intrinsic, fuzzy-intrinsic)
-  continued
-};
 
 template <class K>
 class Polygon_morpher_2 {

@@ -31,6 +31,7 @@
 #define FUZZYMORPH_INTERPOLATION_ANGLE_SMOOTHNESS_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/morph_options.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 #include <fuzzymorph/polygon/internal/predicate_kernel.h>
 
@@ -39,22 +40,6 @@
 #include <string>
 
 namespace fuzzymorph {
-
-enum class Area_units {
-  normalized,  ///< mean outline area = 10^4 units (scale invariant, default)
-  input        ///< the input's own units, as in the paper
-};
-
-/// Weights of smooth_a: a, b, c (a + b + c = 1), d > 0, and w1, w2 of S.
-struct Smoothness_weights {
-  double a = 0.4;
-  double b = 0.4;
-  double c = 0.2;
-  double d = 2.0;
-  double w1 = 0.5;
-  double w2 = 0.5;
-  Area_units area_units = Area_units::normalized;
-};
 
 /// Throws `Invalid_argument_error` unless the weights are finite,
 /// non-negative, a + b + c = 1, w1 + w2 = 1 (within 1e-9) and d > 0.

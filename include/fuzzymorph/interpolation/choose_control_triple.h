@@ -30,6 +30,7 @@
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/angle_smoothness.h>
+#include <fuzzymorph/interpolation/morph_options.h>
 #include <fuzzymorph/polygon/internal/predicate_kernel.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 
@@ -45,13 +46,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-enum class Control_triple_rule {
-  smoothness,      ///< maximal smooth_t (the paper's rule)
-  largest_frame,   ///< fallback: no valid triple had smooth_t > 0
-  given,           ///< chosen by the caller
-  none             ///< no control triple: the transformation was fitted to all pairs
-};
 
 struct Control_triple {
   /// Indices into the correspondence's pairs, ascending.

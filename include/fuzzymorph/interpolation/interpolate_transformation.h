@@ -19,6 +19,7 @@
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/internal/format_number.h>
+#include <fuzzymorph/interpolation/morph_options.h>
 #include <fuzzymorph/interpolation/polar_decomposition.h>
 
 #include <CGAL/Aff_transformation_2.h>
@@ -28,16 +29,6 @@
 #include <string>
 
 namespace fuzzymorph {
-
-enum class Matrix_blend {
-  shoemake_duff,  ///< R(t theta) ((1 - t) I + t C): rigid motions stay rigid
-  paper           ///< (1 - t) I + R(t theta) (t C), as printed in the paper
-};
-
-enum class Interpolation_pivot {
-  source_centroid,  ///< about the area centroid of the source (position independent)
-  origin            ///< about the coordinate origin, as in the paper
-};
 
 /// An affine map in double: X -> linear X + translation.
 struct Affine_map_2 {

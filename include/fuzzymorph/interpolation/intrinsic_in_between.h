@@ -34,6 +34,7 @@
 #define FUZZYMORPH_INTERPOLATION_INTRINSIC_IN_BETWEEN_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/morph_options.h>
 
 #include <algorithm>
 #include <array>
@@ -84,16 +85,6 @@ struct Intrinsic_outline {
     for (std::size_t k = 0; k < n; ++k) turning[k] = wrap_angle(direction[k] - direction[(k + n - 1) % n]);
   }
 };
-
-}  // namespace internal
-
-/// What the intrinsic blend corrects to close the outline.
-enum class Intrinsic_closure {
-  lengths,            ///< the edge lengths, with the weights of Sederberg et al. (as published)
-  lengths_and_angles  ///< edge lengths and turning angles, each as much as it changes
-};
-
-namespace internal {
 
 /// The blended intrinsic quantities at t, walked from the anchor edge:
 /// position s of every array is edge (anchor + s) mod n, and turning[s] is the

@@ -4,7 +4,7 @@
 #ifndef FUZZYMORPH_INTERPOLATION_OPTION_NAMES_H
 #define FUZZYMORPH_INTERPOLATION_OPTION_NAMES_H
 
-#include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/interpolation/morph_options.h>
 
 #include <string>
 

@@ -94,6 +94,7 @@
 
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/triangulation/compatible_triangulation_options.h>
 #include <fuzzymorph/triangulation/internal/compatible_ears.h>
 #include <fuzzymorph/triangulation/internal/improve_triangulation.h>
 #include <fuzzymorph/triangulation/internal/overlay_triangulation.h>
@@ -143,13 +144,6 @@ inline Triangulation_quality triangulation_quality(const Compatible_triangulatio
   if (t.triangles.empty()) return {0, 0};
   return {smallest, sum / static_cast<double>(t.triangles.size())};
 }
-
-struct Compatible_triangulation_options {
-  /// Refuse (Invalid_argument_error) rather than add more Steiner points.
-  std::size_t max_steiner_points = 2'000'000;
-  /// Edge flips and Steiner point smoothing after the construction.
-  bool improve = true;
-};
 
 /// Exact check that `t` is a compatible triangulation of a disk: equal sizes,
 /// n >= 3 ring points, indices in range, no triangle repeating a vertex, every
