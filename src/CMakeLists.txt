@@ -34,6 +34,13 @@ set_target_properties(fuzzymorph_cli PROPERTIES
   OUTPUT_NAME fuzzymorph
   RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 target_link_libraries(fuzzymorph_cli PRIVATE fuzzymorph::fuzzymorph CLI11::CLI11)
+# The commands that morph each compile the same morpher templates: as one
+# translation unit they compile them once (dev: 113 s of CPU instead of 470).
+# The other files include light headers and stay apart.
+set_target_properties(fuzzymorph_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(cli/morph_command.cpp cli/batch_command.cpp cli/demo_command.cpp
+  cli/bench_quality_command.cpp cli/correspond_command.cpp
+  PROPERTIES UNITY_GROUP morphing_commands)
 fuzzymorph_target_defaults(fuzzymorph_cli)
 
 install(TARGETS fuzzymorph_cli RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT fuzzymorph_runtime)
