@@ -16,6 +16,16 @@ target_compile_definitions(fuzzymorph_tests PRIVATE
   BOOST_TEST_DYN_LINK
   FUZZYMORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 fuzzymorph_target_defaults(fuzzymorph_tests)
+# Each test file compiles the same library templates: two translation units
+# (CI has two cores) compile them twice instead of eight times. Files of one
+# group share anonymous namespaces and suite names, so a helper several use
+# lives in test_support.h, and the physical_correspondence suite stays apart
+# from interpolation_tests.cpp, which calls the function of that name.
+set_target_properties(fuzzymorph_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(interpolation_tests.cpp io_tests.cpp similarity_tests.cpp triangulation_tests.cpp
+  PROPERTIES UNITY_GROUP tests_a)
+set_source_files_properties(correspondence_tests.cpp multipolygon_tests.cpp curve_tests.cpp input_tests.cpp
+  PROPERTIES UNITY_GROUP tests_b)
 
 # One CTest entry per top-level suite, so failures are reported by topic.
 set(suites

@@ -34,10 +34,6 @@ Parse_error parse_error_of(const std::string& text) {
   return Parse_error("", 0, 0);
 }
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(wkt)

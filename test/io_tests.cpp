@@ -27,10 +27,6 @@ using namespace fuzzymorph::test;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
 /// The Parse_error that `read` raises (fails the test if none).
 Parse_error parse_error_of(const std::function<void()>& read, const std::string& label) {
   try {

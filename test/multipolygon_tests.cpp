@@ -30,8 +30,6 @@ using namespace fuzzymorph::test;
 
 namespace {
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 /// Parts and holes in all.
 template <class K>
 std::pair<std::size_t, std::size_t> counts(const Multipolygon_with_holes_2<K>& multipolygon) {

@@ -36,6 +36,11 @@ using Kernels = std::tuple<Cartesian_double, Epick, Epeck, Cartesian_rational>;
 
 using Ring = std::vector<std::array<double, 2>>;
 
+/// `part` occurs in `text` (messages in tests).
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 inline std::string data_path(const std::string& name) {
   return std::string(FUZZYMORPH_TEST_DATA_DIR) + "/" + name;
 }
