@@ -6,12 +6,13 @@
 
 #include "commands.h"
 
-#include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
-#include <fuzzymorph/curve/Curve_morpher_2.h>
+// The options' headers, not the algorithms': every CLI file includes this one.
+#include <fuzzymorph/correspondence/correspondence_options.h>
 #include <fuzzymorph/curve/Curved_outline_2.h>
+#include <fuzzymorph/curve/curve_morph_options.h>
+#include <fuzzymorph/io/feature_selection.h>
 #include <fuzzymorph/io/internal/bounded_read.h>
-#include <fuzzymorph/io/read_geojson_polygon.h>
-#include <fuzzymorph/io/read_svg_path_multipolygon.h>
+#include <fuzzymorph/io/fill_rule.h>
 #include <fuzzymorph/polygon/Multipolygon_with_holes_2.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

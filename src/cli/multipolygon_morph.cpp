@@ -42,7 +42,7 @@ nlohmann::json matching_json(const Part_matching& matching) {
   return {{"parts", parts}, {"matched_parts", matching.matched_parts()}, {"cost", matching.cost}};
 }
 
-nlohmann::json explanation(const Multipolygon_morpher_2<Kernel>& morpher, const std::string& unmatched) {
+nlohmann::json multipolygon_explanation(const Multipolygon_morpher_2<Kernel>& morpher, const std::string& unmatched) {
   nlohmann::json result = matching_json(morpher.matching());
   result["unmatched"] = unmatched;
   nlohmann::json rings = nlohmann::json::array();
@@ -173,7 +173,7 @@ void run_multipolygon_morph(const Multipolygon_morph_request& request) {
   run_reporting_files([&] { morpher.emplace(request.source, request.target, morph_options_of(request)); },
                       request.source_path, request.target_path);
   if (request.explain) {
-    write_output(explanation(*morpher, request.unmatched).dump(2) + "\n", request.output);
+    write_output(multipolygon_explanation(*morpher, request.unmatched).dump(2) + "\n", request.output);
     return;
   }
   const Multipolygon_frames_text frames = frames_text(*morpher, request);

@@ -57,6 +57,7 @@
 #ifndef FUZZYMORPH_IO_READ_SVG_PATH_MULTIPOLYGON_H
 #define FUZZYMORPH_IO_READ_SVG_PATH_MULTIPOLYGON_H
 
+#include <fuzzymorph/io/fill_rule.h>
 #include <fuzzymorph/curve/Curved_outline_2.h>
 #include <fuzzymorph/curve/flatten_curve.h>
 #include <fuzzymorph/exceptions.h>
@@ -80,9 +81,6 @@
 #include <vector>
 
 namespace fuzzymorph {
-
-/// SVG's fill rules (SVG 2, 13.4.2); nonzero is SVG's default.
-enum class Fill_rule { nonzero, evenodd };
 
 namespace internal {
 
