@@ -397,6 +397,19 @@ Outline_input read_outline_or_multipolygon_input(const std::string& path, const 
 
 namespace {
 
+/// The SRID and Z flag a reader found, kept for the outputs; a warning when
+/// Z or M values were dropped.
+void keep_metadata(Outline_input& input, const Outline_metadata& metadata, const std::string& name) {
+  input.srid = metadata.srid;
+  input.had_z = metadata.had_z;
+  if (metadata.had_z || metadata.had_m)
+    std::cerr << "fuzzymorph: warning: " << name << ": "
+              << (metadata.had_z && metadata.had_m ? "Z coordinates and M values"
+                  : metadata.had_z                 ? "Z coordinates"
+                                                   : "M values")
+              << " dropped (fuzzymorph morphs in 2D)\n";
+}
+
 /// Whether the defect is one that only outlines of several rings have.
 bool is_multipolygon_defect(Outline_defect defect) {
   switch (defect) {
@@ -475,28 +488,14 @@ Outline_input read_outline_input_as(const std::string& path, const std::string& 
       }
       if (m && several(*m)) {
         input.multipolygon = std::move(*m);
-        input.srid = metadata.srid;
-        input.had_z = metadata.had_z;
-        if (metadata.had_z || metadata.had_m)
-          std::cerr << "fuzzymorph: warning: " << name << ": "
-                    << (metadata.had_z && metadata.had_m ? "Z coordinates and M values"
-                        : metadata.had_z                 ? "Z coordinates"
-                                                         : "M values")
-                    << " dropped (fuzzymorph morphs in 2D)\n";
+        keep_metadata(input, metadata, name);
         return input;
       }
     }
     // Polygons are read by the polygon readers, so vertex numbers are as written.
     Outline_metadata metadata;
     input.polygon = fuzzymorph::read_outline<Kernel>(text, chosen, feature.selection, &metadata);
-    input.srid = metadata.srid;
-    input.had_z = metadata.had_z;
-    if (metadata.had_z || metadata.had_m)
-      std::cerr << "fuzzymorph: warning: " << name << ": "
-                << (metadata.had_z && metadata.had_m ? "Z coordinates and M values"
-                    : metadata.had_z                 ? "Z coordinates"
-                                                     : "M values")
-                << " dropped (fuzzymorph morphs in 2D)\n";
+    keep_metadata(input, metadata, name);
     return input;
   } catch (const Feature_selection_error& e) {
     throw Command_error(name + ": " + feature_selection_message(e, feature), exit_usage_error);

@@ -31,49 +31,19 @@ using Multipolygon = Multipolygon_with_holes_2<Epick>;
 
 namespace {
 
-class Byte_reader {
-public:
-  Byte_reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-  bool byte(std::uint8_t& out) {
-    if (pos_ >= size_) return false;
-    out = data_[pos_++];
-    return true;
-  }
-  bool int16(double& out) {
-    std::uint8_t low = 0, high = 0;
-    if (!byte(low) || !byte(high)) return false;
-    out = static_cast<std::int16_t>(static_cast<std::uint16_t>(low | (high << 8)));
-    return true;
-  }
-
-private:
-  const std::uint8_t* data_;
-  std::size_t size_, pos_ = 0;
-};
-
-std::optional<CGAL::Polygon_2<Epick>> read_ring(Byte_reader& in) {
-  std::uint8_t count = 0;
-  if (!in.byte(count)) return std::nullopt;
-  CGAL::Polygon_2<Epick> ring;
-  for (int k = 0; k < 3 + count % 14; ++k) {
-    double x = 0, y = 0;
-    if (!in.int16(x) || !in.int16(y)) return std::nullopt;
-    ring.push_back(Epick::Point_2(x, y));
-  }
-  return ring;
-}
+using fuzz::Byte_reader;
 
 std::optional<Multipolygon> read_multipolygon(Byte_reader& in) {
   std::uint8_t parts = 0;
   if (!in.byte(parts)) return std::nullopt;
   Multipolygon m;
   for (int p = 0; p < 1 + parts % 4; ++p) {
-    const auto shell = read_ring(in);
+    const auto shell = in.ring(14);
     std::uint8_t flags = 0;
     if (!shell || !in.byte(flags)) return std::nullopt;
     CGAL::Polygon_with_holes_2<Epick> part(*shell);
     if (flags & 1) {
-      const auto hole = read_ring(in);
+      const auto hole = in.ring(14);
       if (!hole) return std::nullopt;
       part.add_hole(*hole);
     }

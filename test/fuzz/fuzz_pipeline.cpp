@@ -41,42 +41,6 @@ using Polygon = CGAL::Polygon_2<Epick>;
 
 namespace {
 
-class Byte_reader {
-public:
-  Byte_reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
-
-  bool byte(std::uint8_t& out) {
-    if (pos_ >= size_) return false;
-    out = data_[pos_++];
-    return true;
-  }
-
-  bool int16(double& out) {
-    std::uint8_t low = 0, high = 0;
-    if (!byte(low) || !byte(high)) return false;
-    out = static_cast<std::int16_t>(static_cast<std::uint16_t>(low | (high << 8)));
-    return true;
-  }
-
-  std::optional<Polygon> polygon() {
-    std::uint8_t count_byte = 0;
-    if (!byte(count_byte)) return std::nullopt;
-    const std::size_t count = 3 + count_byte % 22;
-    Polygon polygon;
-    for (std::size_t k = 0; k < count; ++k) {
-      double x = 0, y = 0;
-      if (!int16(x) || !int16(y)) return std::nullopt;
-      polygon.push_back(Epick::Point_2(x, y));
-    }
-    return polygon;
-  }
-
-private:
-  const std::uint8_t* data_;
-  std::size_t size_;
-  std::size_t pos_ = 0;
-};
-
 bool is_finite(const Polygon& polygon) {
   return std::all_of(polygon.begin(), polygon.end(),
                      [](const Epick::Point_2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); });
@@ -128,9 +92,9 @@ void check_curve_morph(const Polygon& source, const Polygon& target, const Morph
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  Byte_reader in(data, size);
-  std::optional<Polygon> source = in.polygon();
-  std::optional<Polygon> target = in.polygon();
+  fuzz::Byte_reader in(data, size);
+  std::optional<Polygon> source = in.ring(22);
+  std::optional<Polygon> target = in.ring(22);
   if (!source || !target) return 0;
   std::uint8_t flags = 0;
   (void)in.byte(flags);

@@ -13,6 +13,7 @@
 #include <fuzzymorph/exceptions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
 #include <CGAL/assertions_behaviour.h>
 
 #include <cstddef>
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <optional>
 #include <string_view>
 #include <typeinfo>
 
@@ -71,6 +73,45 @@ void expecting_errors(std::string_view text, Step&& step) {
     finding("an exception not derived from std::exception", "", __FILE__, __LINE__);
   }
 }
+
+/// Reads the binary layouts of the morph targets: bytes and little-endian
+/// int16 coordinates, each read failing at the end of the input.
+class Byte_reader {
+public:
+  Byte_reader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+
+  bool byte(std::uint8_t& out) {
+    if (pos_ >= size_) return false;
+    out = data_[pos_++];
+    return true;
+  }
+
+  bool int16(double& out) {
+    std::uint8_t low = 0, high = 0;
+    if (!byte(low) || !byte(high)) return false;
+    out = static_cast<std::int16_t>(static_cast<std::uint16_t>(low | (high << 8)));
+    return true;
+  }
+
+  /// A count byte (3 + b % `counts` vertices), then the vertices as int16
+  /// x y pairs.
+  std::optional<CGAL::Polygon_2<Epick>> ring(int counts) {
+    std::uint8_t count = 0;
+    if (!byte(count)) return std::nullopt;
+    CGAL::Polygon_2<Epick> polygon;
+    for (int k = 0; k < 3 + count % counts; ++k) {
+      double x = 0, y = 0;
+      if (!int16(x) || !int16(y)) return std::nullopt;
+      polygon.push_back(Epick::Point_2(x, y));
+    }
+    return polygon;
+  }
+
+private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
 
 }  // namespace fuzzymorph::fuzz
 

@@ -135,9 +135,9 @@ Region region_of(const CGAL::Polygon_with_holes_2<K, C>& part) {
   return {total.area, {total.x / total.area, total.y / total.area}};
 }
 
-/// The shapes of `regions` in the frame that puts their joint centroid at
-/// the origin and their joint area at `unit_area` (1 for the parts of a
-/// multipolygon; the holes use their shell's frame instead).
+/// The shapes of `regions` in the frame that puts `frame`'s centroid at the
+/// origin and its area at 1: the regions' joint region for the parts of a
+/// multipolygon, the shell for the holes of a part.
 inline std::vector<Matched_shape> normalized_shapes(const std::vector<Region>& regions, const Region& frame) {
   const double scale = frame.area > 0 ? 1 / std::sqrt(frame.area) : 1.0;
   const double pi = 3.14159265358979323846;
