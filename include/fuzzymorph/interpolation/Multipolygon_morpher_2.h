@@ -30,6 +30,7 @@
 #include <fuzzymorph/correspondence/match_parts.h>
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
+#include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/polygon/Multipolygon_with_holes_2.h>
 #include <fuzzymorph/polygon/check_multipolygon.h>
 #include <fuzzymorph/quality/hausdorff_distance.h>
@@ -84,17 +85,6 @@ Ring_points_2 ring_points(const CGAL::Polygon_2<K, C>& ring) {
   points.reserve(ring.size());
   for (const auto& p : ring) points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
   return points;
-}
-
-inline double signed_ring_area(const Ring_points_2& ring) {
-  double twice = 0;
-  const std::size_t n = ring.size();
-  if (n == 0) return 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Plane_point_2 &p = ring[k], &q = ring[(k + 1) % n];
-    twice += (p[0] - ring[0][0]) * (q[1] - ring[0][1]) - (q[0] - ring[0][0]) * (p[1] - ring[0][1]);
-  }
-  return twice / 2;
 }
 
 /// A point of the region bounded by `rings` (the first the outer ring, the
@@ -460,7 +450,7 @@ private:
   Ring_state repaired_rings(double t, Frame& frame) const {
     Ring_state state = base_rings(t);
     const auto is_unmatched = [&](std::size_t m, std::size_t r) { return !tracks_[parts_[m][r]].morpher; };
-    const auto area_of = [&](std::size_t m, std::size_t r) { return std::abs(internal::signed_ring_area(state.shown(m, r))); };
+    const auto area_of = [&](std::size_t m, std::size_t r) { return std::abs(internal::signed_area(state.shown(m, r))); };
     // Where ring r of part m shrinks to: an unmatched ring's own anchor (it
     // already shrinks about it), else a point deep inside it at t.
     const auto set_centre = [&](std::size_t m, std::size_t r) {
@@ -552,7 +542,7 @@ private:
     }
     // Ring morphers give counter-clockwise rings; OGC wants holes clockwise.
     // A ring whose points have met (area 0) keeps its order.
-    const double area = internal::signed_ring_area(points);
+    const double area = internal::signed_area(points);
     if ((track.is_hole && area > 0) || (!track.is_hole && area < 0)) std::reverse(points.begin(), points.end());
     return points;
   }
