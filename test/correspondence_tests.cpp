@@ -697,7 +697,17 @@ Wire wire(const Ring& ring) {
     perimeter += w.edge.back();
   }
   for (double& e : w.edge) e /= perimeter;
-  w.perimeter = perimeter;
+  // The displacement work's frame: area centroid at the origin, unit area.
+  double area = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& p = ring[k];
+    const auto& q = ring[(k + 1) % n];
+    const double cross = p[0] * q[1] - q[0] * p[1];
+    area += cross / 2, cx += (p[0] + q[0]) * cross / 6, cy += (p[1] + q[1]) * cross / 6;
+  }
+  const double unit = 1 / std::sqrt(std::abs(area));
+  for (auto& p : w.points) p = {(p[0] - cx / area) * unit, (p[1] - cy / area) * unit};
+  w.perimeter = perimeter * unit;
   return w;
 }
 
@@ -1053,6 +1063,25 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(two_scales_of_one_coastline_pair_by_position, K, K
   }
 }
 
+BOOST_AUTO_TEST_CASE_TEMPLATE(a_moved_and_resized_densified_copy_still_pairs_each_vertex_with_its_image, K, Kernels) {
+  // The displacement work is measured with each outline's area centroid at
+  // the origin and unit area, so a copy shifted by a tenth of the diagonal
+  // and scaled by 1.3 pairs as the copy in place does: every original vertex
+  // with its image. In input coordinates the shift would pull the pairs
+  // along the outline.
+  for (const std::string name : {"glyph_sans_E", "icon_cow", "country_italy_110m", "prim_star5"}) {
+    const Ring ring = load_ring(name);
+    const double d = bounding_diagonal(ring);
+    const Ring copy = similarity_transform(densified(ring), 1.3, 0.0, 0.1 * d, -0.05 * d);
+    const Vertex_correspondence c = least_work(to_polygon<K>(ring), to_polygon<K>(copy), positional());
+    BOOST_TEST(legality_problem(c.pairs, ring.size(), copy.size()) == "", name);
+    BOOST_TEST(vertices_not_paired_with_themselves(ring, c, true) == 0u, name);
+    // The work is the same as in place, up to rounding.
+    const Vertex_correspondence in_place = least_work(to_polygon<K>(ring), to_polygon<K>(densified(ring)), positional());
+    BOOST_TEST(c.cost == in_place.cost, tt::tolerance(1e-6));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_is_rejected_with_the_reason) {
   const auto e = load<Epick>("glyph_sans_E");
   const auto f = load<Epick>("glyph_sans_F");
@@ -1244,6 +1273,49 @@ BOOST_AUTO_TEST_CASE(a_copy_far_away_does_not_coincide_and_one_nudged_does) {
     // maps the shape onto itself (the star by 72 degrees: then the copy is
     // also the star turned by -139, and seen as turned).
     BOOST_TEST(outlines_coincide(ring, turned_about_centroid(ring, 5.0)) == (name != "prim_star5"), name);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(outlines_drawn_over_each_other_overlap_and_turned_or_far_copies_do_not) {
+  // Overlap is conditions 1 and 3 without the mean distance: whatever
+  // coincides overlaps, and so do shapes drawn over each other that are not
+  // the same (a glyph in two fonts, two icons in one box, the circle and the
+  // hexagon in it).
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"country_italy_110m", "country_italy_10m"}, {"country_japan_honshu_110m", "country_japan_honshu_10m"}}) {
+    BOOST_TEST(outlines_coincide(load_ring(a), load_ring(b)), a);
+    BOOST_TEST(outlines_overlap(load_ring(a), load_ring(b)), a);
+  }
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"glyph_sans_E", "glyph_serif_E"}, {"glyph_sans_M", "glyph_sans_N"}, {"icon_bison", "icon_cow"}}) {
+    const Outline_coincidence c = outline_coincidence(load_ring(a), load_ring(b));
+    BOOST_TEST(!c.coincide, a);
+    BOOST_TEST(c.overlap, a << ": Hausdorff " << c.hausdorff_distance << ", turned " << c.turned);
+    BOOST_TEST(outlines_overlap(to_polygon<Epeck>(load_ring(b)), to_polygon<Epeck>(load_ring(a))), b);
+  }
+  BOOST_TEST(outlines_overlap(regular_polygon(64, 100.0), load_ring("prim_hexagon")));
+  // Apart: more than a quarter of the diagonal somewhere (E and F: the F has
+  // no lower bar; the states lie side by side).
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"glyph_sans_E", "glyph_sans_F"}, {"state_colorado", "state_wyoming"}, {"prim_square", "prim_triangle"}}) {
+    const Outline_coincidence c = outline_coincidence(load_ring(a), load_ring(b));
+    BOOST_TEST(c.hausdorff_distance > coincide_max_hausdorff_distance, a);
+    BOOST_TEST(!c.overlap, a);
+  }
+  for (const std::string name : {"glyph_sans_E", "glyph_sans_M", "icon_cow", "country_italy_110m", "prim_pentagon"}) {
+    const Ring ring = load_ring(name);
+    const double d = diagonal_of(ring);
+    BOOST_TEST(outlines_overlap(ring, ring), name);
+    BOOST_TEST(!outlines_overlap(ring, shifted(ring, 3 * d, -2 * d)), name);
+    // Nudged by a tenth of the diagonal: no longer coinciding, still in place.
+    BOOST_TEST(!outlines_coincide(ring, shifted(ring, 0.1 * d, 0)), name);
+    BOOST_TEST(outlines_overlap(ring, shifted(ring, 0.1 * d, 0)), name);
+    // Turned against each other: the turn test sees it whatever the distances.
+    for (const double degrees : {30.0, 90.0, 180.0}) {
+      const Outline_coincidence c = outline_coincidence(ring, turned_about_centroid(ring, degrees));
+      BOOST_TEST(!c.overlap, name << " turned by " << degrees);
+      if (c.hausdorff_distance <= coincide_max_hausdorff_distance) BOOST_TEST(c.turned, name << " turned by " << degrees);
+    }
   }
 }
 

@@ -998,6 +998,7 @@ BOOST_AUTO_TEST_CASE(sharing_the_closure_with_the_angles_keeps_short_edges_from_
     const auto target = load<Epick>(to);
     Morph_options options = Morph_options::paper();
     options.correspondence_method = Correspondence_method::physical;
+    options.position = Position_rule::never;  // the correspondence these counts were measured on
     options.method = Interpolation_method::intrinsic;
     const Polygon_morpher_2<Epick> published(source, target, options);
     options.intrinsic_closure = Intrinsic_closure::lengths_and_angles;
@@ -1195,18 +1196,21 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(frame_validity)
 
 BOOST_AUTO_TEST_CASE(the_default_fallback_ends_in_a_morph_that_cannot_fold) {
-  // Z into S: no frame of intrinsic, fuzzy-intrinsic or linear is valid at
-  // some t (2 invalid frames of 11 without the last entry); the
-  // convex-combination morph gives a valid one there.
+  // Z into S paired by shape: no frame of intrinsic, fuzzy-intrinsic or
+  // linear is valid at some t (2 invalid frames of 11 without the last
+  // entry); the convex-combination morph gives a valid one there. (Paired by
+  // position, as the default pairs these two, the other methods suffice.)
   const auto z = load<Epick>("glyph_sans_Z");
   const auto s = load<Epick>("glyph_sans_S");
   std::vector<double> ts;
   for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
-  Morph_options without;
+  Morph_options with;
+  with.position = Position_rule::never;
+  Morph_options without = with;
   without.fallback.pop_back();
   BOOST_REQUIRE((Morph_options{}.fallback.back() == Interpolation_method::convex_combination));
   const Frames_check before = check_frames(Polygon_morpher_2<Epick>(z, s, without), ts);
-  const Frames_check after = check_frames(Polygon_morpher_2<Epick>(z, s), ts);
+  const Frames_check after = check_frames(Polygon_morpher_2<Epick>(z, s, with), ts);
   BOOST_TEST(before.invalid_count() > 0u);  // the case needs the last entry
   BOOST_TEST(after.invalid_count() == 0u);
 }
@@ -1378,27 +1382,35 @@ BOOST_AUTO_TEST_CASE(a_fallback_frame_is_placed_rigidly_onto_the_frame_it_replac
   BOOST_TEST(compared >= 1u);  // the intrinsic fallback replaced frames here
 }
 
-// The automatic correspondence falls back too: the physical morph of M into
-// N has invalid frames that no fallback in-between repairs, the fuzzy one
-// none, so the default takes the fuzzy one; E into F keeps the physical one.
+// The automatic correspondence falls back too: paired by shape, the physical
+// morph of M into N has invalid frames that no fallback in-between repairs,
+// the fuzzy one none, so the automatic choice takes the fuzzy one; E into F
+// keeps the physical one. (The default pairs M and N by position, drawn over
+// each other, and its physical morph is valid.)
 BOOST_AUTO_TEST_CASE(the_automatic_correspondence_prefers_the_morph_with_valid_frames) {
   std::vector<double> ts;
   for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
   const auto m = load<Epick>("glyph_sans_M");
   const auto n = load<Epick>("glyph_sans_N");
-  Morph_options physical;
+  Morph_options by_shape;
+  by_shape.position = Position_rule::never;
+  Morph_options physical = by_shape;
   physical.correspondence_method = Correspondence_method::physical;
   physical.fallback.pop_back();  // the convex-combination morph would repair them all
   const Polygon_morpher_2<Epick> forced(m, n, physical);
   BOOST_TEST(check_frames(forced, ts).invalid_count() >= 1u);
-  const Polygon_morpher_2<Epick> automatic(m, n);
+  const Polygon_morpher_2<Epick> automatic(m, n, by_shape);
   BOOST_TEST((automatic.correspondence_method() == Correspondence_method::fuzzy));
   BOOST_TEST((automatic.options().correspondence_method == Correspondence_method::automatic));
   BOOST_TEST(check_frames(automatic, ts).all_valid());
   const Polygon_morpher_2<Epick> e_to_f(load<Epick>("glyph_sans_E"), load<Epick>("glyph_sans_F"));
   BOOST_TEST((e_to_f.correspondence_method() == Correspondence_method::physical));
+  const Polygon_morpher_2<Epick> positional(m, n);
+  BOOST_TEST(positional.used_positional_correspondence());
+  BOOST_TEST((positional.correspondence_method() == Correspondence_method::physical));
+  BOOST_TEST(check_frames(positional, ts).all_valid());
   // Without a fallback nothing is checked, and the sizes alone decide.
-  Morph_options unchecked;
+  Morph_options unchecked = by_shape;
   unchecked.fallback.clear();
   BOOST_TEST((Polygon_morpher_2<Epick>(m, n, unchecked).correspondence_method() == Correspondence_method::physical));
 }
@@ -1408,17 +1420,21 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_prefers_the_morph_with_valid_f
 // square into the triangle by 113 and the bison into the cow by 91. The
 // automatic correspondence also searches through vertices at the same place
 // of both outlines and turns far less, with no more invalid frames; a copy
-// turned on purpose keeps its turn.
+// turned on purpose keeps its turn. (The anchors serve the outlines paired by
+// shape: the bison and the cow, drawn over each other, are paired by position
+// by default, and turn by less than 5 degrees.)
 BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_in_one_frame) {
   std::vector<double> ts;
   for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
   const std::pair<const char*, const char*> pairs[] = {
       {"state_colorado", "state_wyoming"}, {"prim_square", "prim_triangle"}, {"icon_bison", "icon_cow"}};
   for (const auto& [from, to] : pairs) {
-    Morph_options least_work;
+    Morph_options by_shape;
+    by_shape.position = Position_rule::never;
+    Morph_options least_work = by_shape;
     least_work.anchor_by_position = false;
     const Polygon_morpher_2<Epick> spinning(load<Epick>(from), load<Epick>(to), least_work);
-    const Polygon_morpher_2<Epick> automatic(load<Epick>(from), load<Epick>(to));
+    const Polygon_morpher_2<Epick> automatic(load<Epick>(from), load<Epick>(to), by_shape);
     BOOST_TEST(std::abs(spinning.decomposition().theta) > 60, from);
     BOOST_TEST(std::abs(automatic.decomposition().theta) < 35, from);
     BOOST_TEST((automatic.correspondence_method() == Correspondence_method::physical), from);
@@ -1433,6 +1449,9 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_i
     BOOST_TEST_REQUIRE(first.size() == source.size(), from);
     BOOST_TEST((first[0] == source[0]), from);
   }
+  const Polygon_morpher_2<Epick> bison_to_cow(load<Epick>("icon_bison"), load<Epick>("icon_cow"));
+  BOOST_TEST(bison_to_cow.used_positional_correspondence());
+  BOOST_TEST(std::abs(bison_to_cow.decomposition().theta) < 5);
   const Ring cow = load_ring("icon_cow");
   const Polygon_morpher_2<Epick> turned(to_polygon<Epick>(cow),
                                         to_polygon<Epick>(similarity_transform(cow, 1.5, 90, 200, 50)));

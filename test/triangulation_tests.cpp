@@ -743,6 +743,60 @@ BOOST_AUTO_TEST_CASE(a_half_turn_costs_a_collar_not_n_squared_points) {
   ccm::check_every_frame(morph, source, target);
 }
 
+BOOST_AUTO_TEST_CASE(a_guide_that_is_an_embedding_is_kept_as_it_is) {
+  // The morph's own frames are embeddings: guided by their ring (the rest
+  // placed by the blended weights) or by all their points, the frame is the
+  // same, up to rounding.
+  const ccm::Ring source = ccm::hinged_arm(0, 0), target = ccm::hinged_arm(150, 50);
+  const Convex_combination_morph morph(source, target);
+  const auto box = morph.box();
+  const double size = std::hypot(box[2][0] - box[0][0], box[2][1] - box[0][1]);
+  for (const double t : {0.0, 0.3, 0.7, 1.0}) {
+    const std::vector<Point> own = morph.positions_at(t);
+    const std::vector<Point> ring(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(morph.ring_size()));
+    const std::vector<Point> interior(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(morph.first_boundary_vertex()));
+    for (const std::vector<Point>* guide : {&ring, &interior}) {
+      const std::vector<Point> guided = morph.positions_guided_by(t, *guide);
+      BOOST_REQUIRE_EQUAL(guided.size(), own.size());
+      double worst = 0;
+      for (std::size_t v = 0; v < own.size(); ++v)
+        worst = std::max(worst, std::hypot(guided[v][0] - own[v][0], guided[v][1] - own[v][1]));
+      BOOST_TEST(worst <= 1e-9 * size, "t = " << t << ", guide of " << guide->size() << ": " << worst << " off");
+    }
+  }
+  BOOST_CHECK_THROW(morph.positions_guided_by(0.5, ccm::Ring(source.begin(), source.end() - 1)), Invalid_argument_error);
+  BOOST_CHECK_THROW(morph.positions_guided_by(1.5, source), Invalid_argument_error);
+}
+
+BOOST_AUTO_TEST_CASE(a_folding_guide_is_made_an_embedding_and_kept_away_from_its_folds) {
+  // The linear frames of the arm turned by 150 degrees fold (check_pair's
+  // premise). Guided by them, every frame is an embedding: every triangle
+  // positive (exact) and the ring simple; where the linear frame is an
+  // embedding (the ends), it is returned exactly.
+  const ccm::Ring source = ccm::hinged_arm(0, 0), target = ccm::hinged_arm(150, 50);
+  BOOST_REQUIRE(ccm::linear_folds(source, target) > 0);
+  const Convex_combination_morph morph(source, target);
+  std::size_t departed = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.05 * k;
+    ccm::Ring guide;
+    for (std::size_t i = 0; i < source.size(); ++i)
+      guide.push_back({(1 - t) * source[i][0] + t * target[i][0], (1 - t) * source[i][1] + t * target[i][1]});
+    const std::vector<Point> frame = morph.positions_guided_by(t, guide);
+    std::size_t bad = 0;
+    for (const auto& tri : morph.triangles())
+      bad += CGAL::orientation(Epick::Point_2(frame[tri[0]][0], frame[tri[0]][1]),
+                               Epick::Point_2(frame[tri[1]][0], frame[tri[1]][1]),
+                               Epick::Point_2(frame[tri[2]][0], frame[tri[2]][1])) != CGAL::LEFT_TURN;
+    BOOST_TEST(bad == 0u, "t = " << t << ": " << bad << " triangles not positive");
+    const ccm::Ring ring = morph.ring_guided_by(t, guide);
+    BOOST_TEST(ccm::is_simple(ring), "t = " << t);
+    if (k == 0 || k == 20) BOOST_TEST((ring == (k == 0 ? source : target)), "t = " << t);
+    departed += ring != guide;
+  }
+  BOOST_TEST(departed > 0u);  // the guide folds, so some frames leave it
+}
+
 BOOST_AUTO_TEST_CASE(keeps_the_interior_triangulation) {
   const ccm::Ring source = ccm::hinged_arm(0, 0), target = ccm::hinged_arm(150, 50);
   const Compatible_triangulation interior = fuzzymorph::compatible_triangulation(source, target);

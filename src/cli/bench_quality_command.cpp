@@ -47,6 +47,7 @@ struct Bench_options {
   std::size_t frames = 11;
   bool all = false;
   std::vector<std::string> only;
+  std::vector<std::string> methods;
   std::vector<std::string> peers;
   std::string out_dir;
 };
@@ -112,6 +113,12 @@ std::vector<Method> library_methods() {
              o.correspondence_method = C::physical;
              o.method = I::linear;
              o.fallback.clear();
+           })},
+          {"physical/linear + convex combination, positional always", default_with([](Morph_options& o) {
+             o.correspondence_method = C::physical;
+             o.position = Position_rule::always;
+             o.method = I::linear;
+             o.fallback = {I::convex_combination};
            })},
           {"physical/rigid", default_with([](Morph_options& o) {
              o.correspondence_method = C::physical;
@@ -414,7 +421,19 @@ void run_bench_quality(const Bench_options& options) {
       throw Command_error("--only: no pair '" + id + "' in " + options.pairs_path, exit_usage_error);
 
   const std::vector<double> ts = frame_times(options.frames);
-  const std::vector<Method> methods = library_methods();
+  std::vector<Method> methods = library_methods();
+  if (!options.methods.empty()) {
+    for (const std::string& name : options.methods)
+      if (std::none_of(methods.begin(), methods.end(), [&](const Method& m) { return m.name == name; }))
+        throw Command_error("--method: no method '" + name + "' (the rows of the report are the names)",
+                            exit_usage_error);
+    methods.erase(std::remove_if(methods.begin(), methods.end(),
+                                 [&](const Method& m) {
+                                   return std::find(options.methods.begin(), options.methods.end(), m.name) ==
+                                          options.methods.end();
+                                 }),
+                  methods.end());
+  }
   std::vector<std::string> method_names;
   for (const Method& m : methods) method_names.push_back(m.name);
   for (const Peer& p : peers) method_names.push_back(p.name);
@@ -491,6 +510,8 @@ Command_action add_bench_quality_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--all", options->all, "also the pairs whose note starts with LARGE");
   command->add_option("--only", options->only, "run only these pair ids (repeatable)");
+  command->add_option("--method", options->methods,
+                      "run only these methods, named as the report's rows (repeatable; default: all)");
   command->add_option("--peer", options->peers,
                       "frames of another library as JSON (test/benchmark/quality/flubber_frames.sh), judged the same");
   command->add_option("--out", options->out_dir, "also write quality.md, quality.csv and quality.html here");

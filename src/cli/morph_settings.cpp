@@ -40,8 +40,8 @@ void Morph_method_arguments::add_to(CLI::App& command) {
       ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
   command.add_option("--position", position,
                      "where the physical correspondence also pairs by position: auto (default: where the\n"
-                     "outlines lie on each other, as two scales of one coastline), always, or never (by shape\n"
-                     "alone, invariant to moving either outline)")
+                     "outlines are drawn over each other, not turned: two scales of one coastline, a glyph in two\n"
+                     "fonts), always, or never (by shape alone, invariant to moving, turning and scaling either)")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   command.add_option("--transformation", transformation,
                      "T: affine (default: least squares over every pair), similarity (least squares,\n"

@@ -85,16 +85,20 @@ struct Physical_work_weights {
   /// vertex becomes reflex or the other way round); finite, >= 0.
   double sign_change = 10;
   /// k_d: stiffness against displacement, the work of moving a vertex to
-  /// its partner in the input coordinates (see physical_correspondence.h); finite,
-  /// >= 0. 0, the default, is Sederberg and Greenwood's model, blind to where
-  /// the outlines are (and invariant to moving either);
-  /// `positional_displacement_weight` is the strength chosen for outlines
-  /// that share a frame of reference (`outlines_coincide`).
+  /// its partner, each outline with its area centroid at the origin and unit
+  /// area (see physical_correspondence.h); finite, >= 0. 0, the default, is
+  /// Sederberg and Greenwood's model, blind to where on the outline a vertex
+  /// is (and invariant to turning either); `positional_displacement_weight`
+  /// is the strength chosen for outlines drawn over each other
+  /// (`outlines_overlap`).
   double displacement = 0;
 };
 
-/// k_d for outlines in one frame of reference that lie on each other (two
-/// scales of one coastline: `outlines_coincide`). Chosen by measuring on the
+/// k_d for outlines in one frame of reference drawn over each other (two
+/// scales of one coastline, a glyph in two fonts: `outlines_overlap`).
+/// Chosen (with displacement in input coordinates, before the outlines were
+/// centred and scaled for it; a copy in place is unchanged by that) by
+/// measuring on the
 /// shared shapes: with it, an outline against its copy with every edge split
 /// at its midpoint pairs every vertex with itself (all 47 shapes of the pairs
 /// of ../shared/shapes/pairs.tsv up to 400 vertices, both ways; 9e3 is the

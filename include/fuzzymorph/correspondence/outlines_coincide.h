@@ -33,6 +33,13 @@
 //      but the five-pointed star turned by 5 degrees is also the star turned
 //      by -139, and does not.
 //
+// `outlines_overlap` is the looser verdict of conditions 1 and 3 alone:
+// drawn over each other, in place, but not necessarily close on average (a
+// glyph in two fonts, two icons drawn in one box). It is the rule by which
+// the morph pairs by position (`Position_rule::automatic`): on the 28
+// smaller shared pairs it holds for 16, and pairing them by position lowered
+// the default morph's median detour from 1.49 to 1.31 (doc/quality.md).
+//
 // Why these numbers (measured on the 31 pairs of ../shared/shapes/pairs.tsv
 // and the 53 shapes of its 28 smaller pairs turned, shifted and scaled; all
 // distances are fractions of D):
@@ -65,7 +72,7 @@
 // Cost: the Hausdorff distance, O((m + n) log(m + n)); the mean, only when
 // the Hausdorff distance passed, from 512 points of each boundary (equally
 // spaced by arc length) against every edge of the other, O(m + n); the turn
-// test, only when the mean passed, on both boundaries resampled to 128
+// test, also only when the Hausdorff distance passed, on both boundaries resampled to 128
 // points, 69 turns. About 0.03 s for the generalization pairs, 0.01 to 0.08 s
 // for the 1:10m pairs of 7,000 to 23,000 vertices, which the Hausdorff
 // distance settles (-O2).
@@ -103,8 +110,8 @@ constexpr double coincide_turned_mean_drop = 0.002;
 constexpr double coincide_least_turn_degrees = 10;
 
 /// The measures the rule decides on, all but `diagonal` as fractions of it.
-/// A measure the rule did not need is NaN (the mean when the Hausdorff
-/// distance already failed, the turn test when the mean did).
+/// A measure the rule did not need is NaN (the mean and the turn test when
+/// the Hausdorff distance already failed).
 struct Outline_coincidence {
   /// D: the larger of the two bounding-box diagonals, in input units.
   double diagonal = 0;
@@ -122,6 +129,9 @@ struct Outline_coincidence {
   bool turned = false;
   /// The verdict: all three conditions hold.
   bool coincide = false;
+  /// Conditions 1 and 3 hold: the outlines are drawn over each other, in
+  /// place (`outlines_overlap`).
+  bool overlap = false;
 };
 
 namespace internal {
@@ -270,16 +280,33 @@ inline Outline_coincidence outline_coincidence(const std::vector<std::array<doub
   if (!(diagonal > 0)) {
     // Two single places: they coincide when they are one.
     result.hausdorff_distance = hausdorff == 0 ? 0.0 : std::numeric_limits<double>::infinity();
-    result.coincide = hausdorff == 0;
+    result.coincide = result.overlap = hausdorff == 0;
     return result;
   }
   result.hausdorff_distance = hausdorff / diagonal;
   if (!(result.hausdorff_distance <= coincide_max_hausdorff_distance)) return result;
   result.mean_distance = internal::symmetric_mean_distance(source, target, 512) / diagonal;
-  if (!(result.mean_distance <= coincide_max_mean_distance)) return result;
   internal::turn_test(source, target, diagonal, result);
-  result.coincide = !result.turned;
+  result.overlap = !result.turned;
+  result.coincide = result.overlap && result.mean_distance <= coincide_max_mean_distance;
   return result;
+}
+
+/// True when the two rings are drawn over each other, in place: conditions 1
+/// and 3 of the header comment (no part of either farther than a quarter of
+/// the diagonal from the other, and not turned against each other), whatever
+/// their mean distance. Two scales of one coastline, a glyph in two fonts, two
+/// icons drawn in one box. The morph pairs such outlines by position as well
+/// as by shape (`Position_rule::automatic`).
+inline bool outlines_overlap(const std::vector<std::array<double, 2>>& source,
+                             const std::vector<std::array<double, 2>>& target) {
+  return outline_coincidence(source, target).overlap;
+}
+
+/// The same for two polygons (their vertices as given, in double).
+template <class K>
+bool outlines_overlap(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target) {
+  return outlines_overlap(internal::coincidence_ring(source), internal::coincidence_ring(target));
 }
 
 /// True when the two rings lie on each other (see the header comment): pair

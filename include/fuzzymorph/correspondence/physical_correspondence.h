@@ -45,14 +45,18 @@
 //     decided by an exact orientation predicate, its size in double;
 //   displacement (not in Sederberg and Greenwood; 0 unless k_d > 0): after
 //     either step, the distance between the two paired vertices P_k and Q_j
-//     in the input coordinates, the frame of reference both outlines share:
+//     once each outline is moved to have its area centroid at the origin and
+//     scaled to unit area (the input's axes kept: the frame of reference both
+//     outlines share, less where each is and how large):
 //       W_d = k_d |P_k - Q_j|^2 / ell^2,  ell = the mean of the two perimeters
-//     (in input units). With it the work knows where the outlines are: for two
-//     outlines that lie on each other (two scales of one coastline,
-//     `outlines_coincide`) the pairs stay where they are instead of drifting
-//     along the outline, which the shape terms alone allow wherever it
-//     stretches and bends a little less. It is invariant only to moving both
-//     outlines together (ell scales with them). Each pair costs the distance
+//     (in those units). With it the work knows where on the outline a vertex
+//     is: for two outlines drawn over each other (two scales of one
+//     coastline, a glyph in two fonts: `outlines_overlap`) the pairs stay
+//     where they are instead of drifting along the outline, which the shape
+//     terms alone allow wherever it stretches and bends a little less, and a
+//     moved or resized copy still pairs every vertex with its image. It is
+//     invariant to moving and scaling either outline, not to turning one
+//     against the other. Each pair costs the distance
 //     to its partner vertex, also in a run on one vertex that the morph then
 //     spreads along the edges next to it (`Collapse_rule::spread`): measured
 //     on the four generalization pairs of the shared shapes, the distance to
@@ -153,7 +157,8 @@ inline double physical_correspondence_cells(std::size_t m, std::size_t n, bool k
 
 /// Per vertex of a normalized ring: the length of the edge arriving at it as
 /// a fraction of the perimeter, and its turning angle in (-pi, pi]; and, for
-/// the displacement work, its input coordinates and the perimeter in them.
+/// the displacement work, its coordinates with the area centroid at the
+/// origin and unit area, and the perimeter in them.
 struct Physical_outline {
   std::vector<double> arriving_edge;
   std::vector<double> turn;
@@ -210,6 +215,26 @@ Physical_outline physical_outline(const CGAL::Polygon_2<K>& ring) {
     }
     result.turn[k] = turn;
     result.arriving_edge[k] /= perimeter;
+  }
+  // The displacement work's frame: the area centroid at the origin and unit
+  // area, so that moving or scaling either outline leaves it unchanged.
+  double area2 = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t q = k + 1 == n ? 0 : k + 1;
+    const double ax = x[k] - x[0], ay = y[k] - y[0], bx = x[q] - x[0], by = y[q] - y[0];
+    const double cross = ax * by - ay * bx;
+    area2 += cross;
+    cx += (ax + bx) * cross;
+    cy += (ay + by) * cross;
+  }
+  if (area2 != 0 && std::isfinite(area2)) {
+    const double ox = x[0] + cx / (3 * area2), oy = y[0] + cy / (3 * area2);
+    const double unit = 1 / std::sqrt(0.5 * std::abs(area2));
+    for (std::size_t k = 0; k < n; ++k) {
+      x[k] = (x[k] - ox) * unit;
+      y[k] = (y[k] - oy) * unit;
+    }
+    result.perimeter = perimeter * unit;
   }
   return result;
 }

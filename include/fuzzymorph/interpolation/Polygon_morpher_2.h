@@ -132,7 +132,7 @@ public:
       target_ = internal::normalize_named(target, "target");
       const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
       positional_ = options.position == Position_rule::always ||
-                    (options.position == Position_rule::automatic && outlines_coincide(source_.polygon, target_.polygon));
+                    (options.position == Position_rule::automatic && outlines_overlap(source_.polygon, target_.polygon));
       // The positional search bounds its starts and visits few of them, so
       // it stays fast up to the search's own limit.
       const double cells = internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value());
@@ -423,8 +423,11 @@ private:
     for (const Interpolation_method method : options_.fallback) {
       if (!last_resort && method == Interpolation_method::convex_combination && method != options_.method) continue;
       std::vector<Point> candidate;
+      const bool guided = method == Interpolation_method::convex_combination && method != options_.method;
       try {
-        candidate = in_between(method, t);
+        // The convex-combination fallback keeps the frame where it is an
+        // embedding and departs from it only around its folds.
+        candidate = guided ? convex_morph().ring_guided_by(t, guide_at(t, out)) : in_between(method, t);
       } catch (const std::exception&) {
         // A method that cannot be built here (a triangulation too large, or
         // failing at the limits of double) gives no frame: the frame stays
@@ -432,6 +435,7 @@ private:
         continue;
       }
       if (!is_valid_frame(candidate)) continue;
+      if (guided) return {std::move(candidate), true};
       // Placed where the frame it replaces is, so the vertex paths do not
       // jump to where the other method puts its frames; checked again, as
       // rounding can make a frame that nearly touches itself cross.
@@ -439,6 +443,13 @@ private:
       return {is_valid_frame(placed) ? std::move(placed) : std::move(candidate), true};
     }
     return {std::move(out), false};  // no method gives a valid frame here
+  }
+
+  /// The guide of the convex-combination fallback for the frame `ring` at t:
+  /// the ring, and with the rigid method its Steiner points as well.
+  std::vector<Point> guide_at(double t, const std::vector<Point>& ring) const {
+    if (options_.method != Interpolation_method::rigid || !rigid_) return ring;
+    return rigid_->positions_at(t);
   }
 
   /// `moving` turned and shifted onto `fixed`, in least squares over the

@@ -857,6 +857,54 @@ inline std::vector<double> mean_value_weights(const std::vector<Point>& position
   return weight;
 }
 
+/// The point of the kernel of a vertex's link (the points left of every link
+/// edge a -> b, the region where the vertex's triangles are all positive)
+/// nearest `p`, moved a tenth of the way towards the kernel's centroid so
+/// that it lies strictly inside; nullopt where the kernel is empty or too
+/// thin to hold a point in double.
+inline std::optional<Point> kernel_point_near(const Point& p, const std::vector<Edge>& link,
+                                              const std::vector<Point>& positions) {
+  double x0 = p[0], x1 = p[0], y0 = p[1], y1 = p[1];
+  for (const Edge& e : link)
+    for (const std::size_t u : e) {
+      x0 = std::min(x0, positions[u][0]), x1 = std::max(x1, positions[u][0]);
+      y0 = std::min(y0, positions[u][1]), y1 = std::max(y1, positions[u][1]);
+    }
+  std::vector<Point> region{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  for (const Edge& e : link) {
+    const Point a = positions[e[0]], b = positions[e[1]];
+    const auto side = [&](const Point& q) { return (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]); };
+    std::vector<Point> clipped;
+    for (std::size_t k = 0; k < region.size(); ++k) {
+      const Point& u = region[k];
+      const Point& w = region[(k + 1) % region.size()];
+      const double su = side(u), sw = side(w);
+      if (su > 0) clipped.push_back(u);
+      if ((su > 0) != (sw > 0) && su != sw) {
+        const double f = su / (su - sw);
+        clipped.push_back({u[0] + f * (w[0] - u[0]), u[1] + f * (w[1] - u[1])});
+      }
+    }
+    region = std::move(clipped);
+    if (region.size() < 3) return std::nullopt;
+  }
+  Point centroid{0, 0};
+  for (const Point& q : region) centroid = {centroid[0] + q[0], centroid[1] + q[1]};
+  centroid = {centroid[0] / static_cast<double>(region.size()), centroid[1] / static_cast<double>(region.size())};
+  Point nearest = centroid;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < region.size(); ++k) {
+    const Point& u = region[k];
+    const Point& w = region[(k + 1) % region.size()];
+    const double dx = w[0] - u[0], dy = w[1] - u[1], length2 = dx * dx + dy * dy;
+    const double f = length2 > 0 ? std::clamp(((p[0] - u[0]) * dx + (p[1] - u[1]) * dy) / length2, 0.0, 1.0) : 0.0;
+    const Point q{u[0] + f * dx, u[1] + f * dy};
+    const double d = std::hypot(q[0] - p[0], q[1] - p[1]);
+    if (d < best) best = d, nearest = q;
+  }
+  return Point{nearest[0] + 0.1 * (centroid[0] - nearest[0]), nearest[1] + 0.1 * (centroid[1] - nearest[1])};
+}
+
 }  // namespace convex_combination
 }  // namespace internal
 
@@ -938,40 +986,136 @@ public:
 
   /// Every vertex at t in [0, 1]: one sparse LU solve.
   std::vector<Point> positions_at(double t) const {
-    if (!(t >= 0 && t <= 1))
-      throw Invalid_argument_error("convex combination morph: t must be in [0, 1] (the weights are convex there)");
+    check_t(t);
+    std::vector<Point> out = boundary_at(t);
+    solve_interior(out, blended_weights(t), std::vector<char>(first_boundary_vertex(), 1));
+    return out;
+  }
+
+  /// The frame `guide` made an embedding: the controllable convex-combination
+  /// morph of V. Surazhsky and C. Gotsman (2001), with another morph's frame
+  /// at t as its guide. `guide` gives the first g positions (the n ring
+  /// points, optionally followed by the interior Steiner points), n <= g <=
+  /// `first_boundary_vertex()`. The vertices it leaves out are first placed
+  /// by the blended weights with the guided ones held. Then every interior
+  /// vertex whose triangles are all positive there (exact orientation) takes
+  /// its mean value weights in the guide. A folded vertex takes its mean
+  /// value weights at the point of its link's kernel nearest its guide
+  /// position (the region where its triangles would all be positive), or,
+  /// where that kernel is empty, the blended weights (1 - t) W0 + t W1.
+  /// These weights are positive and sum to 1. The frame is solved first for
+  /// the vertices near the folds, the others held at the guide, with the
+  /// region grown until every triangle is positive (exact), at the latest
+  /// for every interior vertex as in `positions_at`: then it is an embedding
+  /// by Floater's theorem (up to rounding) whatever the guide. Mean value
+  /// coordinates reproduce linear functions, so where the guide is an
+  /// embedding it is returned as it is, and where it folds the frame departs
+  /// from it around the folds.
+  std::vector<Point> positions_guided_by(double t, const std::vector<Point>& guide) const {
+    check_t(t);
     const std::size_t interior = first_boundary_vertex();
-    std::vector<Point> out(source_.size());
-    for (std::size_t v = interior; v < source_.size(); ++v) out[v] = source_[v];
-    // e moves on the right side: its x is the side's, exactly.
-    out[interior][1] = (1 - t) * source_[interior][1] + t * target_[interior][1];
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(column_.size() + interior);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(interior), 2);
+    if (guide.size() < n_ || guide.size() > interior)
+      throw Invalid_argument_error("convex combination morph: a guide of " + std::to_string(guide.size()) +
+                                   " points for " + std::to_string(n_) + " ring points and " +
+                                   std::to_string(interior - n_) + " Steiner points");
+    for (const Point& p : guide)
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+        throw Invalid_argument_error("convex combination morph: a guide point is not finite");
+    std::vector<Point> out = boundary_at(t);
+    std::copy(guide.begin(), guide.end(), out.begin());
+    const std::vector<double> blended = blended_weights(t);
+    std::vector<char> folded(source_.size(), 0);
+    const auto find_folds = [&] {
+      std::fill(folded.begin(), folded.end(), 0);
+      for (const Triangle& tri : triangles_)
+        if (internal::convex_combination::orientation(out[tri[0]], out[tri[1]], out[tri[2]]) != CGAL::POSITIVE)
+          for (const std::size_t v : tri) folded[v] = 1;
+    };
+    if (guide.size() < interior) {
+      std::vector<char> unguided(interior, 0);
+      std::fill(unguided.begin() + static_cast<std::ptrdiff_t>(guide.size()), unguided.end(), 1);
+      solve_interior(out, blended, unguided);
+    }
+    find_folds();
+    if (std::find(folded.begin(), folded.begin() + static_cast<std::ptrdiff_t>(interior), 1) ==
+        folded.begin() + static_cast<std::ptrdiff_t>(interior))
+      return out;  // the guide is an embedding
+    std::vector<double> weight =
+        internal::convex_combination::mean_value_weights(out, triangles_, interior, row_begin_, column_);
+    // A folded vertex: its mean value weights at the point of its link's
+    // kernel nearest its guide position, where the kernel is not empty.
+    std::vector<std::vector<Edge>> link(interior);
+    for (const Triangle& tri : triangles_)
+      for (int q = 0; q < 3; ++q)
+        if (tri[q] < interior && folded[tri[q]]) link[tri[q]].push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
     for (std::size_t v = 0; v < interior; ++v) {
-      const auto row = static_cast<Eigen::Index>(v);
-      entries.emplace_back(row, row, 1.0);
-      for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) {
-        const double w = (1 - t) * weight_source_[e] + t * weight_target_[e];
-        const std::size_t u = column_[e];
-        if (u < interior) {
-          entries.emplace_back(row, static_cast<Eigen::Index>(u), -w);
-        } else {
-          rhs(row, 0) += w * out[u][0];
-          rhs(row, 1) += w * out[u][1];
+      bool use_blended = false;
+      if (folded[v]) {
+        const std::optional<Point> moved = internal::convex_combination::kernel_point_near(out[v], link[v], out);
+        use_blended = !moved;
+        if (moved) {
+          const Point guided = out[v];
+          out[v] = *moved;
+          weight_row_at(v, out, link[v], weight);
+          out[v] = guided;
         }
       }
+      for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1] && !use_blended; ++e)
+        use_blended = !(weight[e] > 0) || !std::isfinite(weight[e]);
+      if (use_blended)
+        for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) weight[e] = blended[e];
     }
-    Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(interior), static_cast<Eigen::Index>(interior));
-    matrix.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
-    solver.analyzePattern(matrix);
-    solver.factorize(matrix);
-    if (solver.info() != Eigen::Success) throw Error("convex combination morph: the frame's system could not be factored");
-    const Eigen::MatrixXd solved = solver.solve(rhs);
+    // Solved first near the folds only, the rest held at the guide: the
+    // vertices within a radius of a folded vertex (first 1/256 of the box's
+    // diagonal), where the frame is still folded near a fold its radius
+    // doubled, until every triangle is positive (exact); at the latest over
+    // every interior vertex, where Floater's theorem holds. A fold mended
+    // locally leaves the rest of the frame where the guide has it.
+    const std::array<Point, 4> corners = box();
+    const double size = std::hypot(corners[2][0] - corners[0][0], corners[2][1] - corners[0][1]);
+    std::vector<std::size_t> folds;
     for (std::size_t v = 0; v < interior; ++v)
-      out[v] = {solved(static_cast<Eigen::Index>(v), 0), solved(static_cast<Eigen::Index>(v), 1)};
-    return out;
+      if (folded[v]) folds.push_back(v);
+    // Beyond this many distances the nearest fold is not worth finding: the
+    // whole frame is solved at once.
+    constexpr double most_distances = 5e7;
+    const bool local = static_cast<double>(folds.size()) * static_cast<double>(source_.size()) <= most_distances;
+    std::vector<std::size_t> nearest(source_.size(), 0);
+    std::vector<double> distance(source_.size(), local ? std::numeric_limits<double>::infinity() : 0.0);
+    for (std::size_t v = 0; local && v < source_.size(); ++v)
+      for (std::size_t f = 0; f < folds.size(); ++f) {
+        const double d = std::hypot(out[v][0] - out[folds[f]][0], out[v][1] - out[folds[f]][1]);
+        if (d < distance[v]) distance[v] = d, nearest[v] = f;
+      }
+    std::vector<double> radius(folds.size(), size / 256);
+    for (int round = 0;; ++round) {
+      if (round == 12) std::fill(radius.begin(), radius.end(), std::numeric_limits<double>::infinity());
+      std::vector<char> free(interior, 0);
+      bool whole = true;
+      for (std::size_t v = 0; v < interior; ++v) {
+        free[v] = distance[v] <= radius[nearest[v]];
+        whole = whole && free[v];
+      }
+      std::vector<Point> attempt = out;
+      solve_interior(attempt, weight, free);
+      if (whole) return attempt;
+      std::vector<char> grow(folds.size(), 0);
+      bool folded_still = false;
+      for (const Triangle& tri : triangles_)
+        if (internal::convex_combination::orientation(attempt[tri[0]], attempt[tri[1]], attempt[tri[2]]) !=
+            CGAL::POSITIVE)
+          for (const std::size_t v : tri) grow[nearest[v]] = 1, folded_still = true;
+      if (!folded_still) return attempt;
+      for (std::size_t f = 0; f < folds.size(); ++f)
+        if (grow[f]) radius[f] *= 2;
+    }
+  }
+
+  /// The n ring points of `positions_guided_by(t, guide)`.
+  std::vector<Point> ring_guided_by(double t, const std::vector<Point>& guide) const {
+    std::vector<Point> all = positions_guided_by(t, guide);
+    all.resize(n_);
+    return all;
   }
 
   /// The n ring points at t in [0, 1].
@@ -983,6 +1127,93 @@ public:
 
 private:
   using Kernel = internal::convex_combination::Kernel;
+  using Edge = internal::convex_combination::Edge;
+
+  static void check_t(double t) {
+    if (!(t >= 0 && t <= 1))
+      throw Invalid_argument_error("convex combination morph: t must be in [0, 1] (the weights are convex there)");
+  }
+
+  /// The boundary's positions at t (the corners stay, e moves along the
+  /// right side: its x is the side's, exactly); the interior left at the source.
+  std::vector<Point> boundary_at(double t) const {
+    const std::size_t interior = first_boundary_vertex();
+    std::vector<Point> out = source_;
+    out[interior][1] = (1 - t) * source_[interior][1] + t * target_[interior][1];
+    return out;
+  }
+
+  /// Vertex v's mean value weights (row v of `weight`) with v at
+  /// positions[v], over the triangles (v, a, b) of its link's edges.
+  void weight_row_at(std::size_t v, const std::vector<Point>& positions, const std::vector<Edge>& link,
+                     std::vector<double>& weight) const {
+    for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) weight[e] = 0;
+    const auto add = [&](std::size_t u, double w) {
+      const auto first = column_.begin() + static_cast<std::ptrdiff_t>(row_begin_[v]);
+      const auto last = column_.begin() + static_cast<std::ptrdiff_t>(row_begin_[v + 1]);
+      weight[static_cast<std::size_t>(std::lower_bound(first, last, u) - column_.begin())] += w;
+    };
+    for (const Edge& edge : link) {
+      const double ax = positions[edge[0]][0] - positions[v][0], ay = positions[edge[0]][1] - positions[v][1];
+      const double bx = positions[edge[1]][0] - positions[v][0], by = positions[edge[1]][1] - positions[v][1];
+      const double half_tangent = internal::convex_combination::half_angle_tangent(ax, ay, bx, by);
+      add(edge[0], half_tangent / std::hypot(ax, ay));
+      add(edge[1], half_tangent / std::hypot(bx, by));
+    }
+    double sum = 0;
+    for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) sum += weight[e];
+    for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) weight[e] /= sum;
+  }
+
+  bool all_triangles_positive(const std::vector<Point>& positions) const {
+    return std::all_of(triangles_.begin(), triangles_.end(), [&](const Triangle& tri) {
+      return internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) ==
+             CGAL::POSITIVE;
+    });
+  }
+
+  std::vector<double> blended_weights(double t) const {
+    std::vector<double> w(column_.size());
+    for (std::size_t e = 0; e < w.size(); ++e) w[e] = (1 - t) * weight_source_[e] + t * weight_target_[e];
+    return w;
+  }
+
+  /// Solves x_v = sum_u w_vu x_u for the interior vertices v marked `free`,
+  /// every other vertex held where `out` has it (one sparse LU).
+  void solve_interior(std::vector<Point>& out, const std::vector<double>& weight, const std::vector<char>& free) const {
+    const std::size_t interior = first_boundary_vertex();
+    std::vector<Eigen::Index> index(interior, -1);
+    Eigen::Index unknowns = 0;
+    for (std::size_t v = 0; v < interior; ++v)
+      if (free[v]) index[v] = unknowns++;
+    if (unknowns == 0) return;
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(column_.size() + static_cast<std::size_t>(unknowns));
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
+    for (std::size_t v = 0; v < interior; ++v) {
+      if (index[v] < 0) continue;
+      const Eigen::Index row = index[v];
+      entries.emplace_back(row, row, 1.0);
+      for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) {
+        const std::size_t u = column_[e];
+        if (u < interior && index[u] >= 0) {
+          entries.emplace_back(row, index[u], -weight[e]);
+        } else {
+          rhs(row, 0) += weight[e] * out[u][0];
+          rhs(row, 1) += weight[e] * out[u][1];
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> matrix(unknowns, unknowns);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> solver;
+    solver.analyzePattern(matrix);
+    solver.factorize(matrix);
+    if (solver.info() != Eigen::Success) throw Error("convex combination morph: the frame's system could not be factored");
+    const Eigen::MatrixXd solved = solver.solve(rhs);
+    for (std::size_t v = 0; v < interior; ++v)
+      if (index[v] >= 0) out[v] = {solved(index[v], 0), solved(index[v], 1)};
+  }
 
   static void check_rings(const std::vector<Point>& source, const std::vector<Point>& target) {
     if (source.size() != target.size())

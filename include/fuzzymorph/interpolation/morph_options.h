@@ -72,11 +72,13 @@ enum class Interpolation_method {
 /// Where the correspondence pairs vertices by where they are as well as by
 /// shape (`Physical_work_weights::displacement`).
 enum class Position_rule {
-  /// where the outlines lie on each other (`outlines_coincide`): two scales
-  /// of one coastline, an edited copy; elsewhere by shape alone (default)
+  /// where the outlines are drawn over each other and not turned
+  /// (`outlines_overlap`): two scales of one coastline, a glyph in two fonts,
+  /// two icons in one box; elsewhere by shape alone (default)
   automatic,
-  always,  ///< always (outlines drawn in one frame of reference)
-  never    ///< by shape alone: invariant to moving, turning and scaling either
+  /// always (outlines drawn in one frame of reference, turned or not)
+  always,
+  never  ///< by shape alone: invariant to moving, turning and scaling either
 };
 
 /// Which correspondence the morph uses.
