@@ -1109,6 +1109,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(rigid_on_a_rigid_motion_stays_rigid_with_exact_end
   Morph_options options;
   options.method = Interpolation_method::rigid;
   options.fallback.clear();
+  options.triangulation = Compatible_triangulation_options{};  // unrefined: no Steiner point needed
   const Polygon_morpher_2<K> morpher(to_polygon<K>(e), to_polygon<K>(moved), pairs, std::nullopt, options);
   BOOST_REQUIRE(morpher.triangulation() != nullptr);
   BOOST_TEST(morpher.triangulation()->steiner_points() == 0u);  // the source's triangulation fits a turned copy
@@ -1145,6 +1146,10 @@ BOOST_AUTO_TEST_CASE(rigid_on_an_affine_copy_is_the_interpolated_map_of_every_tr
   Morph_options options;
   options.method = Interpolation_method::rigid;
   options.fallback.clear();
+  // Unrefined: the refinement smooths its Steiner points in each embedding
+  // apart, by angles, which an affine map does not keep, so the triangles'
+  // maps would differ.
+  options.triangulation = Compatible_triangulation_options{};
   const Polygon_morpher_2<Epick> morpher(to_polygon<Epick>(e), to_polygon<Epick>(image), pairs, std::nullopt,
                                          options);
   const Polar_decomposition d = polar_decomposition(a);
@@ -1196,10 +1201,11 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(frame_validity)
 
 BOOST_AUTO_TEST_CASE(the_default_fallback_ends_in_a_morph_that_cannot_fold) {
-  // Z into S paired by shape: no frame of intrinsic, fuzzy-intrinsic or
-  // linear is valid at some t (2 invalid frames of 11 without the last
-  // entry); the convex-combination morph gives a valid one there. (Paired by
-  // position, as the default pairs these two, the other methods suffice.)
+  // Z into S paired by shape: the fuzzy frames cross themselves at some t,
+  // and no frame of intrinsic, fuzzy-intrinsic or linear is valid at some
+  // of them (2 invalid frames of 11 with the previous default's chain
+  // without its last entry); the convex-combination morph, the default
+  // fallback, gives valid ones there, as the end of that chain too.
   const auto z = load<Epick>("glyph_sans_Z");
   const auto s = load<Epick>("glyph_sans_S");
   std::vector<double> ts;
@@ -1211,8 +1217,14 @@ BOOST_AUTO_TEST_CASE(the_default_fallback_ends_in_a_morph_that_cannot_fold) {
   BOOST_REQUIRE((Morph_options{}.fallback.back() == Interpolation_method::convex_combination));
   const Frames_check before = check_frames(Polygon_morpher_2<Epick>(z, s, without), ts);
   const Frames_check after = check_frames(Polygon_morpher_2<Epick>(z, s, with), ts);
-  BOOST_TEST(before.invalid_count() > 0u);  // the case needs the last entry
+  BOOST_TEST(before.invalid_count() > 0u);  // the case needs the fallback
   BOOST_TEST(after.invalid_count() == 0u);
+  Morph_options chain = with;
+  chain.fallback = Morph_options::fallback_chain();
+  Morph_options chain_without = chain;
+  chain_without.fallback.pop_back();
+  BOOST_TEST(check_frames(Polygon_morpher_2<Epick>(z, s, chain_without), ts).invalid_count() > 0u);
+  BOOST_TEST(check_frames(Polygon_morpher_2<Epick>(z, s, chain), ts).invalid_count() == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(every_frame_of_the_convex_combination_morph_is_valid) {
@@ -1394,6 +1406,7 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_prefers_the_morph_with_valid_f
   const auto n = load<Epick>("glyph_sans_N");
   Morph_options by_shape;
   by_shape.position = Position_rule::never;
+  by_shape.fallback = Morph_options::fallback_chain();  // the choice as measured
   Morph_options physical = by_shape;
   physical.correspondence_method = Correspondence_method::physical;
   physical.fallback.pop_back();  // the convex-combination morph would repair them all

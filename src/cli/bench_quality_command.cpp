@@ -92,6 +92,12 @@ std::vector<Method> library_methods() {
           {"default, converging collapse", default_with([](Morph_options& o) { o.collapse = Collapse_rule::converge; })},
           {"default, intrinsic closed by lengths",
            default_with([](Morph_options& o) { o.intrinsic_closure = Intrinsic_closure::lengths; })},
+          {"default, fallback chain", default_with([](Morph_options& o) {
+             o.fallback = Morph_options::fallback_chain();
+             o.triangulation = Compatible_triangulation_options{};
+           })},
+          {"default, unrefined triangulation",
+           default_with([](Morph_options& o) { o.triangulation = Compatible_triangulation_options{}; })},
           {"default, least work over all starts",
            default_with([](Morph_options& o) { o.anchor_by_position = false; })},
           {"physical/rigid, shape only", default_with([](Morph_options& o) {

@@ -49,8 +49,8 @@ void Morph_method_arguments::add_to(CLI::App& command) {
       ->check(CLI::IsMember({"triple", "affine", "similarity"}));
   command.add_flag("--no-fallback", no_fallback,
                    "keep every frame of --method even where it is not a valid outline (by default such a\n"
-                   "frame is replaced by the first valid one of intrinsic, fuzzy-intrinsic, linear and\n"
-                   "convex-combination, which cannot fold)");
+                   "frame is replaced by the convex-combination morph guided by it, which cannot fold and\n"
+                   "departs from the frame only around its folds)");
   command.add_flag("--paper", paper,
                    "Zhang 1996 as printed: fuzzy correspondence, control triple, converging collapse, no\n"
                    "fallback (options given as well still apply)");

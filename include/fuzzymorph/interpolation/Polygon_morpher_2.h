@@ -175,8 +175,9 @@ public:
     std::optional<std::size_t> invalid_known;
     if (automatic && physical_) invalid_known = take_anchored_if_better(source, target);
     // Automatic: where the physical correspondence's morph has frames that
-    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one.
-    if (physical_ && automatic && !options.fallback.empty()) {
+    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one;
+    // not where it pairs by position, which the fuzzy one cannot.
+    if (physical_ && automatic && !options.fallback.empty() && !positional_) {
       const std::size_t invalid = invalid_known ? *invalid_known : invalid_sample_frames();
       if (invalid > 0) {
         Morph_options fuzzy = options;

@@ -87,8 +87,10 @@ enum class Correspondence_method {
   physical,  ///< least stretching and bending work (Sederberg and Greenwood 1992)
   /// physical where its search stays within `automatic_physical_max_cells`
   /// (a few seconds), fuzzy beyond; and fuzzy where the physical morph has
-  /// frames at t = 0.1, ..., 0.9 that are not valid outlines, fallback
-  /// included, and the fuzzy morph has fewer (default; doc/quality.md says
+  /// frames at t = 0.1, ..., 0.9 that are not valid outlines (after any
+  /// fallback but the convex-combination morph, which would mend them all),
+  /// and the fuzzy morph has fewer, unless the physical one pairs by
+  /// position (default; doc/quality.md says
   /// why). Within the physical search's size, the search (and that of the
   /// fuzzy candidate) is also run through pairs of vertices at the same
   /// place of both outlines (`internal::positional_anchors`): of the morphs
@@ -156,11 +158,14 @@ struct Morph_options {
   /// Methods tried in order at a t where `method` gives a frame that is not
   /// a valid outline (every in-between is then checked exactly, which costs
   /// O(n log n) a frame); the first valid one is used. Empty: no check.
-  /// The convex-combination morph, last, cannot fold: it is built (a
-  /// compatible triangulation of the outlines and of a box around them) only
-  /// where a frame needs it.
-  std::vector<Interpolation_method> fallback{Interpolation_method::intrinsic, Interpolation_method::fuzzy_intrinsic,
-                                             Interpolation_method::linear, Interpolation_method::convex_combination};
+  /// The default is the convex-combination morph alone, guided by the frame
+  /// it replaces (`Convex_combination_morph::positions_guided_by`): it cannot
+  /// fold, keeps the frame where the frame is an embedding and departs from
+  /// it only around its folds. It is built (a compatible triangulation of the
+  /// outlines and of a box around them) only where a frame needs it. The
+  /// chain of the previous default, tried in order, was intrinsic,
+  /// fuzzy-intrinsic, linear, convex combination (`fallback_chain()`).
+  std::vector<Interpolation_method> fallback{Interpolation_method::convex_combination};
   Smoothness_weights smoothness{};
   Matrix_blend blend = Matrix_blend::shoemake_duff;
   Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
@@ -175,8 +180,24 @@ struct Morph_options {
   /// lengths and angles: with lengths only, as published, short edges fold
   /// over and more of the shared pairs have invalid frames (doc/quality.md).
   Intrinsic_closure intrinsic_closure = Intrinsic_closure::lengths_and_angles;
-  /// How the rigid method triangulates the outlines.
-  Compatible_triangulation_options triangulation{};
+  /// How the rigid and convex-combination methods triangulate the outlines:
+  /// refined (triangles below 20 degrees split, up to one Steiner point per
+  /// ring point), since long thin triangles turn over in frames where the
+  /// outline does not (doc/quality.md).
+  Compatible_triangulation_options triangulation = refined_triangulation();
+
+  static Compatible_triangulation_options refined_triangulation() {
+    Compatible_triangulation_options o;
+    o.refine_below_degrees = 20;
+    o.refine_budget_fraction = 1;
+    return o;
+  }
+
+  /// The fallback of the previous default: the first valid frame of these.
+  static std::vector<Interpolation_method> fallback_chain() {
+    return {Interpolation_method::intrinsic, Interpolation_method::fuzzy_intrinsic, Interpolation_method::linear,
+            Interpolation_method::convex_combination};
+  }
 
   /// Zhang 1996 as printed: the fuzzy correspondence, T through the control
   /// triple of largest smooth_t, collapsed vertices converging, every frame

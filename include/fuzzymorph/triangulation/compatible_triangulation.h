@@ -482,7 +482,8 @@ inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_po
 inline Compatible_triangulation compatible_triangulation(const std::vector<std::array<double, 2>>& source,
                                                          const std::vector<std::array<double, 2>>& target,
                                                          const Compatible_triangulation_options& options = {}) {
-  return internal::compatible_triangulation(source, target, options, nullptr);
+  return internal::compatible_triangulation(source, target, options, nullptr,
+                                            {options.refine_below_degrees, options.refine_budget_fraction});
 }
 
 }  // namespace fuzzymorph

@@ -13,6 +13,14 @@ struct Compatible_triangulation_options {
   std::size_t max_steiner_points = 2'000'000;
   /// Edge flips and Steiner point smoothing after the construction.
   bool improve = true;
+  /// With `improve`: interior edges of triangles whose smallest angle (the
+  /// worse of the two embeddings) is below this many degrees are split at
+  /// their midpoints in both, then smoothed and flipped, in rounds; 0: none.
+  /// Finer triangles keep a morph's frames closer to the outlines' motion
+  /// where long thin ones would turn over.
+  double refine_below_degrees = 0;
+  /// At most this fraction of the ring's points (plus 16) are added so.
+  double refine_budget_fraction = 0.25;
 };
 
 }  // namespace fuzzymorph
