@@ -29,7 +29,7 @@ set_source_files_properties(correspondence_tests.cpp multipolygon_tests.cpp curv
 
 # One CTest entry per top-level suite, so failures are reported by topic.
 set(suites
-  wkt geojson svg_path svg_path_curves frame_writers outline_validation normalization
+  wkt geojson svg_path svg_path_curves frame_writers outline_validation simplicity normalization
   triangle_similarity_sim_t polygon_similarity_sim_p similarity_graph
   solvers solver_agreement invariance degenerate_outlines reference_cases bad_arguments
   physical_correspondence coincidence_rule

@@ -6,6 +6,7 @@
 #include <fuzzymorph/io/internal/bounded_read.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/polygon/internal/is_simple_ring.h>
 #include <fuzzymorph/polygon/normalize_outline.h>
 
 #include <boost/test/unit_test.hpp>
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -286,6 +288,270 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(outlines_beyond_the_range_of_the_arithmetic_are_re
       for (const auto& p : morph.polygon_at(t))
         BOOST_TEST((std::isfinite(CGAL::to_double(p.x())) && std::isfinite(CGAL::to_double(p.y()))), size << " " << t);
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// internal::is_simple_ring (the grid check_outline uses) against
+// CGAL::is_simple_2, whose verdict it must give on every ring: each ring is
+// decided three ways, by the default (the grid, or the sweep when the grid's
+// work would be too large), by the grid alone (no work bound) and by CGAL.
+namespace {
+
+struct Simplicity_tally {
+  std::size_t cases = 0, simple = 0, not_simple = 0, grid_decided = 0, swept = 0;
+};
+
+void report_simplicity(const std::string& what, const Simplicity_tally& t) {
+  BOOST_TEST_MESSAGE(what << ": " << t.cases << " rings, " << t.simple << " simple, " << t.not_simple
+                          << " not simple; the grid decided " << t.grid_decided << ", the sweep " << t.swept);
+}
+
+template <class P>
+void expect_cgal_verdict(const std::vector<typename P::Point_2>& q, Simplicity_tally& tally, const std::string& what) {
+  const bool expected = CGAL::is_simple_2(q.begin(), q.end(), P());
+  bool used_grid = false;
+  const bool by_default = internal::is_simple_ring<P>(q, internal::simple_ring_work_per_edge, &used_grid);
+  bool forced_grid = false;
+  const bool by_grid = internal::is_simple_ring<P>(q, std::size_t{1} << 40, &forced_grid);
+  BOOST_TEST(by_default == expected, what << ": CGAL " << expected << ", is_simple_ring " << by_default);
+  BOOST_TEST(by_grid == expected, what << ": CGAL " << expected << ", the grid alone " << by_grid);
+  BOOST_TEST(forced_grid, what);
+  ++tally.cases;
+  ++(expected ? tally.simple : tally.not_simple);
+  ++(used_grid ? tally.grid_decided : tally.swept);
+}
+
+template <class P>
+std::vector<typename P::Point_2> simplicity_points(const Ring& ring) {
+  std::vector<typename P::Point_2> q;
+  for (const auto& p : ring) q.emplace_back(p[0], p[1]);
+  return q;
+}
+
+/// `count` points evenly spaced by arc length along the closed ring.
+Ring simplicity_resampled(const Ring& ring, std::size_t count) {
+  const std::size_t n = ring.size();
+  std::vector<double> length(n + 1, 0.0);
+  for (std::size_t k = 0; k < n; ++k)
+    length[k + 1] = length[k] + std::hypot(ring[(k + 1) % n][0] - ring[k][0], ring[(k + 1) % n][1] - ring[k][1]);
+  Ring out;
+  std::size_t edge = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double at = length[n] * static_cast<double>(j) / static_cast<double>(count);
+    while (edge + 1 < n && length[edge + 1] < at) ++edge;
+    const double span = length[edge + 1] - length[edge];
+    const double f = span > 0 ? (at - length[edge]) / span : 0.0;
+    const auto& a = ring[edge];
+    const auto& b = ring[(edge + 1) % n];
+    out.push_back({a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])});
+  }
+  return out;
+}
+
+/// A sawtooth of `teeth` teeth of height 1 over [0, 1] closed by a base at
+/// y = -1: simple, and every tooth edge spans the whole height of the box.
+Ring sawtooth(std::size_t teeth) {
+  Ring ring;
+  const double step = 1.0 / static_cast<double>(2 * teeth);
+  for (std::size_t k = 0; k <= 2 * teeth; ++k) ring.push_back({static_cast<double>(k) * step, k % 2 == 0 ? 0.0 : 1.0});
+  ring.push_back({1, -1});
+  ring.push_back({0, -1});
+  return ring;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(simplicity)
+
+BOOST_AUTO_TEST_CASE(small_integer_rings_agree_with_cgal) {
+  // Coordinates 0..5 and 0..8, 3 to 12 vertices: collinear overlaps, vertices
+  // on other edges, repeated and consecutive equal points, doubling back.
+  std::mt19937 random(20261218);
+  Simplicity_tally tally, exact;
+  const std::size_t count = 30000;
+  for (std::size_t c = 0; c < count; ++c) {
+    const int range = c % 2 == 0 ? 6 : 9;
+    const std::size_t n = 3 + random() % 10;
+    Ring ring;
+    for (std::size_t k = 0; k < n; ++k)
+      ring.push_back({static_cast<double>(random() % range), static_cast<double>(random() % range)});
+    const std::string what = "ring " + std::to_string(c);
+    expect_cgal_verdict<Epick>(simplicity_points<Epick>(ring), tally, what);
+    if (c % 10 == 0) {
+      expect_cgal_verdict<Epeck>(simplicity_points<Epeck>(ring), exact, what + " (Epeck)");
+      expect_cgal_verdict<Cartesian_rational>(simplicity_points<Cartesian_rational>(ring), exact, what + " (rational)");
+    }
+  }
+  report_simplicity("small integer rings, Epick", tally);
+  report_simplicity("small integer rings, Epeck and rational", exact);
+  BOOST_TEST(tally.cases == count);
+  BOOST_TEST(exact.cases == 2 * count / 10);
+  // Not vacuous: both verdicts, both often, and decided by the grid.
+  BOOST_TEST(tally.simple > count / 20, tally.simple);
+  BOOST_TEST(tally.not_simple > count / 2, tally.not_simple);
+  BOOST_TEST(exact.simple > 0u);
+  BOOST_TEST(exact.not_simple > 0u);
+  BOOST_TEST(tally.grid_decided > count / 2, tally.grid_decided);
+}
+
+BOOST_AUTO_TEST_CASE(star_polygons_and_one_vertex_moved) {
+  // Star-shaped rings are simple by construction. Moving a vertex to radius
+  // 2 on the opposite side (the star reaches 1.6) makes its edges run
+  // through the middle and leave through the far boundary (a crossing);
+  // moving it onto the opposite vertex pinches the ring.
+  std::mt19937 random(7);
+  Simplicity_tally tally, exact;
+  std::size_t built = 0;
+  for (const std::size_t n : {50u, 51u, 200u, 999u, 1000u, 3000u}) {
+    for (int copy = 0; copy < 4; ++copy) {
+      const Ring star = random_star_polygon(n, random);
+      const std::size_t k = random() % n, opposite = (k + n / 2) % n;
+      Ring crossing = star;
+      const double outside = -2.0 / std::hypot(star[k][0], star[k][1]);  // radius 2, beyond the 1.6 of the star
+      crossing[k] = {outside * star[k][0], outside * star[k][1]};
+      Ring pinched = star;
+      pinched[k] = star[opposite];
+      const std::string what = std::to_string(n) + " vertices, copy " + std::to_string(copy);
+      for (const auto& [ring, simple] : {std::pair{star, true}, std::pair{crossing, false}, std::pair{pinched, false}}) {
+        const auto q = simplicity_points<Epick>(ring);
+        BOOST_TEST(CGAL::is_simple_2(q.begin(), q.end(), Epick()) == simple, what);
+        expect_cgal_verdict<Epick>(q, tally, what);
+        if (copy == 0 && n <= 1000) expect_cgal_verdict<Epeck>(simplicity_points<Epeck>(ring), exact, what + " (Epeck)");
+        ++built;
+      }
+    }
+  }
+  report_simplicity("star polygons, Epick", tally);
+  report_simplicity("star polygons, Epeck", exact);
+  BOOST_TEST(tally.cases == built);
+  BOOST_TEST(tally.cases == 6u * 4u * 3u);
+  BOOST_TEST(tally.simple == 6u * 4u);
+  BOOST_TEST(tally.not_simple == 6u * 4u * 2u);
+  BOOST_TEST(exact.cases == 5u * 3u);
+}
+
+BOOST_AUTO_TEST_CASE(shared_shapes_and_their_linear_in_betweens) {
+  // The shapes of test/data as they are, then resampled to 256 points and
+  // blended linearly two by two (point j with point j): many in-betweens
+  // fold over themselves, the rest are simple.
+  const std::vector<std::string> names = {
+      "country_iceland_110m", "country_italy_10m", "country_italy_110m", "country_japan_honshu_10m",
+      "country_japan_honshu_110m", "glyph_sans_E", "glyph_sans_F", "glyph_sans_L", "glyph_sans_M", "glyph_sans_N",
+      "glyph_sans_S", "glyph_sans_T", "glyph_sans_V", "glyph_sans_W", "glyph_sans_Z", "glyph_serif_E",
+      "icon_bison", "icon_chicken", "icon_cow", "icon_deer", "icon_rooster", "prim_hexagon", "prim_pentagon",
+      "prim_square", "prim_star5", "prim_triangle", "state_colorado", "state_wyoming"};
+  Simplicity_tally shapes, blends;
+  std::vector<Ring> resampled;
+  for (const std::string& name : names) {
+    const Ring ring = load_ring(name);
+    expect_cgal_verdict<Epick>(simplicity_points<Epick>(ring), shapes, name);
+    resampled.push_back(simplicity_resampled(ring, 256));
+  }
+  BOOST_TEST(shapes.cases == names.size());
+  BOOST_TEST(shapes.simple == names.size());
+  for (std::size_t a = 0; a < names.size(); ++a) {
+    for (std::size_t b = a + 1; b < names.size(); ++b) {
+      for (const double t : {0.25, 0.5, 0.75}) {
+        Ring blend;
+        for (std::size_t j = 0; j < 256; ++j)
+          blend.push_back({(1 - t) * resampled[a][j][0] + t * resampled[b][j][0],
+                           (1 - t) * resampled[a][j][1] + t * resampled[b][j][1]});
+        expect_cgal_verdict<Epick>(simplicity_points<Epick>(blend), blends, names[a] + " to " + names[b]);
+      }
+    }
+  }
+  report_simplicity("shared shapes", shapes);
+  report_simplicity("linear in-betweens of the shared shapes", blends);
+  BOOST_TEST(blends.cases == names.size() * (names.size() - 1) / 2 * 3);
+  BOOST_TEST(blends.simple > 0u);
+  BOOST_TEST(blends.not_simple > 0u);
+  BOOST_TEST(blends.grid_decided > blends.cases / 2, blends.grid_decided);
+}
+
+BOOST_AUTO_TEST_CASE(rings_the_grid_leaves_to_the_sweep) {
+  // Every edge of a sawtooth crosses the whole box: with 2,000 teeth all
+  // edges share every cell, the pairs exceed the bound and the sweep decides;
+  // with 4 teeth the grid still does. A tooth pushed over its neighbours
+  // crosses them. Then a zigzag of 400 long edges over 4,000 short ones
+  // (edges across many cells): the sweep again.
+  Simplicity_tally tally;
+  for (const std::size_t teeth : {4u, 2000u}) {
+    const Ring ring = sawtooth(teeth);
+    Ring crossed = ring;
+    crossed[3][0] += 3.0 / static_cast<double>(2 * teeth);
+    for (const Ring& r : {ring, crossed}) {
+      const auto q = simplicity_points<Epick>(r);
+      bool used_grid = true;
+      internal::is_simple_ring<Epick>(q, internal::simple_ring_work_per_edge, &used_grid);
+      BOOST_TEST(used_grid == (teeth == 4), teeth << " teeth");
+      expect_cgal_verdict<Epick>(q, tally, std::to_string(teeth) + " teeth");
+    }
+  }
+  // Many short edges along the bottom (y in [-1, 0]), long zigzag edges
+  // above (y in [1, 1000]).
+  Ring zigzag;
+  for (std::size_t k = 0; k <= 4000; ++k)
+    zigzag.push_back({static_cast<double>(k) / 4, k % 2 == 0 ? 0.0 : -1.0});
+  for (std::size_t k = 0; k <= 400; ++k)
+    zigzag.push_back({1000 - static_cast<double>(k) * 2.5, k % 2 == 0 ? 1000.0 : 1.0});
+  Ring zigzag_crossed = zigzag;
+  zigzag_crossed[4001 + 200][1] = -0.5;  // a long edge down through the short ones
+  for (const Ring& r : {zigzag, zigzag_crossed}) {
+    const auto q = simplicity_points<Epick>(r);
+    bool used_grid = true;
+    internal::is_simple_ring<Epick>(q, internal::simple_ring_work_per_edge, &used_grid);
+    BOOST_TEST(!used_grid);
+    expect_cgal_verdict<Epick>(q, tally, "zigzag");
+  }
+  // One long edge, the diameter closing 2,000 short ones along a half
+  // circle (the grid copes: its cells are capped at about 2n), and the same
+  // with one arc vertex pulled below the diameter.
+  Ring half_disc;
+  for (std::size_t k = 0; k <= 2000; ++k) {
+    const double angle = M_PI * static_cast<double>(k) / 2000;
+    half_disc.push_back({std::cos(angle), std::sin(angle)});
+  }
+  Ring half_disc_crossed = half_disc;
+  half_disc_crossed[1000][1] = -0.5;
+  for (const Ring& r : {half_disc, half_disc_crossed})
+    expect_cgal_verdict<Epick>(simplicity_points<Epick>(r), tally, "half disc");
+  // The default bound never uses the grid with no work allowed.
+  bool used_grid = true;
+  const auto square = simplicity_points<Epick>({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  BOOST_TEST(internal::is_simple_ring<Epick>(square, 0, &used_grid));
+  BOOST_TEST(!used_grid);
+  report_simplicity("sawtooth, zigzag and half disc", tally);
+  BOOST_TEST(tally.cases == 8u);
+  BOOST_TEST(tally.simple == 4u);
+  BOOST_TEST(tally.not_simple == 4u);
+  BOOST_TEST(tally.swept == 4u, tally.swept);
+}
+
+BOOST_AUTO_TEST_CASE(check_outline_gives_the_verdict_of_cgal_on_the_distinct_vertices) {
+  // Through the public check: consecutive duplicates merged, collinear rings
+  // refused first, the rest not simple exactly when CGAL says so.
+  std::mt19937 random(3);
+  std::size_t compared = 0, valid = 0, not_simple = 0;
+  for (std::size_t c = 0; c < 5000; ++c) {
+    Ring ring;
+    const std::size_t n = 4 + random() % 8;
+    for (std::size_t k = 0; k < n; ++k)
+      ring.push_back({static_cast<double>(random() % 7), static_cast<double>(random() % 7)});
+    const auto polygon = to_polygon<Epick>(ring);
+    const Outline_check check = check_outline(polygon);
+    if (check.defect != Outline_defect::none && check.defect != Outline_defect::not_simple) continue;
+    std::vector<Epick::Point_2> q;
+    for (const std::size_t k : internal::distinct_vertex_indices(polygon)) q.push_back(polygon[k]);
+    BOOST_TEST(check.is_valid() == CGAL::is_simple_2(q.begin(), q.end(), Epick()), "ring " << c);
+    ++compared;
+    ++(check.is_valid() ? valid : not_simple);
+  }
+  BOOST_TEST_MESSAGE("check_outline: " << compared << " rings compared, " << valid << " valid, " << not_simple
+                                       << " not simple");
+  BOOST_TEST(compared > 2000u, compared);
+  BOOST_TEST(valid > 0u);
+  BOOST_TEST(not_simple > 0u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -263,6 +263,16 @@ int main(int argc, char** argv) {
     against("setup", "rigid/setup/" + n, "default/setup/" + n, 1.0);
     against("100 frames checked", "rigid/100_frames/checked/" + n, "default/100_frames/checked/" + n, 0.05);
     against("100 frames unchecked", "rigid/100_frames/unchecked/" + n, "default/100_frames/unchecked/" + n, 0.05);
+    // The simplicity test of check_outline against CGAL's sweep on the same
+    // 100 frames (rigid_benchmark.cpp).
+    for (const char* method : {"rigid", "default"}) {
+      const std::string sweep = "simplicity/" + std::string(method) + "/cgal_is_simple_2/" + n;
+      const std::string grid = "simplicity/" + std::string(method) + "/is_simple_ring/" + n;
+      if (cpu.count(sweep) && cpu.count(grid))
+        std::printf("%-60s %10.2f  (CPU %.2f ms against %.2f ms)\n",
+                    ("CGAL::is_simple_2 / is_simple_ring, " + std::string(method) + " frames, " + n).c_str(),
+                    cpu.at(sweep) / cpu.at(grid), cpu.at(sweep) * 1e3, cpu.at(grid) * 1e3);
+    }
   }
   ::benchmark::Shutdown();
 }

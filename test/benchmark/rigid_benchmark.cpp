@@ -15,6 +15,8 @@
 #include <fuzzymorph/interpolation/Polygon_morpher_2.h>
 #include <fuzzymorph/interpolation/rigid_interpolation.h>
 #include <fuzzymorph/polygon/check_outline.h>
+#include <fuzzymorph/polygon/internal/distinct_vertices.h>
+#include <fuzzymorph/polygon/internal/is_simple_ring.h>
 #include <fuzzymorph/triangulation/compatible_triangulation.h>
 
 #include <benchmark/benchmark.h>
@@ -175,6 +177,26 @@ void checks(::benchmark::State& state, const std::string& name, bool rigid) {
   state.counters["invalid_frames"] = static_cast<double>(invalid_frames(name, rigid));
 }
 
+// The simplicity test alone, on the distinct vertices of the 100 unchecked
+// frames (what `check_outline` hands it): CGAL's sweep (`CGAL::is_simple_2`,
+// the baseline) against `internal::is_simple_ring`, in the same run.
+void simplicity(::benchmark::State& state, const std::string& name, bool rigid, bool grid) {
+  std::vector<std::vector<Kernel::Point_2>> rings;
+  for (const auto& polygon : unchecked_frames(name, rigid)) {
+    std::vector<Kernel::Point_2> q;
+    for (const std::size_t k : internal::distinct_vertex_indices(polygon)) q.push_back(polygon[k]);
+    rings.push_back(std::move(q));
+  }
+  std::size_t simple = 0;
+  for (auto _ : state) {
+    simple = 0;
+    for (const auto& q : rings)
+      simple += (grid ? internal::is_simple_ring<Kernel>(q) : CGAL::is_simple_2(q.begin(), q.end(), Kernel())) ? 1 : 0;
+    ::benchmark::DoNotOptimize(simple);
+  }
+  state.counters["simple_frames"] = static_cast<double>(simple);
+}
+
 // The interpolator alone: Rigid_interpolation::positions_at, Steiner points
 // included, no morpher around it.
 void interpolator_frames(::benchmark::State& state, const std::string& name) {
@@ -203,6 +225,13 @@ void register_case(const std::string& name) {
       ->Unit(ms);
   ::benchmark::RegisterBenchmark(("rigid/100_checks/" + name).c_str(), checks, name, true)->Unit(ms);
   ::benchmark::RegisterBenchmark(("default/100_checks/" + name).c_str(), checks, name, false)->Unit(ms);
+  for (const bool rigid : {true, false})
+    for (const bool grid : {false, true})
+      ::benchmark::RegisterBenchmark(("simplicity/" + std::string(rigid ? "rigid/" : "default/") +
+                                      (grid ? "is_simple_ring/" : "cgal_is_simple_2/") + name)
+                                         .c_str(),
+                                     simplicity, name, rigid, grid)
+          ->Unit(ms);
 }
 
 // Registered at start-up, like BENCHMARK; the data are read on first use.

@@ -12,8 +12,9 @@
 // type is exact, on Epick (same double values) when it is a floating-point
 // type. Vertex and edge numbers in the result are input indices.
 //
-// Kernel requirements: `Point_2`, `Segment_2`, `Collinear_2`, `Do_intersect_2`
-// (segments), `Collinear_are_ordered_along_line_2`, and `FT` convertible with
+// Kernel requirements: `Point_2` (with `bbox()`), `Segment_2`, `Collinear_2`,
+// `Orientation_2`, `Compare_xy_2`, `Less_xy_2`, `Do_intersect_2` (segments),
+// `Collinear_are_ordered_along_line_2`, and `FT` convertible with
 // `CGAL::to_double`.
 #ifndef FUZZYMORPH_POLYGON_CHECK_OUTLINE_H
 #define FUZZYMORPH_POLYGON_CHECK_OUTLINE_H
@@ -21,6 +22,7 @@
 #include <fuzzymorph/exceptions.h>
 #include <fuzzymorph/internal/format_number.h>
 #include <fuzzymorph/polygon/internal/distinct_vertices.h>
+#include <fuzzymorph/polygon/internal/is_simple_ring.h>
 #include <fuzzymorph/polygon/internal/predicate_kernel.h>
 
 #include <CGAL/Polygon_2.h>
@@ -183,7 +185,7 @@ Outline_check outline_verdict(const CGAL::Polygon_2<K>& polygon, bool locate) {
                     " distinct vertices lie on one line";
     return result;
   }
-  if (CGAL::is_simple_2(q.begin(), q.end(), P())) return result;
+  if (internal::is_simple_ring<P>(q)) return result;
 
   result.defect = Outline_defect::not_simple;
   const auto edges = locate ? internal::find_meeting_edges<P>(q) : std::nullopt;
