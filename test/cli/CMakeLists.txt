@@ -122,7 +122,7 @@ cli_test(morph_paper_options EXIT 0 ARGS morph ${E} ${F} --frames 4 --paper --ma
 cli_test(morph_explain EXIT 0 ARGS morph ${E} ${F} --explain --paper
   STDOUT "\"collapse\": \"converge\".*\"control_triple\".*\"rule\": \"smoothness\".*\"smooth_t\".*\"correspondence\": \"fuzzy\".*\"decomposition\".*\"theta_degrees\".*\"fallback\": \\[\\].*\"similarity\".*\"transformation\": \"triple\"")
 cli_test(morph_explain_default EXIT 0 ARGS morph ${E} ${F} --explain
-  STDOUT "\"collapse\": \"spread\".*\"rule\": \"none \\(T fitted to all pairs\\)\".*\"correspondence\": \"physical\".*\"fallback\": \\[.*\"intrinsic\",.*\"fuzzy-intrinsic\",.*\"linear\".*\"transformation\": \"affine\"")
+  STDOUT "\"collapse\": \"spread\".*\"rule\": \"none \\(T fitted to all pairs\\)\".*\"correspondence\": \"physical\".*\"fallback\": \\[[ \n]*\"convex-combination\"[ \n]*\\].*\"transformation\": \"affine\"")
 cli_test(morph_explain_paper_with_a_change EXIT 0 ARGS morph ${E} ${F} --explain --paper --method fuzzy-intrinsic --no-fallback
   STDOUT "\"correspondence\": \"fuzzy\".*\"method\": \"fuzzy-intrinsic\".*\"transformation\": \"triple\"")
 cli_test(morph_help EXIT 0 ARGS morph --help STDOUT "--frames.*--matrix-blend.*--explain")

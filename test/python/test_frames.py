@@ -56,7 +56,7 @@ def test_explain_has_the_cli_fields_and_reflects_the_options():
     assert set(default) == EXPLAIN_KEYS
     assert default["transformation"] == "affine" and default["collapse"] == "spread"
     assert default["control_triple"] == {"rule": "none (T fitted to all pairs)"}
-    assert default["fallback"] == ["intrinsic", "fuzzy-intrinsic", "linear", "convex-combination"]
+    assert default["fallback"] == ["convex-combination"]
     paper = fuzzymorph.morph(e, f, paper=True).explain()
     assert set(paper) == EXPLAIN_KEYS
     assert (paper["correspondence"], paper["transformation"], paper["collapse"], paper["fallback"]) == (
