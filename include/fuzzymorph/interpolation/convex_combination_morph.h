@@ -826,6 +826,14 @@ inline double half_angle_tangent(double ax, double ay, double bx, double by) {
   return dot >= 0 ? 1e-100 : 1e100;
 }
 
+/// One incident triangle (v, a, b)'s share of v's mean value weights, to a
+/// and to b: tan(angle at v / 2) / |a - v| and / |b - v| (not normalised).
+inline std::array<double, 2> mean_value_terms(const Point& v, const Point& a, const Point& b) {
+  const double ax = a[0] - v[0], ay = a[1] - v[1], bx = b[0] - v[0], by = b[1] - v[1];
+  const double half_tangent = half_angle_tangent(ax, ay, bx, by);
+  return {half_tangent / std::hypot(ax, ay), half_tangent / std::hypot(bx, by)};
+}
+
 /// Mean value weights of every interior vertex (Floater 2003): per incident
 /// triangle (v, a, b), tan(angle at v / 2) / |a - v| to a and likewise to b,
 /// normalised.
@@ -843,11 +851,9 @@ inline std::vector<double> mean_value_weights(const std::vector<Point>& position
     for (int q = 0; q < 3; ++q) {
       const std::size_t v = t[q], a = t[(q + 1) % 3], b = t[(q + 2) % 3];
       if (v >= interior) continue;
-      const double ax = positions[a][0] - positions[v][0], ay = positions[a][1] - positions[v][1];
-      const double bx = positions[b][0] - positions[v][0], by = positions[b][1] - positions[v][1];
-      const double half_tangent = half_angle_tangent(ax, ay, bx, by);
-      add(v, a, half_tangent / std::hypot(ax, ay));
-      add(v, b, half_tangent / std::hypot(bx, by));
+      const std::array<double, 2> w = mean_value_terms(positions[v], positions[a], positions[b]);
+      add(v, a, w[0]);
+      add(v, b, w[1]);
     }
   for (std::size_t v = 0; v < interior; ++v) {
     double sum = 0;
@@ -1024,19 +1030,15 @@ public:
     std::vector<Point> out = boundary_at(t);
     std::copy(guide.begin(), guide.end(), out.begin());
     const std::vector<double> blended = blended_weights(t);
-    std::vector<char> folded(source_.size(), 0);
-    const auto find_folds = [&] {
-      std::fill(folded.begin(), folded.end(), 0);
-      for (const Triangle& tri : triangles_)
-        if (internal::convex_combination::orientation(out[tri[0]], out[tri[1]], out[tri[2]]) != CGAL::POSITIVE)
-          for (const std::size_t v : tri) folded[v] = 1;
-    };
     if (guide.size() < interior) {
       std::vector<char> unguided(interior, 0);
       std::fill(unguided.begin() + static_cast<std::ptrdiff_t>(guide.size()), unguided.end(), 1);
       solve_interior(out, blended, unguided);
     }
-    find_folds();
+    std::vector<char> folded(source_.size(), 0);
+    for (const Triangle& tri : triangles_)
+      if (internal::convex_combination::orientation(out[tri[0]], out[tri[1]], out[tri[2]]) != CGAL::POSITIVE)
+        for (const std::size_t v : tri) folded[v] = 1;
     if (std::find(folded.begin(), folded.begin() + static_cast<std::ptrdiff_t>(interior), 1) ==
         folded.begin() + static_cast<std::ptrdiff_t>(interior))
       return out;  // the guide is an embedding
@@ -1154,11 +1156,10 @@ private:
       weight[static_cast<std::size_t>(std::lower_bound(first, last, u) - column_.begin())] += w;
     };
     for (const Edge& edge : link) {
-      const double ax = positions[edge[0]][0] - positions[v][0], ay = positions[edge[0]][1] - positions[v][1];
-      const double bx = positions[edge[1]][0] - positions[v][0], by = positions[edge[1]][1] - positions[v][1];
-      const double half_tangent = internal::convex_combination::half_angle_tangent(ax, ay, bx, by);
-      add(edge[0], half_tangent / std::hypot(ax, ay));
-      add(edge[1], half_tangent / std::hypot(bx, by));
+      const std::array<double, 2> w =
+          internal::convex_combination::mean_value_terms(positions[v], positions[edge[0]], positions[edge[1]]);
+      add(edge[0], w[0]);
+      add(edge[1], w[1]);
     }
     double sum = 0;
     for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) sum += weight[e];
