@@ -640,6 +640,10 @@ bool is_counter_clockwise(const Ring& ring) {
   return polygon.orientation() == CGAL::COUNTERCLOCKWISE;
 }
 
+CGAL::Orientation orientation_of(const Point& a, const Point& b, const Point& c) {
+  return CGAL::orientation(Epick::Point_2(a[0], a[1]), Epick::Point_2(b[0], b[1]), Epick::Point_2(c[0], c[1]));
+}
+
 // Frames of the linear vertex morph at t = 0.05, ..., 0.95 that are not simple.
 int linear_folds(const Ring& source, const Ring& target) {
   int folds = 0;
@@ -795,6 +799,48 @@ BOOST_AUTO_TEST_CASE(a_folding_guide_is_made_an_embedding_and_kept_away_from_its
     departed += ring != guide;
   }
   BOOST_TEST(departed > 0u);  // the guide folds, so some frames leave it
+}
+
+BOOST_AUTO_TEST_CASE(a_fold_one_vertex_can_mend_moves_that_vertex_alone) {
+  // An embedding with one vertex reflected across the far edge of one of its
+  // triangles: that triangle turns over, and the vertex's old place shows
+  // its link's kernel is not empty. The guided frame is mended by moving
+  // vertices of that star alone (each into its link's kernel) and leaves
+  // every other vertex exactly where the guide has it.
+  const ccm::Ring source = ccm::hinged_arm(0, 0), target = ccm::hinged_arm(150, 50);
+  const Convex_combination_morph morph(source, target);
+  const double t = 0.4;
+  const std::vector<Point> own = morph.positions_at(t);
+  const std::size_t interior = morph.first_boundary_vertex();
+  for (const std::size_t v : {std::size_t{3}, morph.ring_size() / 2, interior - 1}) {
+    std::vector<Point> guide(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(interior));
+    const auto tri = *std::find_if(morph.triangles().begin(), morph.triangles().end(),
+                                   [&](const auto& tr) { return std::find(tr.begin(), tr.end(), v) != tr.end(); });
+    const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+    const Point a = own[tri[(q + 1) % 3]], b = own[tri[(q + 2) % 3]];
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    const double f = ((own[v][0] - a[0]) * dx + (own[v][1] - a[1]) * dy) / (dx * dx + dy * dy);
+    const Point foot{a[0] + f * dx, a[1] + f * dy};
+    guide[v] = {2 * foot[0] - own[v][0], 2 * foot[1] - own[v][1]};
+    BOOST_REQUIRE(ccm::orientation_of(guide[v], a, b) == CGAL::RIGHT_TURN);
+    const std::vector<Point> frame = morph.positions_guided_by(t, guide);
+    std::size_t bad = 0;
+    for (const auto& tr : morph.triangles())
+      bad += ccm::orientation_of(frame[tr[0]], frame[tr[1]], frame[tr[2]]) != CGAL::LEFT_TURN;
+    BOOST_TEST(bad == 0u, "vertex " << v << ": " << bad << " triangles not positive");
+    // Moved: the vertex or some of its neighbours (a neighbour's move may be
+    // the shorter one), nothing else.
+    std::vector<char> near(interior, 0);
+    for (const auto& tr : morph.triangles())
+      if (std::find(tr.begin(), tr.end(), v) != tr.end())
+        for (const std::size_t u : tr)
+          if (u < interior) near[u] = 1;
+    std::size_t moved = 0, others_moved = 0;
+    for (std::size_t u = 0; u < interior; ++u)
+      if (frame[u] != guide[u]) ++(near[u] ? moved : others_moved);
+    BOOST_TEST(moved >= 1u, "vertex " << v);
+    BOOST_TEST(others_moved == 0u, "vertex " << v << ": " << others_moved << " vertices beyond its star moved");
+  }
 }
 
 BOOST_AUTO_TEST_CASE(keeps_the_interior_triangulation) {

@@ -1003,7 +1003,13 @@ public:
   /// at t as its guide. `guide` gives the first g positions (the n ring
   /// points, optionally followed by the interior Steiner points), n <= g <=
   /// `first_boundary_vertex()`. The vertices it leaves out are first placed
-  /// by the blended weights with the guided ones held. Then every interior
+  /// by the blended weights with the guided ones held. A fold that moving one
+  /// vertex can mend is mended so: each folded vertex, in turn, goes to the
+  /// point of its link's kernel nearest it, which makes its own triangles
+  /// positive and changes no other (`untangle_by_kernels`). The folds left are
+  /// mended by weights, both from the frame so untangled and from the guide
+  /// as it is, and of the two results the one whose ring departs less from
+  /// the guide's (largest distance) is returned. For the weights, every interior
   /// vertex whose triangles are all positive there (exact orientation) takes
   /// its mean value weights in the guide. A folded vertex takes its mean
   /// value weights at the point of its link's kernel nearest its guide
@@ -1039,78 +1045,19 @@ public:
     for (const Triangle& tri : triangles_)
       if (internal::convex_combination::orientation(out[tri[0]], out[tri[1]], out[tri[2]]) != CGAL::POSITIVE)
         for (const std::size_t v : tri) folded[v] = 1;
-    if (std::find(folded.begin(), folded.begin() + static_cast<std::ptrdiff_t>(interior), 1) ==
-        folded.begin() + static_cast<std::ptrdiff_t>(interior))
-      return out;  // the guide is an embedding
-    std::vector<double> weight =
-        internal::convex_combination::mean_value_weights(out, triangles_, interior, row_begin_, column_);
-    // A folded vertex: its mean value weights at the point of its link's
-    // kernel nearest its guide position, where the kernel is not empty.
-    std::vector<std::vector<Edge>> link(interior);
-    for (const Triangle& tri : triangles_)
-      for (int q = 0; q < 3; ++q)
-        if (tri[q] < interior && folded[tri[q]]) link[tri[q]].push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
-    for (std::size_t v = 0; v < interior; ++v) {
-      bool use_blended = false;
-      if (folded[v]) {
-        const std::optional<Point> moved = internal::convex_combination::kernel_point_near(out[v], link[v], out);
-        use_blended = !moved;
-        if (moved) {
-          const Point guided = out[v];
-          out[v] = *moved;
-          weight_row_at(v, out, link[v], weight);
-          out[v] = guided;
-        }
-      }
-      for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1] && !use_blended; ++e)
-        use_blended = !(weight[e] > 0) || !std::isfinite(weight[e]);
-      if (use_blended)
-        for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) weight[e] = blended[e];
-    }
-    // Solved first near the folds only, the rest held at the guide: the
-    // vertices within a radius of a folded vertex (first 1/256 of the box's
-    // diagonal), where the frame is still folded near a fold its radius
-    // doubled, until every triangle is positive (exact); at the latest over
-    // every interior vertex, where Floater's theorem holds. A fold mended
-    // locally leaves the rest of the frame where the guide has it.
-    const std::array<Point, 4> corners = box();
-    const double size = std::hypot(corners[2][0] - corners[0][0], corners[2][1] - corners[0][1]);
-    std::vector<std::size_t> folds;
-    for (std::size_t v = 0; v < interior; ++v)
-      if (folded[v]) folds.push_back(v);
-    // Beyond this many distances the nearest fold is not worth finding: the
-    // whole frame is solved at once.
-    constexpr double most_distances = 5e7;
-    const bool local = static_cast<double>(folds.size()) * static_cast<double>(source_.size()) <= most_distances;
-    std::vector<std::size_t> nearest(source_.size(), 0);
-    std::vector<double> distance(source_.size(), local ? std::numeric_limits<double>::infinity() : 0.0);
-    for (std::size_t v = 0; local && v < source_.size(); ++v)
-      for (std::size_t f = 0; f < folds.size(); ++f) {
-        const double d = std::hypot(out[v][0] - out[folds[f]][0], out[v][1] - out[folds[f]][1]);
-        if (d < distance[v]) distance[v] = d, nearest[v] = f;
-      }
-    std::vector<double> radius(folds.size(), size / 256);
-    for (int round = 0;; ++round) {
-      if (round == 12) std::fill(radius.begin(), radius.end(), std::numeric_limits<double>::infinity());
-      std::vector<char> free(interior, 0);
-      bool whole = true;
-      for (std::size_t v = 0; v < interior; ++v) {
-        free[v] = distance[v] <= radius[nearest[v]];
-        whole = whole && free[v];
-      }
-      std::vector<Point> attempt = out;
-      solve_interior(attempt, weight, free);
-      if (whole) return attempt;
-      std::vector<char> grow(folds.size(), 0);
-      bool folded_still = false;
-      for (const Triangle& tri : triangles_)
-        if (internal::convex_combination::orientation(attempt[tri[0]], attempt[tri[1]], attempt[tri[2]]) !=
-            CGAL::POSITIVE)
-          for (const std::size_t v : tri) grow[nearest[v]] = 1, folded_still = true;
-      if (!folded_still) return attempt;
-      for (std::size_t f = 0; f < folds.size(); ++f)
-        if (grow[f]) radius[f] *= 2;
-    }
+    if (!has_folded_vertex(folded)) return out;  // the guide is an embedding
+    // The folds that moving one vertex can mend, mended by that move alone;
+    // the others by the weights below, from the frame so untangled and from
+    // the frame as it is: of the two, the one that departs less from it.
+    std::vector<Point> untangled = out;
+    std::vector<char> still_folded = folded;
+    untangle_by_kernels(untangled, still_folded);
+    if (!has_folded_vertex(still_folded)) return untangled;
+    std::vector<Point> from_untangled = mended_by_weights(std::move(untangled), still_folded, blended);
+    // Too many folds to mend locally: both would be solved over the whole box.
+    if (!mendable_locally(folded)) return from_untangled;
+    std::vector<Point> as_it_is = mended_by_weights(out, folded, blended);
+    return ring_departure(from_untangled, out) <= ring_departure(as_it_is, out) ? from_untangled : as_it_is;
   }
 
   /// The n ring points of `positions_guided_by(t, guide)`.
@@ -1171,6 +1118,170 @@ private:
       return internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) ==
              CGAL::POSITIVE;
     });
+  }
+
+  /// The frame `out` (with `folded` its vertices on non-positive triangles)
+  /// made an embedding by the weights of `positions_guided_by`.
+  std::vector<Point> mended_by_weights(std::vector<Point> out, const std::vector<char>& folded,
+                                       const std::vector<double>& blended) const {
+    const std::size_t interior = first_boundary_vertex();
+    std::vector<double> weight =
+        internal::convex_combination::mean_value_weights(out, triangles_, interior, row_begin_, column_);
+    // A folded vertex: its mean value weights at the point of its link's
+    // kernel nearest its guide position, where the kernel is not empty.
+    std::vector<std::vector<Edge>> link(interior);
+    for (const Triangle& tri : triangles_)
+      for (int q = 0; q < 3; ++q)
+        if (tri[q] < interior && folded[tri[q]]) link[tri[q]].push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
+    for (std::size_t v = 0; v < interior; ++v) {
+      bool use_blended = false;
+      if (folded[v]) {
+        const std::optional<Point> moved = internal::convex_combination::kernel_point_near(out[v], link[v], out);
+        use_blended = !moved;
+        if (moved) {
+          const Point guided = out[v];
+          out[v] = *moved;
+          weight_row_at(v, out, link[v], weight);
+          out[v] = guided;
+        }
+      }
+      for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1] && !use_blended; ++e)
+        use_blended = !(weight[e] > 0) || !std::isfinite(weight[e]);
+      if (use_blended)
+        for (std::size_t e = row_begin_[v]; e < row_begin_[v + 1]; ++e) weight[e] = blended[e];
+    }
+    // Solved first near the folds only, the rest held at the guide: the
+    // vertices within a radius of a folded vertex (first 1/256 of the box's
+    // diagonal), where the frame is still folded near a fold its radius
+    // doubled, until every triangle is positive (exact); at the latest over
+    // every interior vertex, where Floater's theorem holds. A fold mended
+    // locally leaves the rest of the frame where the guide has it.
+    const std::array<Point, 4> corners = box();
+    const double size = std::hypot(corners[2][0] - corners[0][0], corners[2][1] - corners[0][1]);
+    std::vector<std::size_t> folds;
+    for (std::size_t v = 0; v < interior; ++v)
+      if (folded[v]) folds.push_back(v);
+    const bool local = mendable_locally(folded);
+    std::vector<std::size_t> nearest(source_.size(), 0);
+    std::vector<double> distance(source_.size(), local ? std::numeric_limits<double>::infinity() : 0.0);
+    for (std::size_t v = 0; local && v < source_.size(); ++v)
+      for (std::size_t f = 0; f < folds.size(); ++f) {
+        const double d = std::hypot(out[v][0] - out[folds[f]][0], out[v][1] - out[folds[f]][1]);
+        if (d < distance[v]) distance[v] = d, nearest[v] = f;
+      }
+    std::vector<double> radius(folds.size(), size / 256);
+    for (int round = 0;; ++round) {
+      if (round == 12) std::fill(radius.begin(), radius.end(), std::numeric_limits<double>::infinity());
+      std::vector<char> free(interior, 0);
+      bool whole = true;
+      for (std::size_t v = 0; v < interior; ++v) {
+        free[v] = distance[v] <= radius[nearest[v]];
+        whole = whole && free[v];
+      }
+      std::vector<Point> attempt = out;
+      solve_interior(attempt, weight, free);
+      if (whole) return attempt;
+      std::vector<char> grow(folds.size(), 0);
+      bool folded_still = false;
+      for (const Triangle& tri : triangles_)
+        if (internal::convex_combination::orientation(attempt[tri[0]], attempt[tri[1]], attempt[tri[2]]) !=
+            CGAL::POSITIVE)
+          for (const std::size_t v : tri) grow[nearest[v]] = 1, folded_still = true;
+      if (!folded_still) return attempt;
+      for (std::size_t f = 0; f < folds.size(); ++f)
+        if (grow[f]) radius[f] *= 2;
+    }
+  }
+
+  /// Whether the folds are few enough for `mended_by_weights` to find each
+  /// vertex's nearest fold (folds times vertices at most 5e7); beyond, the
+  /// whole frame is solved at once.
+  bool mendable_locally(const std::vector<char>& folded) const {
+    const auto count = std::count(folded.begin(), folded.begin() + static_cast<std::ptrdiff_t>(first_boundary_vertex()), 1);
+    return static_cast<double>(count) * static_cast<double>(source_.size()) <= 5e7;
+  }
+
+  /// Whether an interior vertex is marked (the boundary's are ignored).
+  bool has_folded_vertex(const std::vector<char>& folded) const {
+    const auto last = folded.begin() + static_cast<std::ptrdiff_t>(first_boundary_vertex());
+    return std::find(folded.begin(), last, 1) != last;
+  }
+
+  /// The largest distance between a ring point of `frame` and of `guide`.
+  double ring_departure(const std::vector<Point>& frame, const std::vector<Point>& guide) const {
+    double most = 0;
+    for (std::size_t v = 0; v < n_; ++v) most = std::max(most, std::hypot(frame[v][0] - guide[v][0], frame[v][1] - guide[v][1]));
+    return most;
+  }
+
+  /// Moves each folded interior vertex, one at a time, to the point of its
+  /// link's kernel nearest it (`kernel_point_near`), in passes until no
+  /// triangle is folded or a pass moves no vertex; `folded` is updated to the
+  /// vertices of the triangles still not positive (exact orientation). A move
+  /// changes only the vertex's own triangles and leaves them all positive, so
+  /// no pass folds a triangle that was positive: each move departs from the
+  /// frame only as far as that vertex's fold needs. The folds left are those
+  /// where no single vertex can be placed to mend its triangles (every
+  /// vertex of them has an empty kernel).
+  void untangle_by_kernels(std::vector<Point>& positions, std::vector<char>& folded) const {
+    const std::size_t interior = first_boundary_vertex();
+    std::vector<std::size_t> star_begin(interior + 1, 0), star;
+    for (const Triangle& tri : triangles_)
+      for (const std::size_t v : tri)
+        if (v < interior) ++star_begin[v + 1];
+    for (std::size_t v = 0; v < interior; ++v) star_begin[v + 1] += star_begin[v];
+    star.resize(star_begin[interior]);
+    std::vector<std::size_t> filled(star_begin.begin(), star_begin.end() - 1);
+    for (std::size_t k = 0; k < triangles_.size(); ++k)
+      for (const std::size_t v : triangles_[k])
+        if (v < interior) star[filled[v]++] = k;
+    const auto positive = [&](std::size_t k) {
+      const Triangle& tri = triangles_[k];
+      return internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) ==
+             CGAL::POSITIVE;
+    };
+    std::vector<Edge> link;
+    const auto kernel_point = [&](std::size_t v) -> std::optional<Point> {
+      bool all_positive = true;
+      for (std::size_t s = star_begin[v]; s < star_begin[v + 1] && all_positive; ++s) all_positive = positive(star[s]);
+      if (all_positive) return std::nullopt;
+      link.clear();
+      for (std::size_t s = star_begin[v]; s < star_begin[v + 1]; ++s) {
+        const Triangle& tri = triangles_[star[s]];
+        const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+        link.push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
+      }
+      return internal::convex_combination::kernel_point_near(positions[v], link, positions);
+    };
+    for (bool moved = true; moved;) {
+      moved = false;
+      // The shortest moves first: a fold two vertices could mend is mended
+      // by the one that has less far to go.
+      std::vector<std::pair<double, std::size_t>> order;
+      for (std::size_t v = 0; v < interior; ++v)
+        if (folded[v])
+          if (const std::optional<Point> inside = kernel_point(v))
+            order.emplace_back(std::hypot((*inside)[0] - positions[v][0], (*inside)[1] - positions[v][1]), v);
+      std::sort(order.begin(), order.end());
+      for (const auto& [distance, v] : order) {
+        // Recomputed: an earlier move may have mended this fold or moved its link.
+        const std::optional<Point> inside = kernel_point(v);
+        if (!inside) continue;
+        const Point kept = positions[v];
+        positions[v] = *inside;
+        // Rounding can leave a triangle of a thin kernel flat: then the move is undone.
+        bool mended = true;
+        for (std::size_t s = star_begin[v]; s < star_begin[v + 1] && mended; ++s) mended = positive(star[s]);
+        if (mended)
+          moved = true;
+        else
+          positions[v] = kept;
+      }
+      std::fill(folded.begin(), folded.end(), 0);
+      for (std::size_t k = 0; k < triangles_.size(); ++k)
+        if (!positive(k))
+          for (const std::size_t v : triangles_[k]) folded[v] = 1;
+    }
   }
 
   std::vector<double> blended_weights(double t) const {
