@@ -1484,6 +1484,23 @@ std::vector<std::vector<Point>> frames_of(const Polygon_morpher_2<Epick>& morphe
 
 const std::vector<double> eleven = {0, .1, .2, .3, .4, .5, .6, .7, .8, .9, 1};
 
+BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_morph_straight_across_with_every_frame_valid) {
+  // 1:110m into 1:10m, the default: the frames fold where detail grows in,
+  // and the guided fallback mends them near the folds. Mended frames that
+  // stray (a vertex pulled toward the unguided morph, a frame solved over
+  // the whole box) showed as detours of 1.22 (Italy) and 1.71 (Japan); now
+  // 1.10 and 1.06, against 1.10 and 1.04 for linear frames, which fold.
+  for (const std::string country : {"country_italy", "country_japan_honshu"}) {
+    const Polygon_morpher_2<Epick> morpher(to_polygon<Epick>(load_ring(country + "_110m")),
+                                           to_polygon<Epick>(load_ring(country + "_10m")));
+    BOOST_TEST(morpher.used_positional_correspondence(), country);
+    const std::vector<std::vector<Point>> frames = frames_of(morpher, eleven);
+    for (std::size_t k = 1; k + 1 < frames.size(); ++k)
+      BOOST_TEST(is_valid_outline(to_polygon<Epick>(frames[k])), country << " at t = " << eleven[k]);
+    BOOST_TEST(morph_quality(frames, eleven).detour < 1.15, country);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shrinks_to_nothing) {
   const Ring e = load_ring("glyph_sans_E");
   Morph_options options = Morph_options::paper();

@@ -1017,8 +1017,10 @@ public:
   /// where that kernel is empty, the blended weights (1 - t) W0 + t W1.
   /// These weights are positive and sum to 1. The frame is solved first for
   /// the vertices near the folds, the others held at the guide, with the
-  /// region grown until every triangle is positive (exact), at the latest
-  /// for every interior vertex as in `positions_at`: then it is an embedding
+  /// region grown until every triangle is positive (exact); where the last
+  /// local radius leaves folds, that attempt is untangled and taken if none
+  /// is left; at the latest the frame is solved for every interior vertex
+  /// as in `positions_at`: then it is an embedding
   /// by Floater's theorem (up to rounding) whatever the guide. Mean value
   /// coordinates reproduce linear functions, so where the guide is an
   /// embedding it is returned as it is, and where it folds the frame departs
@@ -1121,7 +1123,10 @@ private:
   }
 
   /// The frame `out` (with `folded` its vertices on non-positive triangles)
-  /// made an embedding by the weights of `positions_guided_by`.
+  /// made an embedding by the weights of `positions_guided_by`. Where the
+  /// local solves have not settled by the last radius, that attempt is
+  /// untangled (`untangle_by_kernels`) and taken if no fold is left; only
+  /// then is the whole box solved.
   std::vector<Point> mended_by_weights(std::vector<Point> out, const std::vector<char>& folded,
                                        const std::vector<double>& blended) const {
     const std::size_t interior = first_boundary_vertex();
@@ -1170,8 +1175,9 @@ private:
         if (d < distance[v]) distance[v] = d, nearest[v] = f;
       }
     std::vector<double> radius(folds.size(), size / 256);
+    constexpr int last_local_round = 11;
     for (int round = 0;; ++round) {
-      if (round == 12) std::fill(radius.begin(), radius.end(), std::numeric_limits<double>::infinity());
+      if (round > last_local_round) std::fill(radius.begin(), radius.end(), std::numeric_limits<double>::infinity());
       std::vector<char> free(interior, 0);
       bool whole = true;
       for (std::size_t v = 0; v < interior; ++v) {
@@ -1181,13 +1187,19 @@ private:
       std::vector<Point> attempt = out;
       solve_interior(attempt, weight, free);
       if (whole) return attempt;
-      std::vector<char> grow(folds.size(), 0);
+      std::vector<char> grow(folds.size(), 0), folded_now(source_.size(), 0);
       bool folded_still = false;
       for (const Triangle& tri : triangles_)
         if (internal::convex_combination::orientation(attempt[tri[0]], attempt[tri[1]], attempt[tri[2]]) !=
             CGAL::POSITIVE)
-          for (const std::size_t v : tri) grow[nearest[v]] = 1, folded_still = true;
+          for (const std::size_t v : tri) grow[nearest[v]] = 1, folded_now[v] = 1, folded_still = true;
       if (!folded_still) return attempt;
+      // Before the whole box, which moves every vertex: the last local
+      // attempt, its folds left mended one vertex at a time where they can be.
+      if (round == last_local_round) {
+        untangle_by_kernels(attempt, folded_now);
+        if (!has_folded_vertex(folded_now)) return attempt;
+      }
       for (std::size_t f = 0; f < folds.size(); ++f)
         if (grow[f]) radius[f] *= 2;
     }
