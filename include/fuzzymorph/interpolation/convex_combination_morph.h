@@ -1209,7 +1209,8 @@ private:
   /// vertex's nearest fold (folds times vertices at most 5e7); beyond, the
   /// whole frame is solved at once.
   bool mendable_locally(const std::vector<char>& folded) const {
-    const auto count = std::count(folded.begin(), folded.begin() + static_cast<std::ptrdiff_t>(first_boundary_vertex()), 1);
+    const auto last = folded.begin() + static_cast<std::ptrdiff_t>(first_boundary_vertex());
+    const auto count = std::count(folded.begin(), last, 1);
     return static_cast<double>(count) * static_cast<double>(source_.size()) <= 5e7;
   }
 
@@ -1222,7 +1223,8 @@ private:
   /// The largest distance between a ring point of `frame` and of `guide`.
   double ring_departure(const std::vector<Point>& frame, const std::vector<Point>& guide) const {
     double most = 0;
-    for (std::size_t v = 0; v < n_; ++v) most = std::max(most, std::hypot(frame[v][0] - guide[v][0], frame[v][1] - guide[v][1]));
+    for (std::size_t v = 0; v < n_; ++v)
+      most = std::max(most, std::hypot(frame[v][0] - guide[v][0], frame[v][1] - guide[v][1]));
     return most;
   }
 
