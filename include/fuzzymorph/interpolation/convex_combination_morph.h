@@ -1168,11 +1168,14 @@ private:
       if (folded[v]) folds.push_back(v);
     const bool local = mendable_locally(folded);
     std::vector<std::size_t> nearest(source_.size(), 0);
-    std::vector<double> distance(source_.size(), local ? std::numeric_limits<double>::infinity() : 0.0);
+    // Squared distances: this scan is most of a mended frame's time, and
+    // std::hypot several times slower than the products.
+    std::vector<double> distance2(source_.size(), local ? std::numeric_limits<double>::infinity() : 0.0);
     for (std::size_t v = 0; local && v < source_.size(); ++v)
       for (std::size_t f = 0; f < folds.size(); ++f) {
-        const double d = std::hypot(out[v][0] - out[folds[f]][0], out[v][1] - out[folds[f]][1]);
-        if (d < distance[v]) distance[v] = d, nearest[v] = f;
+        const double dx = out[v][0] - out[folds[f]][0], dy = out[v][1] - out[folds[f]][1];
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < distance2[v]) distance2[v] = d2, nearest[v] = f;
       }
     std::vector<double> radius(folds.size(), size / 256);
     constexpr int last_local_round = 11;
@@ -1181,7 +1184,7 @@ private:
       std::vector<char> free(interior, 0);
       bool whole = true;
       for (std::size_t v = 0; v < interior; ++v) {
-        free[v] = distance[v] <= radius[nearest[v]];
+        free[v] = distance2[v] <= radius[nearest[v]] * radius[nearest[v]];
         whole = whole && free[v];
       }
       std::vector<Point> attempt = out;
