@@ -1043,10 +1043,7 @@ public:
       std::fill(unguided.begin() + static_cast<std::ptrdiff_t>(guide.size()), unguided.end(), 1);
       solve_interior(out, blended, unguided);
     }
-    std::vector<char> folded(source_.size(), 0);
-    for (const Triangle& tri : triangles_)
-      if (internal::convex_combination::orientation(out[tri[0]], out[tri[1]], out[tri[2]]) != CGAL::POSITIVE)
-        for (const std::size_t v : tri) folded[v] = 1;
+    const std::vector<char> folded = folded_vertices(out);
     if (!has_folded_vertex(folded)) return out;  // the guide is an embedding
     // The folds that moving one vertex can mend, mended by that move alone;
     // the others by the weights below, from the frame so untangled and from
@@ -1217,6 +1214,16 @@ private:
     return static_cast<double>(count) * static_cast<double>(source_.size()) <= 5e7;
   }
 
+  /// 1 for every vertex of a triangle that is not positive (exact), else 0.
+  std::vector<char> folded_vertices(const std::vector<Point>& positions) const {
+    std::vector<char> folded(positions.size(), 0);
+    for (const Triangle& tri : triangles_)
+      if (internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) !=
+          CGAL::POSITIVE)
+        for (const std::size_t v : tri) folded[v] = 1;
+    return folded;
+  }
+
   /// Whether an interior vertex is marked (the boundary's are ignored).
   bool has_folded_vertex(const std::vector<char>& folded) const {
     const auto last = folded.begin() + static_cast<std::ptrdiff_t>(first_boundary_vertex());
@@ -1242,29 +1249,22 @@ private:
   /// vertex of them has an empty kernel).
   void untangle_by_kernels(std::vector<Point>& positions, std::vector<char>& folded) const {
     const std::size_t interior = first_boundary_vertex();
-    std::vector<std::size_t> star_begin(interior + 1, 0), star;
-    for (const Triangle& tri : triangles_)
-      for (const std::size_t v : tri)
-        if (v < interior) ++star_begin[v + 1];
-    for (std::size_t v = 0; v < interior; ++v) star_begin[v + 1] += star_begin[v];
-    star.resize(star_begin[interior]);
-    std::vector<std::size_t> filled(star_begin.begin(), star_begin.end() - 1);
-    for (std::size_t k = 0; k < triangles_.size(); ++k)
-      for (const std::size_t v : triangles_[k])
-        if (v < interior) star[filled[v]++] = k;
     const auto positive = [&](std::size_t k) {
       const Triangle& tri = triangles_[k];
       return internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) ==
              CGAL::POSITIVE;
     };
+    const auto star_positive = [&](std::size_t v) {
+      for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s)
+        if (!positive(star_[s])) return false;
+      return true;
+    };
     std::vector<Edge> link;
     const auto kernel_point = [&](std::size_t v) -> std::optional<Point> {
-      bool all_positive = true;
-      for (std::size_t s = star_begin[v]; s < star_begin[v + 1] && all_positive; ++s) all_positive = positive(star[s]);
-      if (all_positive) return std::nullopt;
+      if (star_positive(v)) return std::nullopt;
       link.clear();
-      for (std::size_t s = star_begin[v]; s < star_begin[v + 1]; ++s) {
-        const Triangle& tri = triangles_[star[s]];
+      for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s) {
+        const Triangle& tri = triangles_[star_[s]];
         const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
         link.push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
       }
@@ -1287,17 +1287,12 @@ private:
         const Point kept = positions[v];
         positions[v] = *inside;
         // Rounding can leave a triangle of a thin kernel flat: then the move is undone.
-        bool mended = true;
-        for (std::size_t s = star_begin[v]; s < star_begin[v + 1] && mended; ++s) mended = positive(star[s]);
-        if (mended)
+        if (star_positive(v))
           moved = true;
         else
           positions[v] = kept;
       }
-      std::fill(folded.begin(), folded.end(), 0);
-      for (std::size_t k = 0; k < triangles_.size(); ++k)
-        if (!positive(k))
-          for (const std::size_t v : triangles_[k]) folded[v] = 1;
+      folded = folded_vertices(positions);
     }
   }
 
@@ -1875,6 +1870,16 @@ private:
           neighbours[t[q]].push_back(t[(q + 1) % 3]);
           neighbours[t[q]].push_back(t[(q + 2) % 3]);
         }
+    star_begin_.assign(interior + 1, 0);
+    for (const Triangle& t : triangles_)
+      for (const std::size_t v : t)
+        if (v < interior) ++star_begin_[v + 1];
+    for (std::size_t v = 0; v < interior; ++v) star_begin_[v + 1] += star_begin_[v];
+    star_.resize(star_begin_[interior]);
+    std::vector<std::size_t> filled(star_begin_.begin(), star_begin_.end() - 1);
+    for (std::size_t k = 0; k < triangles_.size(); ++k)
+      for (const std::size_t v : triangles_[k])
+        if (v < interior) star_[filled[v]++] = k;
     row_begin_.assign(1, 0);
     column_.clear();
     for (std::vector<std::size_t>& row : neighbours) {
@@ -1897,6 +1902,7 @@ private:
   std::vector<Point> source_, target_;
   std::vector<Triangle> triangles_;
   std::vector<std::size_t> row_begin_, column_;  // the interior vertices' neighbours, sorted
+  std::vector<std::size_t> star_begin_, star_;   // the interior vertices' triangles (indices into triangles_)
   std::vector<double> weight_source_, weight_target_;
 };
 
