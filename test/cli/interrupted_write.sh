@@ -14,7 +14,9 @@ cp "$data/icon_cow.wkt" "$data/icon_deer.wkt" "$work/"
 # A file from an earlier run that the interrupted run would replace.
 printf 'EARLIER RUN\n' > "$work/out/pair1.wkt"
 frames=2000
-"$program" batch "$work/pairs.tsv" --out "$work/out" --frames "$frames" --jobs 2 > /dev/null 2>&1 &
+# --no-fallback: the frames are cheap (no mending), so the run spends its time
+# writing, also under the sanitizers.
+"$program" batch "$work/pairs.tsv" --out "$work/out" --frames "$frames" --jobs 2 --no-fallback > /dev/null 2>&1 &
 pid=$!
 # Wait until a temporary file is being written, then interrupt.
 for _ in $(seq 1 6000); do
