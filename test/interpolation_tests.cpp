@@ -1488,16 +1488,19 @@ BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_morph_straight_across_with_ever
   // 1:110m into 1:10m, the default: the frames fold where detail grows in,
   // and the guided fallback mends them near the folds. Mended frames that
   // stray (a vertex pulled toward the unguided morph, a frame solved over
-  // the whole box) showed as detours of 1.22 (Italy) and 1.71 (Japan); now
-  // 1.10 and 1.06, against 1.10 and 1.04 for linear frames, which fold.
-  for (const std::string country : {"country_italy", "country_japan_honshu"}) {
+  // the whole box) showed as detours of 1.22 (Italy) and 1.71 (Japan), and
+  // mended frames left where the solve put them as spikes out of Iceland's
+  // coast (1.90); now 1.06, 1.04 and 1.32, against 1.10, 1.03 and 1.33 for
+  // linear frames, which fold.
+  for (const auto& [country, most] : {std::pair<std::string, double>{"country_italy", 1.15},
+                                      {"country_japan_honshu", 1.15}, {"country_iceland", 1.4}}) {
     const Polygon_morpher_2<Epick> morpher(to_polygon<Epick>(load_ring(country + "_110m")),
                                            to_polygon<Epick>(load_ring(country + "_10m")));
     BOOST_TEST(morpher.used_positional_correspondence(), country);
     const std::vector<std::vector<Point>> frames = frames_of(morpher, eleven);
     for (std::size_t k = 1; k + 1 < frames.size(); ++k)
       BOOST_TEST(is_valid_outline(to_polygon<Epick>(frames[k])), country << " at t = " << eleven[k]);
-    BOOST_TEST(morph_quality(frames, eleven).detour < 1.15, country);
+    BOOST_TEST(morph_quality(frames, eleven).detour < most, country);
   }
 }
 

@@ -843,6 +843,52 @@ BOOST_AUTO_TEST_CASE(a_fold_one_vertex_can_mend_moves_that_vertex_alone) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_mended_frame_is_pulled_back_to_the_guide_where_its_triangles_let_it) {
+  // Every interior vertex in a disk reflected across the disk's horizontal
+  // diameter: the triangles inside turn over together, beyond what moving
+  // one vertex mends, so the weights mend them over a region. The pull then
+  // takes each vertex back towards its guide position: when it is done, no
+  // vertex away from its guide position can go there without turning one of
+  // its own triangles over.
+  const ccm::Ring source = ccm::hinged_arm(0, 0), target = ccm::hinged_arm(150, 50);
+  const Convex_combination_morph morph(source, target);
+  const double t = 0.4;
+  const std::vector<Point> own = morph.positions_at(t);
+  const std::size_t interior = morph.first_boundary_vertex();
+  const auto box = morph.box();
+  const double size = std::hypot(box[2][0] - box[0][0], box[2][1] - box[0][1]);
+  const Point centre = own[morph.ring_size() / 3];
+  std::vector<Point> guide(own.begin(), own.begin() + static_cast<std::ptrdiff_t>(interior));
+  std::size_t reflected = 0;
+  for (Point& p : guide)
+    if (std::hypot(p[0] - centre[0], p[1] - centre[1]) < 0.12 * size) p[1] = 2 * centre[1] - p[1], ++reflected;
+  const auto folds = [&](const std::vector<Point>& at) {
+    std::size_t bad = 0;
+    for (const auto& tr : morph.triangles()) bad += ccm::orientation_of(at[tr[0]], at[tr[1]], at[tr[2]]) != CGAL::LEFT_TURN;
+    return bad;
+  };
+  std::vector<Point> guided_all = guide;
+  guided_all.insert(guided_all.end(), own.begin() + static_cast<std::ptrdiff_t>(interior), own.end());
+  BOOST_REQUIRE(reflected >= 10u);
+  BOOST_REQUIRE(folds(guided_all) > 0u);
+  const std::vector<Point> frame = morph.positions_guided_by(t, guide);
+  BOOST_TEST(folds(frame) == 0u);
+  std::size_t away = 0, could_go_back = 0;
+  for (std::size_t v = 0; v < interior; ++v) {
+    if (!(std::hypot(frame[v][0] - guide[v][0], frame[v][1] - guide[v][1]) > 1e-9 * size)) continue;
+    ++away;
+    std::vector<Point> back = frame;
+    back[v] = guide[v];
+    bool positive = true;
+    for (const auto& tr : morph.triangles())
+      if (std::find(tr.begin(), tr.end(), v) != tr.end())
+        positive = positive && ccm::orientation_of(back[tr[0]], back[tr[1]], back[tr[2]]) == CGAL::LEFT_TURN;
+    could_go_back += positive;
+  }
+  BOOST_TEST(away > 0u);
+  BOOST_TEST(could_go_back == 0u, could_go_back << " of " << away << " vertices away from the guide could go back");
+}
+
 BOOST_AUTO_TEST_CASE(keeps_the_interior_triangulation) {
   const ccm::Ring source = ccm::hinged_arm(0, 0), target = ccm::hinged_arm(150, 50);
   const Compatible_triangulation interior = fuzzymorph::compatible_triangulation(source, target);

@@ -1007,24 +1007,26 @@ public:
   /// vertex can mend is mended so: each folded vertex, in turn, goes to the
   /// point of its link's kernel nearest it, which makes its own triangles
   /// positive and changes no other (`untangle_by_kernels`). The folds left are
-  /// mended by weights, both from the frame so untangled and from the guide
-  /// as it is, and of the two results the one whose ring departs less from
-  /// the guide's (largest distance) is returned. For the weights, every interior
-  /// vertex whose triangles are all positive there (exact orientation) takes
-  /// its mean value weights in the guide. A folded vertex takes its mean
-  /// value weights at the point of its link's kernel nearest its guide
-  /// position (the region where its triangles would all be positive), or,
+  /// mended by weights, from the frame so untangled. For the weights, every
+  /// interior vertex whose triangles are all positive there (exact
+  /// orientation) takes its mean value weights in that frame. A folded vertex
+  /// takes its mean value weights at the point of its link's kernel nearest
+  /// its position (the region where its triangles would all be positive), or,
   /// where that kernel is empty, the blended weights (1 - t) W0 + t W1.
   /// These weights are positive and sum to 1. The frame is solved first for
-  /// the vertices near the folds, the others held at the guide, with the
+  /// the vertices near the folds, the others held where they are, with the
   /// region grown until every triangle is positive (exact); where the last
   /// local radius leaves folds, that attempt is untangled and taken if none
   /// is left; at the latest the frame is solved for every interior vertex
-  /// as in `positions_at`: then it is an embedding
-  /// by Floater's theorem (up to rounding) whatever the guide. Mean value
-  /// coordinates reproduce linear functions, so where the guide is an
-  /// embedding it is returned as it is, and where it folds the frame departs
-  /// from it around the folds.
+  /// as in `positions_at`: then it is an embedding by Floater's theorem (up
+  /// to rounding) whatever the guide. Last, every vertex the mend moved is
+  /// pulled back towards its guide position as far as its own triangles stay
+  /// positive (`pull_towards`): the solves spread a fold's mend over a region
+  /// (seen as spikes pushed out of a coastline), and the pull takes back what
+  /// the fold does not need. Each step of it keeps the frame an embedding
+  /// (exact). Mean value coordinates reproduce linear functions, so where the
+  /// guide is an embedding it is returned as it is, and where it folds the
+  /// frame departs from it around the folds.
   std::vector<Point> positions_guided_by(double t, const std::vector<Point>& guide) const {
     check_t(t);
     const std::size_t interior = first_boundary_vertex();
@@ -1046,17 +1048,14 @@ public:
     const std::vector<char> folded = folded_vertices(out);
     if (!has_folded_vertex(folded)) return out;  // the guide is an embedding
     // The folds that moving one vertex can mend, mended by that move alone;
-    // the others by the weights below, from the frame so untangled and from
-    // the frame as it is: of the two, the one that departs less from it.
-    std::vector<Point> untangled = out;
+    // the others by the weights; then every vertex pulled back towards the
+    // guide as far as its triangles let it.
+    std::vector<Point> mended = out;
     std::vector<char> still_folded = folded;
-    untangle_by_kernels(untangled, still_folded);
-    if (!has_folded_vertex(still_folded)) return untangled;
-    std::vector<Point> from_untangled = mended_by_weights(std::move(untangled), still_folded, blended);
-    // Too many folds to mend locally: both would be solved over the whole box.
-    if (!mendable_locally(folded)) return from_untangled;
-    std::vector<Point> as_it_is = mended_by_weights(out, folded, blended);
-    return ring_departure(from_untangled, out) <= ring_departure(as_it_is, out) ? from_untangled : as_it_is;
+    untangle_by_kernels(mended, still_folded);
+    if (has_folded_vertex(still_folded)) mended = mended_by_weights(std::move(mended), still_folded, blended);
+    pull_towards(mended, out);
+    return mended;
   }
 
   /// The n ring points of `positions_guided_by(t, guide)`.
@@ -1230,12 +1229,63 @@ private:
     return std::find(folded.begin(), last, 1) != last;
   }
 
-  /// The largest distance between a ring point of `frame` and of `guide`.
-  double ring_departure(const std::vector<Point>& frame, const std::vector<Point>& guide) const {
-    double most = 0;
-    for (std::size_t v = 0; v < n_; ++v)
-      most = std::max(most, std::hypot(frame[v][0] - guide[v][0], frame[v][1] - guide[v][1]));
-    return most;
+  /// Moves each interior vertex of the embedding `positions`, one at a time,
+  /// back towards its place in `goal`: to it where its triangles stay positive
+  /// there, else to the point of its link's kernel nearest it; in passes
+  /// until no vertex moves. Every move keeps the vertex's own triangles
+  /// positive (exact) and changes no other, so `positions` stays an embedding.
+  void pull_towards(std::vector<Point>& positions, const std::vector<Point>& goal) const {
+    const std::size_t interior = first_boundary_vertex();
+    const auto positive = [&](std::size_t k) {
+      const Triangle& tri = triangles_[k];
+      return internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) ==
+             CGAL::POSITIVE;
+    };
+    const auto star_positive = [&](std::size_t v) {
+      for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s)
+        if (!positive(star_[s])) return false;
+      return true;
+    };
+    const std::array<Point, 4> corners = box();
+    const double size = std::hypot(corners[2][0] - corners[0][0], corners[2][1] - corners[0][1]);
+    const double negligible = 1e-9 * size;
+    const auto away = [&](std::size_t v, const Point& p) { return std::hypot(goal[v][0] - p[0], goal[v][1] - p[1]); };
+    // A worklist: the vertices away from their goal, and again the
+    // neighbours of each vertex moved, which may have room now.
+    std::vector<std::size_t> work;
+    std::vector<char> queued(interior, 0);
+    for (std::size_t v = 0; v < interior; ++v)
+      if (away(v, positions[v]) > negligible) work.push_back(v), queued[v] = 1;
+    std::size_t budget = 64 * work.size();
+    std::vector<Edge> link;
+    for (std::size_t next = 0; next < work.size() && budget > 0; ++next, --budget) {
+      const std::size_t v = work[next];
+      queued[v] = 0;
+      const Point kept = positions[v];
+      const double before = away(v, kept);
+      positions[v] = goal[v];
+      if (!star_positive(v)) {
+        link.clear();
+        for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s) {
+          const Triangle& tri = triangles_[star_[s]];
+          const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+          link.push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
+        }
+        positions[v] = kept;
+        const std::optional<Point> inside = internal::convex_combination::kernel_point_near(goal[v], link, positions);
+        if (!inside || !(away(v, *inside) < before - negligible)) continue;
+        positions[v] = *inside;
+        // Rounding can leave a triangle of a thin kernel flat: then the move is undone.
+        if (!star_positive(v)) {
+          positions[v] = kept;
+          continue;
+        }
+      }
+      for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s)
+        for (const std::size_t u : triangles_[star_[s]])
+          if (u < interior && !queued[u] && away(u, positions[u]) > negligible) work.push_back(u), queued[u] = 1;
+      if (away(v, positions[v]) > negligible && !queued[v]) work.push_back(v), queued[v] = 1;
+    }
   }
 
   /// Moves each folded interior vertex, one at a time, to the point of its
