@@ -1019,7 +1019,8 @@ public:
   /// local radius leaves folds, that attempt is untangled and taken if none
   /// is left; at the latest the frame is solved for every interior vertex
   /// as in `positions_at`: then it is an embedding by Floater's theorem (up
-  /// to rounding) whatever the guide. Last, every vertex the mend moved is
+  /// to rounding) whatever the guide. Last, where the folds are few enough to
+  /// mend locally (`mendable_locally`), every vertex the mend moved is
   /// pulled back towards its guide position as far as its own triangles stay
   /// positive (`pull_towards`): the solves spread a fold's mend over a region
   /// (seen as spikes pushed out of a coastline), and the pull takes back what
@@ -1054,7 +1055,9 @@ public:
     std::vector<char> still_folded = folded;
     untangle_by_kernels(mended, still_folded);
     if (has_folded_vertex(still_folded)) mended = mended_by_weights(std::move(mended), still_folded, blended);
-    pull_towards(mended, out);
+    // Not beyond the local solves' size: a frame of Russia to Canada (394,000
+    // vertices, all moved by the whole-box solve) would take twice as long.
+    if (mendable_locally(folded)) pull_towards(mended, out);
     return mended;
   }
 
@@ -1231,9 +1234,10 @@ private:
 
   /// Moves each interior vertex of the embedding `positions`, one at a time,
   /// back towards its place in `goal`: to it where its triangles stay positive
-  /// there, else to the point of its link's kernel nearest it; in passes
-  /// until no vertex moves. Every move keeps the vertex's own triangles
-  /// positive (exact) and changes no other, so `positions` stays an embedding.
+  /// there, else to the point of its link's kernel nearest it; again whenever
+  /// a neighbour has moved, until no vertex can move (or the limits below are
+  /// reached). Every move keeps the vertex's own triangles positive (exact)
+  /// and changes no other, so `positions` stays an embedding.
   void pull_towards(std::vector<Point>& positions, const std::vector<Point>& goal) const {
     const std::size_t interior = first_boundary_vertex();
     const auto positive = [&](std::size_t k) {
@@ -1256,6 +1260,12 @@ private:
     std::vector<char> queued(interior, 0);
     for (std::size_t v = 0; v < interior; ++v)
       if (away(v, positions[v]) > negligible) work.push_back(v), queued[v] = 1;
+    // Partial moves creep (a spike draws back a little at a time, each vertex
+    // as its neighbours make room): each must shorten the way left by 1 %, a
+    // vertex makes 128 at most, and all moves together 64 per vertex away at
+    // the start. A full move is always taken. Without the limits a frame
+    // mended over the whole box (Norway to Chile) crept for a million moves.
+    std::vector<int> partial_moves(interior, 0);
     std::size_t budget = 64 * work.size();
     std::vector<Edge> link;
     for (std::size_t next = 0; next < work.size() && budget > 0; ++next, --budget) {
@@ -1265,15 +1275,17 @@ private:
       const double before = away(v, kept);
       positions[v] = goal[v];
       if (!star_positive(v)) {
+        positions[v] = kept;
+        if (partial_moves[v] == 128) continue;
         link.clear();
         for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s) {
           const Triangle& tri = triangles_[star_[s]];
           const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
           link.push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
         }
-        positions[v] = kept;
         const std::optional<Point> inside = internal::convex_combination::kernel_point_near(goal[v], link, positions);
-        if (!inside || !(away(v, *inside) < before - negligible)) continue;
+        if (!inside || !(away(v, *inside) < 0.99 * before)) continue;
+        ++partial_moves[v];
         positions[v] = *inside;
         // Rounding can leave a triangle of a thin kernel flat: then the move is undone.
         if (!star_positive(v)) {
