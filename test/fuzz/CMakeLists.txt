@@ -32,21 +32,32 @@ endif()
 
 set(FUZZYMORPH_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz.<target> CTest entry fuzzes")
 
-set(fuzz_targets wkt geojson svg_path pipeline pairs_file multipolygon)
+# The targets compile together: one object library, a unity build of two
+# batches of three (each morph target in its own batch with a reader), so the
+# morph's templates are compiled twice in all instead of once per target;
+# each binary is that library and fuzz_entry.cpp, whose libFuzzer entry calls
+# the target's own function (fuzz_targets.h).
+set(fuzz_targets pipeline svg_path wkt multipolygon geojson pairs_file)
+list(TRANSFORM fuzz_targets PREPEND fuzz_ OUTPUT_VARIABLE fuzz_target_sources)
+list(TRANSFORM fuzz_target_sources APPEND .cpp)
 # The pairs file target fuzzes the command line tool's batch planning, which
 # it compiles in (the fuzz build has no CLI target); CLI11 for its errors.
 find_package(CLI11 REQUIRED)
-set(fuzz_pairs_file_sources "${PROJECT_SOURCE_DIR}/src/cli/pairs_file.cpp")
+set(cli_pairs_file "${PROJECT_SOURCE_DIR}/src/cli/pairs_file.cpp")
+add_library(fuzzymorph_fuzz_targets OBJECT ${fuzz_target_sources} "${cli_pairs_file}")
+set_source_files_properties("${cli_pairs_file}" PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_target_properties(fuzzymorph_fuzz_targets PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
+target_link_libraries(fuzzymorph_fuzz_targets PUBLIC fuzzymorph::fuzzymorph CLI11::CLI11)
+fuzzymorph_target_defaults(fuzzymorph_fuzz_targets)
+# -fno-sanitize-recover: undefined behaviour aborts, so libFuzzer keeps the
+# input as a crash instead of printing a report and carrying on.
+target_compile_options(fuzzymorph_fuzz_targets PUBLIC ${fuzz_flags} -fno-sanitize-recover=undefined
+                       -fno-omit-frame-pointer)
 foreach(name IN LISTS fuzz_targets)
-  add_executable(fuzz_${name} fuzz_${name}.cpp ${fuzz_${name}_sources})
-  if(name STREQUAL "pairs_file")
-    target_link_libraries(fuzz_${name} PRIVATE CLI11::CLI11)
-  endif()
-  target_link_libraries(fuzz_${name} PRIVATE fuzzymorph::fuzzymorph)
+  add_executable(fuzz_${name} fuzz_entry.cpp)
+  target_compile_definitions(fuzz_${name} PRIVATE FUZZYMORPH_FUZZ_ENTRY=fuzz_${name})
+  target_link_libraries(fuzz_${name} PRIVATE fuzzymorph_fuzz_targets)
   fuzzymorph_target_defaults(fuzz_${name})
-  # -fno-sanitize-recover: undefined behaviour aborts, so libFuzzer keeps the
-  # input as a crash instead of printing a report and carrying on.
-  target_compile_options(fuzz_${name} PRIVATE ${fuzz_flags} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(fuzz_${name} PRIVATE ${fuzz_flags})
 
   add_test(NAME fuzz.${name}

@@ -1,6 +1,7 @@
 // Fuzz target: bytes -> read_geojson_polygon (without a feature index, and
 // with feature 0) -> check_outline.
 #include "fuzz_support.h"
+#include "fuzz_targets.h"
 
 #include <fuzzymorph/io/read_geojson_polygon.h>
 #include <fuzzymorph/polygon/check_outline.h>
@@ -12,7 +13,7 @@
 using namespace fuzzymorph;
 using fuzz::Epick;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int fuzz_geojson(const std::uint8_t* data, std::size_t size) {
   const auto text = fuzz::text_of(data, size);
   for (const std::optional<std::size_t> feature : {std::optional<std::size_t>{}, std::optional<std::size_t>{0}}) {
     fuzz::expecting_errors(text, [&] {

@@ -15,6 +15,7 @@
 // valid, valid by a fresh check_multipolygon; rings_at keeps one structure
 // (the same rings and point counts) at t = 0, 0.5 and 1.
 #include "fuzz_support.h"
+#include "fuzz_targets.h"
 
 #include <fuzzymorph/interpolation/Multipolygon_morpher_2.h>
 #include <fuzzymorph/polygon/check_multipolygon.h>
@@ -98,7 +99,7 @@ void check_morph(const Multipolygon& source, const Multipolygon& target, const M
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int fuzz_multipolygon(const std::uint8_t* data, std::size_t size) {
   Byte_reader in(data, size);
   const auto source = read_multipolygon(in);
   if (!source) return 0;

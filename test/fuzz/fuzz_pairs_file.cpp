@@ -6,6 +6,7 @@
 #include "../../src/cli/commands.h"
 #include "../../src/cli/pairs_file.h"
 #include "fuzz_support.h"
+#include "fuzz_targets.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -46,7 +47,7 @@ const fs::path& work_folder() {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int fuzz_pairs_file(const std::uint8_t* data, std::size_t size) {
   using namespace fuzzymorph::cli;
   const fs::path pairs_path = work_folder() / "pairs.tsv";
   std::ofstream(pairs_path, std::ios::binary).write(reinterpret_cast<const char*>(data),

@@ -22,6 +22,7 @@
 // frames are made of the outlines' own vertices), and Curve_morpher_2 on the
 // same polygons as curved outlines.
 #include "fuzz_support.h"
+#include "fuzz_targets.h"
 
 #include <fuzzymorph/correspondence/Fuzzy_correspondence_2.h>
 #include <fuzzymorph/curve/Curve_morpher_2.h>
@@ -91,7 +92,7 @@ void check_curve_morph(const Polygon& source, const Polygon& target, const Morph
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int fuzz_pipeline(const std::uint8_t* data, std::size_t size) {
   fuzz::Byte_reader in(data, size);
   std::optional<Polygon> source = in.ring(22);
   std::optional<Polygon> target = in.ring(22);

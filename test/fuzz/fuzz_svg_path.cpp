@@ -8,6 +8,7 @@
 // key points, pairing and in-betweens on curves as written, not only on
 // polygons as the pipeline target makes them.
 #include "fuzz_support.h"
+#include "fuzz_targets.h"
 
 #include <fuzzymorph/curve/Curve_morpher_2.h>
 #include <fuzzymorph/curve/flatten_curve.h>
@@ -73,7 +74,7 @@ Flattening_options capped_flattening() {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int fuzz_svg_path(const std::uint8_t* data, std::size_t size) {
   const auto text = fuzz::text_of(data, size);
   fuzz::expecting_errors(text, [&] { check_polygon(read_svg_path_polygon<Epick>(text)); });
   fuzz::expecting_errors(text, [&] { check_polygon(read_svg_polygon<Epick>(text)); });

@@ -3,6 +3,7 @@
 // outline also normalize_outline, and the writer's promise that a polygon
 // written and read again is the same polygon.
 #include "fuzz_support.h"
+#include "fuzz_targets.h"
 
 #include <fuzzymorph/io/read_wkt_multipolygon.h>
 #include <fuzzymorph/io/read_wkt_polygon.h>
@@ -17,7 +18,7 @@
 using namespace fuzzymorph;
 using fuzz::Epick;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+int fuzz_wkt(const std::uint8_t* data, std::size_t size) {
   const auto text = fuzz::text_of(data, size);
   fuzz::expecting_errors(text, [&] {
     const CGAL::Polygon_2<Epick> polygon = read_wkt_polygon<Epick>(text);
