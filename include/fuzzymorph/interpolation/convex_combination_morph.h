@@ -1232,6 +1232,28 @@ private:
     return std::find(folded.begin(), last, 1) != last;
   }
 
+  /// Whether every triangle around interior vertex v is positive (exact).
+  bool is_star_positive(const std::vector<Point>& positions, std::size_t v) const {
+    for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s) {
+      const Triangle& tri = triangles_[star_[s]];
+      if (internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) !=
+          CGAL::POSITIVE)
+        return false;
+    }
+    return true;
+  }
+
+  /// The edges opposite interior vertex v in its triangles, each as it runs
+  /// counter-clockwise around v.
+  void link_of(std::size_t v, std::vector<Edge>& link) const {
+    link.clear();
+    for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s) {
+      const Triangle& tri = triangles_[star_[s]];
+      const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+      link.push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
+    }
+  }
+
   /// Moves each interior vertex of the embedding `positions`, one at a time,
   /// back towards its place in `goal`: to it where its triangles stay positive
   /// there, else to the point of its link's kernel nearest it; again whenever
@@ -1240,16 +1262,7 @@ private:
   /// and changes no other, so `positions` stays an embedding.
   void pull_towards(std::vector<Point>& positions, const std::vector<Point>& goal) const {
     const std::size_t interior = first_boundary_vertex();
-    const auto positive = [&](std::size_t k) {
-      const Triangle& tri = triangles_[k];
-      return internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) ==
-             CGAL::POSITIVE;
-    };
-    const auto star_positive = [&](std::size_t v) {
-      for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s)
-        if (!positive(star_[s])) return false;
-      return true;
-    };
+    const auto star_positive = [&](std::size_t v) { return is_star_positive(positions, v); };
     const std::array<Point, 4> corners = box();
     const double size = std::hypot(corners[2][0] - corners[0][0], corners[2][1] - corners[0][1]);
     const double negligible = 1e-9 * size;
@@ -1277,12 +1290,7 @@ private:
       if (!star_positive(v)) {
         positions[v] = kept;
         if (partial_moves[v] == 128) continue;
-        link.clear();
-        for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s) {
-          const Triangle& tri = triangles_[star_[s]];
-          const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-          link.push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
-        }
+        link_of(v, link);
         const std::optional<Point> inside = internal::convex_combination::kernel_point_near(goal[v], link, positions);
         if (!inside || !(away(v, *inside) < 0.99 * before)) continue;
         ++partial_moves[v];
@@ -1311,25 +1319,11 @@ private:
   /// vertex of them has an empty kernel).
   void untangle_by_kernels(std::vector<Point>& positions, std::vector<char>& folded) const {
     const std::size_t interior = first_boundary_vertex();
-    const auto positive = [&](std::size_t k) {
-      const Triangle& tri = triangles_[k];
-      return internal::convex_combination::orientation(positions[tri[0]], positions[tri[1]], positions[tri[2]]) ==
-             CGAL::POSITIVE;
-    };
-    const auto star_positive = [&](std::size_t v) {
-      for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s)
-        if (!positive(star_[s])) return false;
-      return true;
-    };
+    const auto star_positive = [&](std::size_t v) { return is_star_positive(positions, v); };
     std::vector<Edge> link;
     const auto kernel_point = [&](std::size_t v) -> std::optional<Point> {
       if (star_positive(v)) return std::nullopt;
-      link.clear();
-      for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s) {
-        const Triangle& tri = triangles_[star_[s]];
-        const int q = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
-        link.push_back({tri[(q + 1) % 3], tri[(q + 2) % 3]});
-      }
+      link_of(v, link);
       return internal::convex_combination::kernel_point_near(positions[v], link, positions);
     };
     for (bool moved = true; moved;) {
