@@ -1189,12 +1189,10 @@ private:
       std::vector<Point> attempt = out;
       solve_interior(attempt, weight, free);
       if (whole) return attempt;
-      std::vector<char> grow(folds.size(), 0), folded_now(source_.size(), 0);
+      std::vector<char> folded_now = folded_vertices(attempt), grow(folds.size(), 0);
       bool folded_still = false;
-      for (const Triangle& tri : triangles_)
-        if (internal::convex_combination::orientation(attempt[tri[0]], attempt[tri[1]], attempt[tri[2]]) !=
-            CGAL::POSITIVE)
-          for (const std::size_t v : tri) grow[nearest[v]] = 1, folded_now[v] = 1, folded_still = true;
+      for (std::size_t v = 0; v < folded_now.size(); ++v)
+        if (folded_now[v]) grow[nearest[v]] = 1, folded_still = true;
       if (!folded_still) return attempt;
       // Before the whole box, which moves every vertex: the last local
       // attempt, its folds left mended one vertex at a time where they can be.
@@ -1262,13 +1260,18 @@ private:
   /// and changes no other, so `positions` stays an embedding.
   void pull_towards(std::vector<Point>& positions, const std::vector<Point>& goal) const {
     const std::size_t interior = first_boundary_vertex();
-    const auto star_positive = [&](std::size_t v) { return is_star_positive(positions, v); };
     const std::array<Point, 4> corners = box();
     const double size = std::hypot(corners[2][0] - corners[0][0], corners[2][1] - corners[0][1]);
-    const double negligible = 1e-9 * size;
-    const auto away = [&](std::size_t v, const Point& p) { return std::hypot(goal[v][0] - p[0], goal[v][1] - p[1]); };
+    // Squared distances throughout (this runs for every vertex of a mended frame).
+    const double negligible = 1e-18 * size * size;
+    const auto away = [&](std::size_t v, const Point& p) {
+      const double dx = goal[v][0] - p[0], dy = goal[v][1] - p[1];
+      return dx * dx + dy * dy;
+    };
     // A worklist: the vertices away from their goal, and again the
-    // neighbours of each vertex moved, which may have room now.
+    // neighbours of each vertex moved, which may have room now. A vertex is
+    // not tried again for its own move: whether its goal or a nearer kernel
+    // point is open depends on its link alone.
     std::vector<std::size_t> work;
     std::vector<char> queued(interior, 0);
     for (std::size_t v = 0; v < interior; ++v)
@@ -1287,24 +1290,24 @@ private:
       const Point kept = positions[v];
       const double before = away(v, kept);
       positions[v] = goal[v];
-      if (!star_positive(v)) {
+      if (!is_star_positive(positions, v)) {
         positions[v] = kept;
         if (partial_moves[v] == 128) continue;
         link_of(v, link);
         const std::optional<Point> inside = internal::convex_combination::kernel_point_near(goal[v], link, positions);
-        if (!inside || !(away(v, *inside) < 0.99 * before)) continue;
+        if (!inside || !(away(v, *inside) < 0.99 * 0.99 * before)) continue;
         ++partial_moves[v];
         positions[v] = *inside;
         // Rounding can leave a triangle of a thin kernel flat: then the move is undone.
-        if (!star_positive(v)) {
+        if (!is_star_positive(positions, v)) {
           positions[v] = kept;
           continue;
         }
       }
       for (std::size_t s = star_begin_[v]; s < star_begin_[v + 1]; ++s)
         for (const std::size_t u : triangles_[star_[s]])
-          if (u < interior && !queued[u] && away(u, positions[u]) > negligible) work.push_back(u), queued[u] = 1;
-      if (away(v, positions[v]) > negligible && !queued[v]) work.push_back(v), queued[v] = 1;
+          if (u != v && u < interior && !queued[u] && away(u, positions[u]) > negligible)
+            work.push_back(u), queued[u] = 1;
     }
   }
 
@@ -1319,10 +1322,9 @@ private:
   /// vertex of them has an empty kernel).
   void untangle_by_kernels(std::vector<Point>& positions, std::vector<char>& folded) const {
     const std::size_t interior = first_boundary_vertex();
-    const auto star_positive = [&](std::size_t v) { return is_star_positive(positions, v); };
     std::vector<Edge> link;
     const auto kernel_point = [&](std::size_t v) -> std::optional<Point> {
-      if (star_positive(v)) return std::nullopt;
+      if (is_star_positive(positions, v)) return std::nullopt;
       link_of(v, link);
       return internal::convex_combination::kernel_point_near(positions[v], link, positions);
     };
@@ -1343,7 +1345,7 @@ private:
         const Point kept = positions[v];
         positions[v] = *inside;
         // Rounding can leave a triangle of a thin kernel flat: then the move is undone.
-        if (star_positive(v))
+        if (is_star_positive(positions, v))
           moved = true;
         else
           positions[v] = kept;
