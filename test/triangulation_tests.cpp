@@ -473,6 +473,33 @@ BOOST_AUTO_TEST_CASE(rounding_can_turn_a_needle_over_and_is_caught) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(ears_leave_no_vertex_on_their_new_diagonal) {
+  // A piece of the region between Russia 1:10m (a straight stretch of its
+  // western border, source) and Canada 1:10m (target), cut by the
+  // convex-combination morph's annulus. Source points 1, 7 and 17 lie on one
+  // line to 1e-15. Cutting off the ears between 17 and 1 once made 17-1 an
+  // edge of the rest with point 7 on it: a pinch, where the Steiner points of
+  // every later piece had no positions in doubles, and the triangulation
+  // failed ("rounding ... did not repair it"). An ear is not cut when a
+  // reflex vertex lies that close to its new diagonal.
+  const Ring source{
+        {31.130905, 54.028275}, {31.118102, 54.021521}, {31.090667, 54.018144}, {31.094325, 53.997881},
+        {31.096154, 53.992815}, {31.105299, 53.960732}, {31.108957, 53.943847}, {31.107128, 53.925272},
+        {31.097983, 53.908386}, {31.088838, 53.906698}, {31.081522, 53.916829}, {31.074206, 53.928649},
+        {31.070547, 53.938781}, {31.068718, 53.945535}, {31.039454, 53.869549}, {31.081522, 53.8324},
+        {31.094325, 53.818892}, {31.092496, 53.79694}};
+  const Ring target{
+        {-70.055722, 52.405553}, {-70.051783, 52.412307}, {-70.057691, 52.449456}, {-70.049814, 52.484916},
+        {-70.034059, 52.511933}, {-70.012396, 52.522064}, {-70.006487, 52.518687}, {-70.000579, 52.511933},
+        {-69.994671, 52.505179}, {-69.992702, 52.501802}, {-69.984824, 52.505179}, {-69.984824, 52.51531},
+        {-69.988763, 52.523753}, {-69.988763, 52.528819}, {-70.065569, 52.51531}, {-70.07689275000001, 52.5034905},
+        {-70.077385, 52.501802}, {-70.079354, 52.495047}};
+  BOOST_TEST_REQUIRE(to_polygon<Epick>(source).is_simple());
+  BOOST_TEST_REQUIRE(to_polygon<Epick>(target).is_simple());
+  const Run r = run("pinched border", source, target);
+  BOOST_TEST(r.result.steiner_points() < source.size());
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_is_refused) {
   const Ring square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const Ring triangle{{0, 0}, {1, 0}, {0, 1}};
@@ -940,7 +967,11 @@ BOOST_AUTO_TEST_CASE(overlay_of_two_triangulations_of_a_convex_polygon) {
   double polygon_area = 0;
   for (std::size_t i = 1; i + 1 < n; ++i) polygon_area += area(polygon[0], polygon[i], polygon[i + 1]);
   for (int trial = 0; trial < 20; ++trial) {
-    const ic::Polygon_overlay overlay = ic::overlay_polygon_triangulations(n, random_triangulation(), random_triangulation());
+    const std::vector<ic::Triangle> first = random_triangulation(), second = random_triangulation();
+    const ic::Polygon_overlay overlay = ic::overlay_polygon_triangulations(n, first, second);
+    // The count the annulus's plans are chosen by, before any overlay is built.
+    BOOST_TEST(ic::interleaving_pairs(n, ic::polygon_diagonals(n, first, "first"),
+                                      ic::polygon_diagonals(n, second, "second")) == overlay.crossings.size());
     std::vector<ccm::Point> at(polygon);
     for (const auto& c : overlay.crossings) {
       const ccm::Point &a = polygon[c.s_edge[0]], &b = polygon[c.s_edge[1]];

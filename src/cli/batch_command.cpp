@@ -178,7 +178,8 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
     const std::vector<double> ts = frame_times(options.frames);
     // As morph does: every frame checked exactly, said per row, and with
     // --strict a pair with an invalid frame writes nothing.
-    const Frames_check checked = check_frames(*morpher, ts);
+    const Frame_cache frames(*morpher);
+    const Frames_check checked = check_frames(frames, ts);
     result.invalid_frames = checked.invalid_count();
     if (const Frame_check* first = checked.first_invalid()) {
       std::ostringstream note;
@@ -192,7 +193,7 @@ Batch_result run_pair(const Batch_pair& pair, const Batch_options& options) {
         return result;
       }
     }
-    write_output(render_frames(view_of(*morpher), options.format, ts), pair.output);
+    write_output(render_frames(view_of(frames), options.format, ts), pair.output);
     result.status = Batch_result::ok;
   } catch (const Command_error& e) {
     result.message = e.what();

@@ -120,7 +120,12 @@ void run_demo(const std::string& out_dir) {
     } else {
       polygon_morpher.emplace(source.polygon, target.polygon, options);
     }
-    const Morph_view view = curved ? view_of(*curve_morpher) : view_of(*polygon_morpher);
+    // Each frame computed once for the three renderings and the check.
+    std::optional<Frame_cache<Polygon_morpher_2<Kernel>>> polygon_frames;
+    std::optional<Frame_cache<Curve_morpher_2<Kernel>>> curve_frames;
+    if (curved) curve_frames.emplace(*curve_morpher);
+    else polygon_frames.emplace(*polygon_morpher);
+    const Morph_view view = curved ? view_of(*curve_frames) : view_of(*polygon_frames);
     const Polygon_morpher_2<Kernel>& morpher = curved ? curve_morpher->key_morph() : *polygon_morpher;
     const std::vector<double> strip_times = frame_times(9);
     Render_options strip;

@@ -53,8 +53,8 @@ std::string render_frames(const Morph_view& morpher, const std::string& format, 
 
 void note_multiresolution_fallback(std::size_t source_vertices, std::size_t target_vertices) {
   std::cerr << "fuzzymorph: note: outlines of " << source_vertices << " and " << target_vertices
-            << " vertices are beyond the exact correspondence search; the multi-resolution one was used (as "
-               "--solver multires, approximate)\n";
+            << " vertices: the correspondence was found by the multi-resolution search (as --solver multires, "
+               "approximate; --correspondence fuzzy searches exactly, up to 1e9 vertex pairs)\n";
 }
 
 void write_output(const std::string& text, const std::string& path) {

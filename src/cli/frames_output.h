@@ -11,6 +11,7 @@
 
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,31 @@ Morph_view view_of(const Morpher& morpher) {
   return {[&morpher](double t) { return morpher.vertices_at(t); },
           [&morpher](double t) { return morpher.polygon_at(t); }};
 }
+
+/// A morpher whose frames are each computed once, by t: a command checks the
+/// frames it then renders (and the demo renders the same t in three
+/// formats), and a mended frame of a large pair costs a second. Holds a
+/// reference to `morpher`.
+template <class Morpher>
+class Frame_cache {
+public:
+  explicit Frame_cache(const Morpher& morpher) : morpher_(morpher) {}
+  std::vector<std::array<double, 2>> vertices_at(double t) const {
+    auto found = vertices_.find(t);
+    if (found == vertices_.end()) found = vertices_.emplace(t, morpher_.vertices_at(t)).first;
+    return found->second;
+  }
+  CGAL::Polygon_2<Kernel> polygon_at(double t) const {
+    auto found = polygons_.find(t);
+    if (found == polygons_.end()) found = polygons_.emplace(t, morpher_.polygon_at(t)).first;
+    return found->second;
+  }
+
+private:
+  const Morpher& morpher_;
+  mutable std::map<double, std::vector<std::array<double, 2>>> vertices_;
+  mutable std::map<double, CGAL::Polygon_2<Kernel>> polygons_;
+};
 
 /// The most frames one command renders, and the most vertices over all its
 /// frames: past them the output would take gigabytes, so the command refuses
@@ -61,8 +87,8 @@ std::vector<double> frame_times(std::size_t count);
 /// `text` with &, <, > and " escaped for HTML.
 std::string html_escape(const std::string& text);
 
-/// The note on stderr when the automatic correspondence was too large for
-/// the exact search and the multi-resolution one was used instead.
+/// The note on stderr when the automatic correspondence was larger than the
+/// exact search takes by default and the multi-resolution one was used.
 void note_multiresolution_fallback(std::size_t source_vertices, std::size_t target_vertices);
 
 /// Writes `text` to `path`, or to standard output when `path` is empty or

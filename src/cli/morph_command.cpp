@@ -359,8 +359,9 @@ void run_morph(const Morph_command_options& options) {
       return;
     }
     check_frame_budget(ts.size(), morpher->correspondence().pairs.size());
-    check_rendered_frames(*morpher, ts, options.strict);
-    write_output(render_frames(view_of(*morpher), options.format, ts, render), options.output);
+    const Frame_cache frames(*morpher);
+    check_rendered_frames(frames, ts, options.strict);
+    write_output(render_frames(view_of(frames), options.format, ts, render), options.output);
     return;
   }
   if (settings.correspondence.hint)
@@ -384,8 +385,9 @@ void run_morph(const Morph_command_options& options) {
     return;
   }
   check_frame_budget(ts.size(), morpher->point_pairs().size());
-  check_rendered_frames(*morpher, ts, options.strict);
-  write_output(render_frames(view_of(*morpher), options.format, ts, render), options.output);
+  const Frame_cache frames(*morpher);
+  check_rendered_frames(frames, ts, options.strict);
+  write_output(render_frames(view_of(frames), options.format, ts, render), options.output);
 }
 
 }  // namespace

@@ -148,13 +148,15 @@ public:
       const Fuzzy_correspondence_2<K> problem(source, target, options.correspondence.weights);
       source_ = problem.source();
       target_ = problem.target();
-      // Automatic, beyond the exact search's size: the multi-resolution
-      // search (reported by `used_multiresolution_fallback`) instead of an
-      // error, since the caller chose no solver in particular.
+      // Automatic, beyond `automatic_exact_fuzzy_pairs` (or the exact
+      // search's own limit): the multi-resolution search (reported by
+      // `used_multiresolution_fallback`), since the caller chose no
+      // correspondence in particular.
       Correspondence_options search = options.correspondence;
       const double cells = static_cast<double>(source_.size()) * static_cast<double>(target_.size());
       if (options.correspondence_method == Correspondence_method::automatic && !search.hint &&
-          search.solver != Correspondence_solver::multiresolution && cells > search.max_exact_pairs) {
+          search.solver != Correspondence_solver::multiresolution &&
+          cells > std::min(search.max_exact_pairs, automatic_exact_fuzzy_pairs)) {
         search.solver = Correspondence_solver::multiresolution;
         multiresolution_fallback_ = true;
       }
@@ -215,8 +217,9 @@ public:
 
   const Vertex_correspondence& correspondence() const noexcept { return correspondence_; }
   /// Which correspondence was computed: physical or fuzzy (given pairs: fuzzy).
-  /// True where the automatic correspondence was too large for the exact
-  /// search (`Correspondence_options::max_exact_pairs`) and the
+  /// True where the automatic correspondence was larger than the exact
+  /// search takes by default (`automatic_exact_fuzzy_pairs`, or
+  /// `Correspondence_options::max_exact_pairs` if lower) and the
   /// multi-resolution solver found it instead.
   bool used_multiresolution_fallback() const noexcept { return multiresolution_fallback_; }
 

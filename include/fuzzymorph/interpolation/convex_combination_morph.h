@@ -657,21 +657,43 @@ struct Annulus_plan {
   std::vector<Point> source_path, target_path;
 };
 
+/// How many pairs of diagonals of a convex n-gon, one from each list (ends
+/// e[0] < e[1]), cross: their ends interleave, a < c < b < d or
+/// c < a < d < b. By a Fenwick tree over the ends, O((|first| + |second|)
+/// log n): the candidate annuli of 20,000-point rings are counted in
+/// milliseconds rather than by 4e8 pair tests each.
+inline std::size_t interleaving_pairs(std::size_t n, const std::vector<Edge>& first, const std::vector<Edge>& second) {
+  // The pairs (e, f) of `outer` and `inner` with e[0] < f[0] < e[1] < f[1]:
+  // e taken by decreasing e[1], every f with f[1] > e[1] entered at f[0].
+  const auto count_one_way = [n](std::vector<Edge> outer, std::vector<Edge> inner) {
+    const auto by_far_end = [](const Edge& x, const Edge& y) { return x[1] > y[1]; };
+    std::sort(outer.begin(), outer.end(), by_far_end);
+    std::sort(inner.begin(), inner.end(), by_far_end);
+    std::vector<std::size_t> tree(n + 1, 0);
+    const auto prefix = [&tree](std::size_t end) {  // entries at positions < end
+      std::size_t sum = 0;
+      for (std::size_t i = end; i > 0; i -= i & (~i + 1)) sum += tree[i];
+      return sum;
+    };
+    std::size_t count = 0, entered = 0;
+    for (const Edge& e : outer) {
+      for (; entered < inner.size() && inner[entered][1] > e[1]; ++entered)
+        for (std::size_t i = inner[entered][0] + 1; i <= n; i += i & (~i + 1)) ++tree[i];
+      count += prefix(e[1]) - prefix(e[0] + 1);
+    }
+    return count;
+  };
+  return count_one_way(first, second) + count_one_way(second, first);
+}
+
 /// The number of crossings the plan's overlay will have (the annulus
 /// Steiner points it adds besides the path's), without building it.
 inline std::size_t overlay_crossings(const Annulus_plan& plan) {
   const Annulus_triangulation source(plan.inner_source, plan.outer_source, plan.k, plan.o, plan.source_path, true);
   const Annulus_triangulation target(plan.inner_target, plan.outer_target, plan.k, plan.o, plan.target_path, true);
   const std::size_t n = source.cut_size();
-  const std::vector<Edge> first = polygon_diagonals(n, source.cut_triangles(), "first");
-  const std::vector<Edge> second = polygon_diagonals(n, target.cut_triangles(), "second");
-  std::size_t count = 0;
-  for (const Edge& e : first)
-    for (const Edge& f : second) {
-      const bool in0 = e[0] < f[0] && f[0] < e[1], in1 = e[0] < f[1] && f[1] < e[1];
-      count += in0 != in1 && f[0] != e[0] && f[0] != e[1] && f[1] != e[0] && f[1] != e[1];
-    }
-  return count;
+  return interleaving_pairs(n, polygon_diagonals(n, source.cut_triangles(), "first"),
+                            polygon_diagonals(n, target.cut_triangles(), "second"));
 }
 
 /// The plan's compatible triangulation: both cut annuli triangulated (CDT)

@@ -105,6 +105,15 @@ enum class Correspondence_method {
 /// this many cells of dynamic programming (M (M - N + 1) per start, N starts).
 constexpr double automatic_physical_max_cells = 5e8;
 
+/// `Correspondence_method::automatic` searches the fuzzy correspondence
+/// exactly up to this many vertex pairs (m n: Russia and Canada at 1:10m are
+/// 4.6e8, 8 s of the divide and conquer), and by the multi-resolution search
+/// beyond (0.8 s there, within 0.1 % of the optimum's sim_p on the large
+/// shared pairs; reported by `used_multiresolution_fallback`).
+/// `Correspondence_method::fuzzy` keeps the exact search up to
+/// `Correspondence_options::max_exact_pairs`.
+constexpr double automatic_exact_fuzzy_pairs = 2e8;
+
 /// How much more work than the least over all starts a correspondence
 /// through a positional anchor may cost and still be preferred for turning
 /// less. The stretching and bending work does not see where the outlines

@@ -73,6 +73,8 @@ inline Ct_ear_result ct_clip_compatible_ears(const std::vector<Ct_point>& source
   std::vector<std::vector<std::size_t>> blocked(k);
   std::vector<unsigned> stamp(k, 0);
   std::priority_queue<std::tuple<double, std::size_t, unsigned>> ears;
+  const std::array<double, 2> min_distance{ct_min_relative_distance * ct_polygon_size(p[0]),
+                                           ct_min_relative_distance * ct_polygon_size(p[1])};
 
   const auto evaluate = [&](std::size_t i) {
     ++stamp[i];
@@ -95,13 +97,18 @@ inline Ct_ear_result ct_clip_compatible_ears(const std::vector<Ct_point>& source
     }
     for (std::size_t e = 0; e < 2; ++e) {
       const Ct_point &a = p[e][u], &b = p[e][i], &c = p[e][w];
-      const double xmin = std::min({a[0], b[0], c[0]}), xmax = std::max({a[0], b[0], c[0]});
-      const double ymin = std::min({a[1], b[1], c[1]}), ymax = std::max({a[1], b[1], c[1]});
+      const double near = min_distance[e];
+      const double xmin = std::min({a[0], b[0], c[0]}) - near, xmax = std::max({a[0], b[0], c[0]}) + near;
+      const double ymin = std::min({a[1], b[1], c[1]}) - near, ymax = std::max({a[1], b[1], c[1]}) + near;
       for (const std::size_t r : reflex_list[e]) {
         if (!alive[r] || !reflex[e][r] || r == u || r == w) continue;
         const Ct_point& q = p[e][r];
         if (q[0] < xmin || q[0] > xmax || q[1] < ymin || q[1] > ymax) continue;
-        if (ct_in_closed_triangle(a, b, c, q)) {
+        // In the ear, or almost on its new diagonal from outside: the rest
+        // would have a vertex on its own edge, a pinch (three vertices of a
+        // straight land border on one line to 1e-15). Only a reflex vertex
+        // can pinch it: the tip of a notch reaching towards the diagonal.
+        if (ct_in_closed_triangle(a, b, c, q) || ct_segment_distance(a, c, q) < near) {
           blocked[r].push_back(i);
           return;
         }

@@ -96,17 +96,20 @@ constexpr double ct_min_diagonal_clearance = 1e-6;
 /// size, to a vertex are not used either (the needles again).
 constexpr double ct_min_relative_distance = 1e-9;
 
+/// The distance from q to the segment a-b.
+inline double ct_segment_distance(const Ct_point& a, const Ct_point& b, const Ct_point& q) {
+  const double dx = b[0] - a[0], dy = b[1] - a[1], length2 = dx * dx + dy * dy;
+  const double px = q[0] - a[0], py = q[1] - a[1];
+  const double s = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - s * dx, py - s * dy);
+}
+
 /// The distance from every vertex of p except `va` and `vb` to segment a-b is
 /// at least `min_distance`.
 inline bool ct_clear_of_vertices(const std::vector<Ct_point>& p, const Ct_point& a, std::size_t va,
                                  const Ct_point& b, std::size_t vb, double min_distance) {
-  const double dx = b[0] - a[0], dy = b[1] - a[1], length2 = dx * dx + dy * dy;
-  for (std::size_t v = 0; v < p.size(); ++v) {
-    if (v == va || v == vb) continue;
-    const double px = p[v][0] - a[0], py = p[v][1] - a[1];
-    const double s = length2 > 0 ? std::clamp((px * dx + py * dy) / length2, 0.0, 1.0) : 0.0;
-    if (std::hypot(px - s * dx, py - s * dy) < min_distance) return false;
-  }
+  for (std::size_t v = 0; v < p.size(); ++v)
+    if (v != va && v != vb && ct_segment_distance(a, b, p[v]) < min_distance) return false;
   return true;
 }
 
