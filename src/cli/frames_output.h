@@ -9,10 +9,15 @@
 
 #include <CGAL/Polygon_2.h>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
+#include <exception>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace fuzzymorph::cli {
@@ -42,6 +47,37 @@ template <class Morpher>
 class Frame_cache {
 public:
   explicit Frame_cache(const Morpher& morpher) : morpher_(morpher) {}
+  /// Computes the frames at `ts` (their polygons, and with `vertices` their
+  /// vertex lists too) on up to `jobs` threads. A morpher's frames are
+  /// independent and its methods const (what it builds lazily is built once,
+  /// under std::call_once), so they may run at once; a large pair's mended
+  /// frames take about a second each. An error is rethrown as computing the
+  /// frames in order would have met it first.
+  void compute(const std::vector<double>& ts, unsigned jobs, bool vertices) {
+    std::vector<std::optional<CGAL::Polygon_2<Kernel>>> polygons(ts.size());
+    std::vector<std::optional<std::vector<std::array<double, 2>>>> points(ts.size());
+    std::vector<std::exception_ptr> errors(ts.size());
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t k = next++; k < ts.size(); k = next++) {
+        try {
+          polygons[k] = morpher_.polygon_at(ts[k]);
+          if (vertices) points[k] = morpher_.vertices_at(ts[k]);
+        } catch (...) {
+          errors[k] = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> helpers;
+    for (std::size_t j = 1; j < std::min<std::size_t>(std::max(jobs, 1u), ts.size()); ++j) helpers.emplace_back(work);
+    work();
+    for (std::thread& helper : helpers) helper.join();
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      if (errors[k]) std::rethrow_exception(errors[k]);
+      polygons_.emplace(ts[k], std::move(*polygons[k]));
+      if (vertices) vertices_.emplace(ts[k], std::move(*points[k]));
+    }
+  }
   std::vector<std::array<double, 2>> vertices_at(double t) const {
     auto found = vertices_.find(t);
     if (found == vertices_.end()) found = vertices_.emplace(t, morpher_.vertices_at(t)).first;

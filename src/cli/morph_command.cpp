@@ -26,6 +26,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <thread>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -39,6 +40,7 @@ struct Morph_command_options : Correspondence_arguments, Morph_method_arguments 
   std::optional<double> t;
   std::string format = "wkt";
   std::string output;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
   bool lines = false;
   bool explain = false;
   std::optional<std::string> keys;
@@ -359,7 +361,8 @@ void run_morph(const Morph_command_options& options) {
       return;
     }
     check_frame_budget(ts.size(), morpher->correspondence().pairs.size());
-    const Frame_cache frames(*morpher);
+    Frame_cache frames(*morpher);
+    frames.compute(ts, options.jobs, options.format == "svg-anim" || render.paired);
     check_rendered_frames(frames, ts, options.strict);
     write_output(render_frames(view_of(frames), options.format, ts, render), options.output);
     return;
@@ -385,7 +388,8 @@ void run_morph(const Morph_command_options& options) {
     return;
   }
   check_frame_budget(ts.size(), morpher->point_pairs().size());
-  const Frame_cache frames(*morpher);
+  Frame_cache frames(*morpher);
+  frames.compute(ts, options.jobs, options.format == "svg-anim" || render.paired);
   check_rendered_frames(frames, ts, options.strict);
   write_output(render_frames(view_of(frames), options.format, ts, render), options.output);
 }
@@ -414,6 +418,8 @@ Command_action add_morph_command(CLI::App& app) {
       ->check(CLI::IsMember(frame_formats))
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "write to this file instead of standard output");
+  command->add_option("--jobs", options->jobs, "frames computed in parallel (default: the number of cores)")
+      ->check(whole_number_in(1, 1024));
   command->add_flag("--lines", options->lines, "svg: also draw the correspondence as lines");
   command->add_flag("--paired-endpoints", options->paired_endpoints,
                     "every frame with one vertex per corresponding pair, the first and last too (the same\n"

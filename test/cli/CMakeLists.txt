@@ -54,6 +54,13 @@ foreach(case IN ITEMS "glyph_sans_E|glyph_sans_F|" "icon_cow|icon_deer|" "glyph_
             "-DTARGET=${data}/${b}.wkt" "-DOPTIONS=${extra}" -P "${CMAKE_CURRENT_SOURCE_DIR}/same_correspondence.cmake")
   set_tests_properties(cli.correspond_matches_morph_${variant} PROPERTIES LABELS cli)
 endforeach()
+# The frames of cow to deer (most of them mended by the convex-combination
+# fallback) computed on 4 threads are those of 1.
+add_test(NAME cli.morph_frames_in_parallel_are_the_same
+  COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:fuzzymorph_cli>" "-DSOURCE=${data}/icon_cow.wkt"
+          "-DTARGET=${data}/icon_deer.wkt" -P "${CMAKE_CURRENT_SOURCE_DIR}/same_frames_in_parallel.cmake")
+set_tests_properties(cli.morph_frames_in_parallel_are_the_same PROPERTIES LABELS cli)
+cli_test(morph_jobs_zero EXIT 2 ARGS morph ${E} ${F} --jobs 0 STDERR "--jobs")
 cli_test(morph_explain_lists_the_pairs EXIT 0 ARGS morph ${E} ${F} --explain
   STDOUT "\"pairs\": \\[\n *\\[\n *0,\n *0\n *\\],\n *\\[\n *1,\n *1\n *\\],.*\"similarity\"")
 cli_test(morph_explain_has_no_placeholder_control_pairs EXIT 0 ARGS morph ${E} ${F} --explain

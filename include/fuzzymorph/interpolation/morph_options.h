@@ -97,7 +97,9 @@ enum class Correspondence_method {
   /// with the fewest invalid sample frames, the one that turns least among
   /// those costing at most `automatic_anchor_work_ratio` times the least is
   /// taken where it turns at least `automatic_anchor_least_turn_saved`
-  /// degrees less than the least-cost one.
+  /// degrees less than the least-cost one. The fuzzy correspondence is
+  /// searched exactly up to `automatic_exact_fuzzy_pairs`, approximately
+  /// (multi-resolution) beyond.
   automatic
 };
 
