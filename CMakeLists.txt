@@ -12,6 +12,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(nlohmann_json 3.10 REQUIRED)
 # The rigid morph's sparse least squares (Cholesky factorization).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# The convex-combination morph builds its two parts on two threads.
+find_package(Threads REQUIRED)
 
 configure_file(cmake/version.h.in "${PROJECT_BINARY_DIR}/include/fuzzymorph/version.h" @ONLY)
 
@@ -23,7 +25,8 @@ target_include_directories(fuzzymorph INTERFACE
   "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_compile_features(fuzzymorph INTERFACE cxx_std_17)
-target_link_libraries(fuzzymorph INTERFACE CGAL::CGAL Boost::graph nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(fuzzymorph INTERFACE CGAL::CGAL Boost::graph nlohmann_json::nlohmann_json Eigen3::Eigen
+  Threads::Threads)
 
 if(FUZZYMORPH_BUILD_CLI)
   add_subdirectory(src)

@@ -941,6 +941,37 @@ BOOST_AUTO_TEST_CASE(keeps_the_interior_triangulation) {
   ccm::check_every_frame(plain, source, target);
 }
 
+BOOST_AUTO_TEST_CASE(the_annulus_built_beside_the_interior_gives_the_same_morph) {
+  // The annulus on a second thread while the interior is triangulated, and
+  // both on one thread: the same vertices, triangles and frames; and the
+  // interior the one `compatible_triangulation` gives with those options.
+  // Without a collar (none allowed) and with one (the deer turned by 120
+  // degrees takes one).
+  Compatible_triangulation_options refined;
+  refined.refine_below_degrees = 20;
+  refined.refine_budget_fraction = 1;
+  const Ring cow = resample(load_ring("icon_cow"), 400), deer = resample(load_ring("icon_deer"), 400);
+  for (const bool turned : {false, true}) {
+    const Ring target = turned ? ccm::turned(deer, 120) : deer;
+    Convex_combination_morph_options beside, after;
+    beside.concurrent_from_points = 3;
+    after.concurrent = false;
+    if (!turned) beside.collar_points = after.collar_points = 0;
+    const Convex_combination_morph concurrent(cow, target, refined, beside), serial(cow, target, refined, after);
+    const Compatible_triangulation interior = fuzzymorph::compatible_triangulation(cow, target, refined);
+    BOOST_TEST(concurrent.interior_steiner_points() == interior.steiner_points());
+    BOOST_TEST(concurrent.annulus_steiner_points() == serial.annulus_steiner_points());
+    BOOST_TEST(concurrent.uses_collar() == turned);
+    BOOST_TEST(serial.uses_collar() == turned);
+    BOOST_TEST(concurrent.source_positions() == serial.source_positions());
+    BOOST_TEST(concurrent.target_positions() == serial.target_positions());
+    BOOST_TEST(concurrent.triangles() == serial.triangles());
+    BOOST_TEST(std::equal(interior.triangles.begin(), interior.triangles.end(), concurrent.triangles().begin()));
+    for (const double t : {0.25, 0.5, 0.75}) BOOST_TEST(concurrent.positions_at(t) == serial.positions_at(t));
+    ccm::check_every_frame(concurrent, cow, target);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(overlay_of_two_triangulations_of_a_convex_polygon) {
   // Random triangulations of a convex 40-gon, pairwise overlaid: each
   // crossing is one point whichever diagonal it is placed on, every triangle

@@ -267,6 +267,7 @@ void run_morph_multipolygons(const Morph_command_options& options, const std::pa
   request.source_path = options.source_path;
   request.target_path = options.target_path;
   request.ring = options.settings(false, options.options());
+  request.ring.convex_combination.concurrent = options.jobs > 1;
   for (const std::string& hint : options.part_hints) request.hints.push_back(parse_part_hint(hint));
   if (options.unmatched) request.unmatched = *options.unmatched;
   request.ts = ts;
@@ -338,6 +339,8 @@ void run_morph(const Morph_command_options& options) {
   // The library's defaults (the paper's for curves, as Curve_morph_options),
   // or the paper's; then what was given.
   Morph_options settings = options.settings(curved, options.options());
+  // --jobs 1: one thread throughout, the morph's construction too.
+  settings.convex_combination.concurrent = options.jobs > 1;
   // The flattened points are no numbering a caller knows.
   if (has_curves && settings.correspondence.hint)
     throw Command_error("--hint names vertices of polygons; for curved outlines give key pairs with --keys",
@@ -418,7 +421,8 @@ Command_action add_morph_command(CLI::App& app) {
       ->check(CLI::IsMember(frame_formats))
       ->capture_default_str();
   command->add_option("-o,--output", options->output, "write to this file instead of standard output");
-  command->add_option("--jobs", options->jobs, "frames computed in parallel (default: the number of cores)")
+  command->add_option("--jobs", options->jobs, "threads for the frames and for building the convex-combination morph\n"
+                      "(default: the number of cores; 1: one thread throughout)")
       ->check(whole_number_in(1, 1024));
   command->add_flag("--lines", options->lines, "svg: also draw the correspondence as lines");
   command->add_flag("--paired-endpoints", options->paired_endpoints,

@@ -749,10 +749,13 @@ private:
           throw Invalid_argument_error(
               "the convex-combination method needs the spread collapse: vertices converging on one point leave no "
               "triangle between them");
-        const Compatible_triangulation interior =
-            triangulation_ ? *triangulation_
-                           : compatible_triangulation(source_points_, target_points_, options_.triangulation);
-        convex_->morph = std::make_unique<const Convex_combination_morph>(source_points_, target_points_, interior);
+        // The rigid method's triangulation where there is one; else the
+        // morph triangulates the interior itself (beside its annulus).
+        convex_->morph =
+            triangulation_ ? std::make_unique<const Convex_combination_morph>(source_points_, target_points_,
+                                                                              *triangulation_, options_.convex_combination)
+                           : std::make_unique<const Convex_combination_morph>(
+                                 source_points_, target_points_, options_.triangulation, options_.convex_combination);
       } catch (...) {
         convex_->error = std::current_exception();
       }

@@ -122,6 +122,7 @@
 #define FUZZYMORPH_INTERPOLATION_CONVEX_COMBINATION_MORPH_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/convex_combination_morph_options.h>
 #include <fuzzymorph/triangulation/compatible_triangulation.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -138,32 +139,19 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <future>
 #include <initializer_list>
 #include <limits>
 #include <map>
 #include <optional>
 #include <queue>
 #include <string>
+#include <system_error>
 #include <tuple>
 #include <utility>
 #include <vector>
 
 namespace fuzzymorph {
-
-struct Convex_combination_morph_options {
-  /// The box around both rings is their bounding rectangle grown by this
-  /// fraction of its diagonal on every side; positive and finite.
-  double margin = 0.1;
-  /// Points of the collar, a regular polygon between ring and box that takes
-  /// up a turn of the ring against the box (see step 2 at the top of this
-  /// file); used only where it adds fewer points than none. 0: never; else
-  /// at least 3.
-  std::size_t collar_points = 8;
-  /// Triangulate each cut annulus by `compatible_triangulation` where that
-  /// adds fewer points than the overlay (see the top of this file); false:
-  /// always the overlay.
-  bool use_compatible_triangulation = true;
-};
 
 namespace internal {
 namespace convex_combination {
@@ -963,26 +951,43 @@ public:
   Convex_combination_morph(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
                            const Compatible_triangulation& interior,
                            const Convex_combination_morph_options& options = {}) {
-    check_rings(source_ring, target_ring);
-    if (!(options.margin > 0) || !std::isfinite(options.margin))
-      throw Invalid_argument_error("convex combination morph: the margin must be positive and finite");
-    if (options.collar_points != 0 && options.collar_points < 3)
-      throw Invalid_argument_error("convex combination morph: a collar needs at least 3 points (or 0 for none)");
+    check_input(source_ring, target_ring, options);
     n_ = source_ring.size();
     take_interior(source_ring, target_ring, interior);
-    build_annulus(source_ring, target_ring, options);
-    smooth_annulus_points(source_);
-    smooth_annulus_points(target_);
-    check_triangulation();
-    prepare_weights();
+    take_annulus(build_annulus(source_ring, target_ring, options));
+    finish();
   }
 
-  /// The same, with the interior triangulated by `compatible_triangulation`
-  /// (which throws its own errors for bad rings).
+  /// The same, with the interior triangulated by
+  /// `compatible_triangulation(source_ring, target_ring, triangulation)`
+  /// (which throws its own errors where it cannot triangulate them). With
+  /// `options.concurrent`, and rings of at least
+  /// `options.concurrent_from_points` points, the annulus is built on a
+  /// second thread meanwhile (one thread where none can be started); the
+  /// morph is the same.
+  Convex_combination_morph(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
+                           const Compatible_triangulation_options& triangulation,
+                           const Convex_combination_morph_options& options = {}) {
+    check_input(source_ring, target_ring, options);
+    n_ = source_ring.size();
+    std::future<Annulus> annulus;
+    if (options.concurrent && n_ >= options.concurrent_from_points) {
+      try {
+        annulus = std::async(std::launch::async, [&] { return build_annulus(source_ring, target_ring, options); });
+      } catch (const std::system_error&) {
+        // No thread to be had: the annulus is built after the interior.
+      }
+    }
+    // The future's destructor waits for the annulus, should this throw.
+    take_interior(source_ring, target_ring, compatible_triangulation(source_ring, target_ring, triangulation));
+    take_annulus(annulus.valid() ? annulus.get() : build_annulus(source_ring, target_ring, options));
+    finish();
+  }
+
+  /// The same, with the default triangulation options.
   Convex_combination_morph(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
                            const Convex_combination_morph_options& options = {})
-      : Convex_combination_morph(source_ring, target_ring, compatible_triangulation(source_ring, target_ring),
-                                 options) {}
+      : Convex_combination_morph(source_ring, target_ring, Compatible_triangulation_options{}, options) {}
 
   /// n, the number of ring points.
   std::size_t ring_size() const noexcept { return n_; }
@@ -1419,6 +1424,33 @@ private:
       if (index[v] >= 0) out[v] = {solved(index[v], 0), solved(index[v], 1)};
   }
 
+  static void check_input(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
+                          const Convex_combination_morph_options& options) {
+    check_rings(source_ring, target_ring);
+    if (!(options.margin > 0) || !std::isfinite(options.margin))
+      throw Invalid_argument_error("convex combination morph: the margin must be positive and finite");
+    if (options.collar_points != 0 && options.collar_points < 3)
+      throw Invalid_argument_error("convex combination morph: a collar needs at least 3 points (or 0 for none)");
+  }
+
+  /// After the interior and the annulus are in place.
+  void finish() {
+    smooth_annulus_points(source_);
+    smooth_annulus_points(target_);
+    check_triangulation();
+    prepare_weights();
+  }
+
+  /// The region between the rings and the box: vertices [0, n) are the
+  /// rings' points, then its own points, then e, c0..c3 (the layout of
+  /// `positions_at` without the interior Steiner points).
+  struct Annulus {
+    std::vector<Point> source, target;
+    std::vector<Triangle> triangles;
+    double collar_turn;  // NaN without a collar
+    std::size_t channel_layers;
+  };
+
   static void check_rings(const std::vector<Point>& source, const std::vector<Point>& target) {
     if (source.size() != target.size())
       throw Invalid_argument_error("convex combination morph: the source ring has " + std::to_string(source.size()) +
@@ -1753,10 +1785,13 @@ private:
   // The annulus, the cheapest of: ring to box directly, or ring to a
   // collar to box, the collar turned by the rings' fitted rotation plus
   // 0, 45, ..., 315 degrees; cheapest by the overlays' crossings (counted
-  // before any is built) and path points.
-  void build_annulus(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
-                     const Convex_combination_morph_options& options) {
+  // before any is built) and path points. It needs the rings alone (not the
+  // interior), so it can be built beside the interior triangulation.
+  static Annulus build_annulus(const std::vector<Point>& source_ring, const std::vector<Point>& target_ring,
+                               const Convex_combination_morph_options& options) {
     namespace ic = internal::convex_combination;
+    const std::size_t n = source_ring.size();
+    Annulus a{source_ring, target_ring, {}, 0, 0};
     const std::size_t collar_size = options.collar_points;
     Collar_frame frame{};
     if (collar_size > 0) frame = collar_frame(source_ring, target_ring, collar_size);
@@ -1776,19 +1811,19 @@ private:
     const auto cost = [](const ic::Annulus_plan& plan) { return ic::overlay_crossings(plan) + plan.source_path.size(); };
     std::vector<ic::Annulus_plan> best{box_plan(source_ring, target_ring, box)};
     std::size_t best_cost = cost(best[0]);
-    collar_turn_ = std::numeric_limits<double>::quiet_NaN();
+    a.collar_turn = std::numeric_limits<double>::quiet_NaN();
     for (int step = 0; collar_size > 0 && step < 8; ++step) {
       const double turn = frame.turn + step * pi() / 4;
       const std::array<std::vector<Point>, 2> collar = collars(frame, collar_size, turn);
       std::vector<ic::Annulus_plan> plans{collar_plan(source_ring, target_ring, frame, collar),
                                           box_plan(collar[0], collar[1], box)};
       const std::size_t c = cost(plans[0]) + collar_size + cost(plans[1]);
-      if (c < best_cost) best_cost = c, best = std::move(plans), collar_turn_ = turn;
+      if (c < best_cost) best_cost = c, best = std::move(plans), a.collar_turn = turn;
     }
 
     // Assembly: each layer's inner ids are the previous layer's outer ones.
-    std::vector<std::size_t> inner_ids(n_);
-    for (std::size_t i = 0; i < n_; ++i) inner_ids[i] = i;
+    std::vector<std::size_t> inner_ids(n);
+    for (std::size_t i = 0; i < n; ++i) inner_ids[i] = i;
     for (std::size_t layer = 0; layer < best.size(); ++layer) {
       // Through compatible_triangulation when it adds fewer points than the
       // overlay would.
@@ -1798,18 +1833,18 @@ private:
                                 best[layer].source_path.size() + ic::overlay_crossings(best[layer]);
       const ic::Annulus_overlay piece =
           opened && opened->source.size() <= plain ? std::move(*opened) : ic::compatible_annulus(best[layer]);
-      channel_layers_ += opened && opened->source.size() <= plain;
+      a.channel_layers += opened && opened->source.size() <= plain;
       const std::size_t inner = best[layer].inner_source.size(), outer = best[layer].outer_source.size();
       const bool last = layer + 1 == best.size();
-      const std::size_t begin = source_.size();  // of this layer's new vertices
+      const std::size_t begin = a.source.size();  // of this layer's new vertices
       std::vector<std::size_t> ids(piece.source.size());
       for (std::size_t v = 0; v < inner; ++v) ids[v] = inner_ids[v];
       if (!last) {
         // the collar, then the layer's Steiner points
         for (std::size_t v = inner; v < piece.source.size(); ++v) ids[v] = begin + (v - inner);
         for (std::size_t v = inner; v < piece.source.size(); ++v) {
-          source_.push_back(piece.source[v]);
-          target_.push_back(piece.target[v]);
+          a.source.push_back(piece.source[v]);
+          a.target.push_back(piece.target[v]);
         }
         inner_ids.assign(outer, 0);
         for (std::size_t j = 0; j < outer; ++j) inner_ids[j] = begin + j;
@@ -1821,17 +1856,36 @@ private:
         for (std::size_t j = 0; j < outer; ++j) ids[inner + j] = box_ids[j];
         for (std::size_t v = inner + outer; v < piece.source.size(); ++v) {
           ids[v] = begin + (v - inner - outer);
-          source_.push_back(piece.source[v]);
-          target_.push_back(piece.target[v]);
+          a.source.push_back(piece.source[v]);
+          a.target.push_back(piece.target[v]);
         }
         for (const std::size_t q : {2, 0, 1, 3, 4}) {
-          source_.push_back(piece.source[inner + q]);
-          target_.push_back(piece.target[inner + q]);
+          a.source.push_back(piece.source[inner + q]);
+          a.target.push_back(piece.target[inner + q]);
         }
       }
-      for (const Triangle& t : piece.triangles) triangles_.push_back({ids[t[0]], ids[t[1]], ids[t[2]]});
+      for (const Triangle& t : piece.triangles) a.triangles.push_back({ids[t[0]], ids[t[1]], ids[t[2]]});
     }
+    return a;
   }
+
+  // Appends the annulus (its ring points are the interior's first n, its
+  // own points follow the interior's Steiner points).
+  void take_annulus(Annulus&& annulus) {
+    const std::size_t shift = interior_steiner_;
+    for (std::size_t v = n_; v < annulus.source.size(); ++v) {
+      source_.push_back(annulus.source[v]);
+      target_.push_back(annulus.target[v]);
+    }
+    for (const Triangle& t : annulus.triangles) {
+      Triangle moved;
+      for (int q = 0; q < 3; ++q) moved[q] = t[q] < n_ ? t[q] : t[q] + shift;
+      triangles_.push_back(moved);
+    }
+    collar_turn_ = annulus.collar_turn;
+    channel_layers_ = annulus.channel_layers;
+  }
+
 
   // 4 sqrt(3) area / (sum of squared edges): 1 for an equilateral triangle,
   // 0 for a flat one.

@@ -6,6 +6,7 @@
 #define FUZZYMORPH_INTERPOLATION_MORPH_OPTIONS_H
 
 #include <fuzzymorph/correspondence/correspondence_options.h>
+#include <fuzzymorph/interpolation/convex_combination_morph_options.h>
 #include <fuzzymorph/triangulation/compatible_triangulation_options.h>
 
 #include <vector>
@@ -196,6 +197,11 @@ struct Morph_options {
   /// ring point), since long thin triangles turn over in frames where the
   /// outline does not (doc/quality.md).
   Compatible_triangulation_options triangulation = refined_triangulation();
+  /// How the convex-combination morph (the default fallback, and
+  /// `Interpolation_method::convex_combination`) is built: its box, collar,
+  /// and whether its annulus is built on a second thread beside the
+  /// interior triangulation (`concurrent`; the morph is the same).
+  Convex_combination_morph_options convex_combination{};
 
   static Compatible_triangulation_options refined_triangulation() {
     Compatible_triangulation_options o;
