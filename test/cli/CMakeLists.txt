@@ -256,6 +256,12 @@ cli_test(batch_ok EXIT 0 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_B
 cli_test(batch_errors_do_not_stop_the_rest EXIT 3 ARGS batch ${data}/batch/mixed.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_mixed
   STDOUT "\\| missing \\| failed \\|[^\n]*cannot open.*\\| bow_tie \\| failed \\|[^\n]*not simple.*\\| f_to_e \\| ok \\|.*1 ok, 2 failed, 0 skipped"
   STDERR "2 of 3 pairs failed")
+# A file name longer than the system allows (a fuzz finding was the harness's,
+# test/fuzz/regressions): the pair fails with the reason, the batch goes on.
+cli_test(batch_file_name_too_long EXIT 3 ARGS batch ${data}/batch/file_name_too_long.tsv
+  --out ${CMAKE_CURRENT_BINARY_DIR}/batch_long_name
+  STDOUT "\\| long_name \\| failed \\|[^\n]*x\\.wkt: cannot open.*0 ok, 1 failed"
+  STDERR "1 of 1 pairs failed")
 cli_test(batch_bad_header EXIT 3 ARGS batch ${data}/batch/bad_header.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_bad
   STDERR "line 1: expected the columns pair_id, source_file and target_file")
 cli_test(batch_zero_jobs EXIT 2 ARGS batch ${data}/batch/ok.tsv --out ${CMAKE_CURRENT_BINARY_DIR}/batch_zero --jobs 0

@@ -59,10 +59,17 @@ int fuzz_pairs_file(const std::uint8_t* data, std::size_t size) {
     const std::vector<Pairs_file_entry> pairs = read_pairs_file(pairs_path.string());
     const std::vector<std::string> outputs = batch_output_paths(pairs, pairs_path.string(), out.string(), ".wkt");
     FUZZ_CHECK(outputs.size() == pairs.size());
-    std::set<fs::path> inputs{fs::weakly_canonical(pairs_path)};
+    // Resolved as the reader does: a name the system refuses (longer than
+    // NAME_MAX, say) is compared as written, not thrown over.
+    const auto resolved = [](const fs::path& path) {
+      std::error_code error;
+      const fs::path result = fs::weakly_canonical(path, error);
+      return error ? fs::absolute(path).lexically_normal() : result;
+    };
+    std::set<fs::path> inputs{resolved(pairs_path)};
     for (const Pairs_file_entry& pair : pairs) {
-      inputs.insert(fs::weakly_canonical(pair.source));
-      inputs.insert(fs::weakly_canonical(pair.target));
+      inputs.insert(resolved(pair.source));
+      inputs.insert(resolved(pair.target));
     }
     std::set<std::string> ids;
     std::size_t previous_line = 1;
@@ -76,7 +83,7 @@ int fuzz_pairs_file(const std::uint8_t* data, std::size_t size) {
       const fs::path output(outputs[k]);
       FUZZ_CHECK(output.parent_path() == out);
       FUZZ_CHECK(output.filename().string() == id + ".wkt");
-      FUZZ_CHECK(inputs.count(fs::weakly_canonical(output)) == 0);
+      FUZZ_CHECK(inputs.count(resolved(output)) == 0);
     }
   } catch (const Command_error& e) {
     FUZZ_CHECK(e.exit_code() == 2 || e.exit_code() == 3);
