@@ -500,44 +500,6 @@ BOOST_AUTO_TEST_CASE(ears_leave_no_vertex_on_their_new_diagonal) {
   BOOST_TEST(r.result.steiner_points() < source.size());
 }
 
-BOOST_AUTO_TEST_CASE(a_cdt_split_along_its_own_diagonal_is_each_pieces_cdt) {
-  // A split along a diagonal of a polygon's constrained Delaunay
-  // triangulation hands each piece that triangulation's triangles on its side
-  // (ct_split_triangulation) instead of a fresh CDT. On random star-shaped
-  // polygons (no four points on a circle, so the CDT is unique) they are the
-  // pieces' own CDTs, triangle for triangle, for every diagonal.
-  std::mt19937 random(11);
-  const auto sorted = [](std::vector<internal::Ct_triangle> triangles) {
-    for (auto& tri : triangles) std::rotate(tri.begin(), std::min_element(tri.begin(), tri.end()), tri.end());
-    std::sort(triangles.begin(), triangles.end());
-    return triangles;
-  };
-  std::size_t diagonals = 0;
-  for (const std::size_t n : {6u, 13u, 40u, 120u}) {
-    const Ring ring = random_star_polygon(n, random);
-    std::vector<std::size_t> cycle(n);
-    for (std::size_t v = 0; v < n; ++v) cycle[v] = v;
-    const std::vector<internal::Ct_triangle> cdt = internal::ct_polygon_cdt(ring, cycle);
-    BOOST_REQUIRE(cdt.size() == n - 2);
-    for (const auto& [i, j] : internal::ct_diagonals(n, cdt)) {
-      BOOST_REQUIRE(internal::ct_has_edge(cdt, i, j));
-      const auto pieces = internal::ct_split_triangulation(cdt, n, i, j);
-      std::vector<std::size_t> first, second;  // as the split makes them
-      for (std::size_t v = i; v <= j; ++v) first.push_back(v);
-      for (std::size_t v = j; v != i; v = (v + 1) % n) second.push_back(v);
-      second.push_back(i);
-      BOOST_TEST(pieces[0].size() == first.size() - 2);
-      BOOST_TEST(pieces[1].size() == second.size() - 2);
-      BOOST_TEST((sorted(pieces[0]) == sorted(internal::ct_polygon_cdt(ring, first))),
-                 n << "-gon, diagonal " << i << "-" << j << ": the first piece");
-      BOOST_TEST((sorted(pieces[1]) == sorted(internal::ct_polygon_cdt(ring, second))),
-                 n << "-gon, diagonal " << i << "-" << j << ": the second piece");
-      ++diagonals;
-    }
-  }
-  BOOST_TEST(diagonals > 150u);
-}
-
 BOOST_AUTO_TEST_CASE(bad_input_is_refused) {
   const Ring square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const Ring triangle{{0, 0}, {1, 0}, {0, 1}};

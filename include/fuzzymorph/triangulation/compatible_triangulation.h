@@ -42,9 +42,7 @@
 //     polygon (O(k^2)); for pieces of at most ct_diagonal_search_limit
 //     vertices, any diagonal valid in both (O(k^3) search), the most balanced
 //     first; if both polygons are star-shaped, one Steiner point in both
-//     kernels and a fan. A CDT that has the diagonal as an edge gives each
-//     piece its restriction (`ct_split_triangulation`), which is that
-//     piece's CDT; only the other polygon's pieces start over.
+//     kernels and a fan.
 //  5. Corresponding interior paths (internal/steiner_paths.h; the link-path
 //     idea of Babikov, Souvaine and Wenger 1997 and Gupta and Wenger 1997):
 //     between two opposite vertices, a polyline through the polygon's CDT
@@ -251,35 +249,10 @@ inline void ct_check_ring(const std::vector<Ct_point>& ring, const char* name) {
 /// when known, its two CDTs (cycle-local).
 struct Ct_task {
   std::vector<std::size_t> cycle;
-  std::vector<Ct_triangle> source, target;  // cycle-local; empty until made
-  bool have_source = false, have_target = false;
+  std::vector<Ct_triangle> source, target;
+  bool have_triangulations = false;
   bool ears_tried = false;
 };
-
-/// The triangles of `triangles` (a triangulation of a k-cycle, cycle-local)
-/// on each side of its diagonal i < j, in the local indices of the pieces
-/// i..j and j..k-1, 0..i: a triangle lies on one side of one of its edges.
-/// Of a constrained Delaunay triangulation these are the pieces' own
-/// (the diagonal, already an edge, adds no constraint).
-inline std::array<std::vector<Ct_triangle>, 2> ct_split_triangulation(const std::vector<Ct_triangle>& triangles,
-                                                                       std::size_t k, std::size_t i, std::size_t j) {
-  std::array<std::vector<Ct_triangle>, 2> sides;
-  for (const Ct_triangle& tri : triangles) {
-    const bool first = tri[0] >= i && tri[0] <= j && tri[1] >= i && tri[1] <= j && tri[2] >= i && tri[2] <= j;
-    Ct_triangle local;
-    for (int q = 0; q < 3; ++q) local[q] = first ? tri[q] - i : (tri[q] + k - j) % k;
-    sides[first ? 0 : 1].push_back(local);
-  }
-  return sides;
-}
-
-/// Whether the cycle-local edge (i, j) is an edge of `triangles`.
-inline bool ct_has_edge(const std::vector<Ct_triangle>& triangles, std::size_t i, std::size_t j) {
-  for (const Ct_triangle& tri : triangles)
-    for (int q = 0; q < 3; ++q)
-      if ((tri[q] == i && tri[(q + 1) % 3] == j) || (tri[q] == j && tri[(q + 1) % 3] == i)) return true;
-  return false;
-}
 
 inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_point>& source,
                                                          const std::vector<Ct_point>& target,
@@ -329,8 +302,11 @@ inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_po
       ++stat.triangle_pieces;
       continue;
     }
-    if (!task.have_source) task.source = ct_polygon_cdt(s, task.cycle), task.have_source = true;
-    if (!task.have_target) task.target = ct_polygon_cdt(t, task.cycle), task.have_target = true;
+    if (!task.have_triangulations) {
+      task.source = ct_polygon_cdt(s, task.cycle);
+      task.target = ct_polygon_cdt(t, task.cycle);
+      task.have_triangulations = true;
+    }
     // 1. One polygon's CDT, positive in the other, and not a needle there
     // (thinner than ct_min_ear_angle where it was not in its own polygon).
     const auto works = [&](const std::vector<Ct_triangle>& local, const std::vector<Ct_point>& own,
@@ -380,7 +356,7 @@ inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_po
         Ct_task sub;
         for (const std::size_t v : piece.vertices) sub.cycle.push_back(task.cycle[v]);
         sub.source = std::move(piece.source), sub.target = std::move(piece.target);
-        sub.have_source = sub.have_target = true;
+        sub.have_triangulations = true;
         stack.push_back(std::move(sub));
       }
       continue;
@@ -412,20 +388,6 @@ inline Compatible_triangulation compatible_triangulation(const std::vector<Ct_po
       for (std::size_t v = j; v != i; v = (v + 1) % k) second.cycle.push_back(task.cycle[v]);
       second.cycle.push_back(task.cycle[i]);
       second.cycle.insert(second.cycle.end(), forward.begin(), forward.end());
-      // Split along a diagonal alone: each polygon's CDT that has it as an
-      // edge gives the pieces theirs (a fresh CDT per piece was most of the
-      // time on large outlines, whose splits cut off small pieces).
-      if (forward.empty()) {
-        for (int side = 0; side < 2; ++side) {
-          const std::vector<Ct_triangle>& own = side == 0 ? task.source : task.target;
-          if (!ct_has_edge(own, i, j)) continue;
-          std::array<std::vector<Ct_triangle>, 2> pieces = ct_split_triangulation(own, k, i, j);
-          (side == 0 ? first.source : first.target) = std::move(pieces[0]);
-          (side == 0 ? second.source : second.target) = std::move(pieces[1]);
-          (side == 0 ? first.have_source : first.have_target) = true;
-          (side == 0 ? second.have_source : second.have_target) = true;
-        }
-      }
       stack.push_back(std::move(first));
       stack.push_back(std::move(second));
     };
