@@ -61,8 +61,15 @@ public:
     const auto work = [&] {
       for (std::size_t k = next++; k < ts.size(); k = next++) {
         try {
-          polygons[k] = morpher_.polygon_at(ts[k]);
-          if (vertices) points[k] = morpher_.vertices_at(ts[k]);
+          if (vertices) {
+            // The frame once: both polygons come from the vertices but at
+            // the ends (the outlines as given).
+            points[k] = morpher_.vertices_at(ts[k]);
+            const bool end = ts[k] == 0.0 || ts[k] == 1.0;
+            polygons[k] = end ? morpher_.polygon_at(ts[k]) : morpher_.polygon_of_vertices(*points[k]);
+          } else {
+            polygons[k] = morpher_.polygon_at(ts[k]);
+          }
         } catch (...) {
           errors[k] = std::current_exception();
         }

@@ -26,10 +26,10 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <thread>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace fuzzymorph::cli {

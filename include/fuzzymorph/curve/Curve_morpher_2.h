@@ -153,8 +153,11 @@ public:
 
   /// The in-between polygon at t in [0, 1]: exactly the flattened source at
   /// 0 and the paired target points at 1.
-  CGAL::Polygon_2<K> polygon_at(double t) const {
-    std::vector<Point> points = vertices_at(t);
+  CGAL::Polygon_2<K> polygon_at(double t) const { return polygon_of_vertices(vertices_at(t)); }
+
+  /// `polygon_at(t)` from `vertices_at(t)`, for a caller that needs both and
+  /// would otherwise compute the frame twice.
+  CGAL::Polygon_2<K> polygon_of_vertices(std::vector<Point> points) const {
     points.erase(std::unique(points.begin(), points.end()), points.end());
     while (points.size() > 1 && points.back() == points.front()) points.pop_back();
     return as_polygon(points);

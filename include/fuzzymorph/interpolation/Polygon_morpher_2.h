@@ -297,7 +297,14 @@ public:
       for (std::size_t v : vertices) polygon.push_back(outline.polygon[v]);
       return polygon;
     }
-    for (const Point& p : vertices_at(t)) polygon.push_back(typename K::Point_2(p[0], p[1]));
+    return polygon_of_vertices(vertices_at(t));
+  }
+
+  /// `polygon_at(t)` for t in (0, 1) from `vertices_at(t)`, for a caller
+  /// that needs both and would otherwise compute the frame twice.
+  CGAL::Polygon_2<K> polygon_of_vertices(const std::vector<Point>& vertices) const {
+    CGAL::Polygon_2<K> polygon;
+    for (const Point& p : vertices) polygon.push_back(typename K::Point_2(p[0], p[1]));
     return polygon;
   }
 
