@@ -9,6 +9,7 @@
 #include <fuzzymorph/interpolation/angle_smoothness.h>
 #include <fuzzymorph/interpolation/check_frames.h>
 #include <fuzzymorph/interpolation/choose_control_triple.h>
+#include <fuzzymorph/interpolation/internal/pull_ring_towards.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/morph_interpolator.h>
@@ -1197,6 +1198,21 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Ke
 
 BOOST_AUTO_TEST_SUITE_END()
 
+// Exact simplicity (CGAL's sweep) and a regular polygon, for the ring pull's tests.
+bool is_simple_ring_exactly(const Ring& ring) {
+  const CGAL::Polygon_2<Epick> polygon = to_polygon<Epick>(ring);
+  return polygon.is_simple();
+}
+
+Ring circle_ring(std::size_t n, double radius) {
+  Ring ring;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double angle = 2 * M_PI * static_cast<double>(k) / static_cast<double>(n);
+    ring.push_back({radius * std::cos(angle), radius * std::sin(angle)});
+  }
+  return ring;
+}
+
 // check_frames: each frame decided exactly, with the reason.
 BOOST_AUTO_TEST_SUITE(frame_validity)
 
@@ -1471,6 +1487,52 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_i
   BOOST_TEST(turned.decomposition().theta == 90.0, tt::tolerance(1e-6));
 }
 
+// pull_ring_towards: a simple ring drawn back to a goal stays simple after
+// every move; it reaches a simple goal near it, and where the goal crosses
+// itself every point left away from its goal is one whose goal would make
+// the ring cross itself.
+BOOST_AUTO_TEST_CASE(a_ring_pulled_towards_a_simple_goal_nearby_reaches_it) {
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Ring goal = random_star_polygon(60, random);
+    Ring ring = goal;
+    std::uniform_real_distribution<double> shake(-0.004, 0.004);
+    for (auto& p : ring) p = {p[0] + shake(random), p[1] + shake(random)};
+    BOOST_REQUIRE(is_simple_ring_exactly(ring));
+    BOOST_TEST(internal::pull_ring_towards(ring, goal) == goal.size());
+    BOOST_TEST((ring == goal));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_ring_pulled_towards_a_crossing_goal_stays_simple_and_stops_only_where_blocked) {
+  // A circle whose goal pokes five points through the far side: the goal
+  // crosses itself, the pull must not.
+  const std::size_t n = 64;
+  Ring ring = circle_ring(n, 1.0);
+  Ring goal = ring;
+  for (std::size_t k = 30; k <= 34; ++k) goal[k] = {-goal[k][0] * 1.0 + 2.4, goal[k][1] * 0.5};
+  for (std::size_t k = 0; k < n; ++k)
+    if (k < 30 || k > 34) goal[k] = {goal[k][0] * 1.1 + 0.05, goal[k][1] * 1.1};
+  BOOST_REQUIRE(!is_simple_ring_exactly(goal));
+  const std::size_t moved = internal::pull_ring_towards(ring, goal);
+  BOOST_TEST(is_simple_ring_exactly(ring));
+  BOOST_TEST(moved >= n - 5);
+  std::size_t left_away = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (ring[k] == goal[k]) continue;
+    ++left_away;
+    Ring there = ring;
+    there[k] = goal[k];
+    BOOST_TEST(!is_simple_ring_exactly(there), "point " << k << " could reach its goal");
+  }
+  BOOST_TEST(left_away >= 1u);   // the goal is not simple
+  BOOST_TEST(left_away <= 5u);   // only the points that poke through
+  // A ring that is not given as long as its goal, or too short, is left alone.
+  Ring triangle = {{0, 0}, {1, 0}, {0, 1}};
+  BOOST_TEST(internal::pull_ring_towards(triangle, Ring{{0, 0}, {2, 0}, {0, 1}}) == 0u);
+  BOOST_TEST(internal::pull_ring_towards(ring, Ring(3, Point{0, 0})) == 0u);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // morph_quality: each measure against a case where its value is known.
@@ -1490,7 +1552,7 @@ BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_morph_straight_across_with_ever
   // stray (a vertex pulled toward the unguided morph, a frame solved over
   // the whole box) showed as detours of 1.22 (Italy) and 1.71 (Japan), and
   // mended frames left where the solve put them as spikes out of Iceland's
-  // coast (1.90); now 1.06, 1.04 and 1.32, against 1.10, 1.03 and 1.33 for
+  // coast (1.90); now 1.06, 1.03 and 1.32, against 1.10, 1.035 and 1.33 for
   // linear frames, which fold.
   for (const auto& [country, most] : {std::pair<std::string, double>{"country_italy", 1.15},
                                       {"country_japan_honshu", 1.15}, {"country_iceland", 1.4}}) {
@@ -1502,6 +1564,41 @@ BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_morph_straight_across_with_ever
       BOOST_TEST(is_valid_outline(to_polygon<Epick>(frames[k])), country << " at t = " << eleven[k]);
     BOOST_TEST(morph_quality(frames, eleven).detour < most, country);
   }
+}
+
+// Japan 1:110m into 1:10m: the guided mend keeps the box's triangulation an
+// embedding, and at t = 0.8 a triangle of three ring points is turned over in
+// the frame it replaces although the frame's ring is simple there; the mend
+// moved a ring point by 0.026 of H(S, T) and the frame's detour went from
+// 1.026 to 1.044. Pulled back, the mended frame keeps only the departures its
+// ring needs, and the morph goes no further out of its way than linear
+// frames do (which fold).
+BOOST_AUTO_TEST_CASE(the_mended_ring_is_pulled_back_where_it_stays_simple) {
+  const auto source = to_polygon<Epick>(load_ring("country_japan_honshu_110m"));
+  const auto target = to_polygon<Epick>(load_ring("country_japan_honshu_10m"));
+  Morph_options unchecked;
+  unchecked.fallback.clear();
+  Morph_options unpulled;
+  unpulled.pull_mended_ring = false;
+  const Polygon_morpher_2<Epick> raw(source, target, unchecked), kept(source, target, unpulled),
+      pulled(source, target);
+  const Ring frame = raw.vertices_at(0.8);
+  BOOST_REQUIRE(!is_simple_ring_exactly(frame));  // the case needs the mend
+  const Ring mended = kept.vertices_at(0.8), drawn_back = pulled.vertices_at(0.8);
+  BOOST_TEST(is_simple_ring_exactly(mended));
+  BOOST_TEST(is_simple_ring_exactly(drawn_back));
+  BOOST_TEST(boundary_hausdorff_distance(drawn_back, frame) < 0.5 * boundary_hausdorff_distance(mended, frame));
+  std::size_t away = 0;
+  for (std::size_t k = 0; k < frame.size(); ++k) away += drawn_back[k] != frame[k];
+  BOOST_TEST(away >= 1u);
+  BOOST_TEST(away * 20 < frame.size());
+  Morph_options linear = unchecked;
+  linear.method = Interpolation_method::linear;
+  const Polygon_morpher_2<Epick> straight(source, target, linear);
+  BOOST_TEST(morph_quality(frames_of(pulled, eleven), eleven).detour <=
+             morph_quality(frames_of(straight, eleven), eleven).detour);
+  BOOST_TEST(morph_quality(frames_of(kept, eleven), eleven).detour >
+             morph_quality(frames_of(straight, eleven), eleven).detour);
 }
 
 BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shrinks_to_nothing) {

@@ -98,6 +98,8 @@ std::vector<Method> library_methods() {
            })},
           {"default, unrefined triangulation",
            default_with([](Morph_options& o) { o.triangulation = Compatible_triangulation_options{}; })},
+          {"default, mended ring not pulled back",
+           default_with([](Morph_options& o) { o.pull_mended_ring = false; })},
           {"default, least work over all starts",
            default_with([](Morph_options& o) { o.anchor_by_position = false; })},
           {"physical/rigid, shape only", default_with([](Morph_options& o) {

@@ -40,6 +40,7 @@
 #include <fuzzymorph/interpolation/fit_affine_transformation.h>
 #include <fuzzymorph/interpolation/interpolate_transformation.h>
 #include <fuzzymorph/interpolation/internal/local_frame.h>
+#include <fuzzymorph/interpolation/internal/pull_ring_towards.h>
 #include <fuzzymorph/interpolation/intrinsic_in_between.h>
 #include <fuzzymorph/interpolation/linear_in_between.h>
 #include <fuzzymorph/interpolation/morph_options.h>
@@ -446,7 +447,21 @@ private:
         continue;
       }
       if (!is_valid_frame(candidate)) continue;
-      if (guided) return {std::move(candidate), true};
+      if (guided) {
+        // The mend keeps the box's triangulation an embedding, which can move
+        // ring points the outline does not need moved: drawn back to the
+        // frame wherever the ring stays simple, and certified again. Only
+        // where the mend was local (some ring point still where the frame
+        // has it): a frame solved over the whole box is the morph's own, every
+        // point moved, and drawn back to a frame it does not follow it keeps
+        // the points the folds pin far out, as spikes (USA to China).
+        if (options_.pull_mended_ring && keeps_a_point_of(candidate, out)) {
+          std::vector<Point> pulled = candidate;
+          if (internal::pull_ring_towards(pulled, out) > 0 && is_valid_frame(pulled))
+            return {std::move(pulled), true};
+        }
+        return {std::move(candidate), true};
+      }
       // Placed where the frame it replaces is, so the vertex paths do not
       // jump to where the other method puts its frames; checked again, as
       // rounding can make a frame that nearly touches itself cross.
@@ -461,6 +476,13 @@ private:
   std::vector<Point> guide_at(double t, const std::vector<Point>& ring) const {
     if (options_.method != Interpolation_method::rigid || !rigid_) return ring;
     return rigid_->positions_at(t);
+  }
+
+  /// Whether some point of `ring` is exactly where `frame` has it.
+  static bool keeps_a_point_of(const std::vector<Point>& ring, const std::vector<Point>& frame) {
+    for (std::size_t k = 0; k < ring.size(); ++k)
+      if (ring[k] == frame[k]) return true;
+    return false;
   }
 
   /// `moving` turned and shifted onto `fixed`, in least squares over the

@@ -178,6 +178,12 @@ struct Morph_options {
   /// chain of the previous default, tried in order, was intrinsic,
   /// fuzzy-intrinsic, linear, convex combination (`fallback_chain()`).
   std::vector<Interpolation_method> fallback{Interpolation_method::convex_combination};
+  /// After the convex-combination fallback has mended a frame, its ring is
+  /// pulled back towards the frame it replaces, point by point, wherever the
+  /// ring stays simple (exact): the mend keeps the box's triangulation an
+  /// embedding and so can move ring points the outline does not need moved.
+  /// false: the mended ring as it is.
+  bool pull_mended_ring = true;
   Smoothness_weights smoothness{};
   Matrix_blend blend = Matrix_blend::shoemake_duff;
   Interpolation_pivot pivot = Interpolation_pivot::source_centroid;
