@@ -1582,6 +1582,11 @@ BOOST_AUTO_TEST_CASE(the_mended_ring_is_pulled_back_where_it_stays_simple) {
   unpulled.pull_mended_ring = false;
   const Polygon_morpher_2<Epick> raw(source, target, unchecked), kept(source, target, unpulled),
       pulled(source, target);
+  // The unchecked morph must pair the vertices as the checked ones do (the
+  // automatic choice can weigh invalid frames), so that its frame is the one
+  // they mend.
+  BOOST_REQUIRE(raw.correspondence().pairs == pulled.correspondence().pairs);
+  BOOST_REQUIRE(kept.correspondence().pairs == pulled.correspondence().pairs);
   const Ring frame = raw.vertices_at(0.8);
   BOOST_REQUIRE(!is_simple_ring_exactly(frame));  // the case needs the mend
   const Ring mended = kept.vertices_at(0.8), drawn_back = pulled.vertices_at(0.8);
