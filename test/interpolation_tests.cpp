@@ -1527,6 +1527,18 @@ BOOST_AUTO_TEST_CASE(a_ring_pulled_towards_a_crossing_goal_stays_simple_and_stop
   }
   BOOST_TEST(left_away >= 1u);   // the goal is not simple
   BOOST_TEST(left_away <= 5u);   // only the points that poke through
+  // Random rings drawn to random goals, mostly crossing the rings' own
+  // edges on the way: every result is simple.
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> noise(-0.6, 0.6);
+  for (int trial = 0; trial < 200; ++trial) {
+    Ring from = random_star_polygon(12 + static_cast<std::size_t>(trial % 40), random);
+    Ring to = from;
+    for (auto& p : to) p = {p[0] + noise(random), p[1] + noise(random)};
+    BOOST_REQUIRE(is_simple_ring_exactly(from));
+    internal::pull_ring_towards(from, to);
+    BOOST_TEST(is_simple_ring_exactly(from), "trial " << trial);
+  }
   // A ring that is not given as long as its goal, or too short, is left alone.
   Ring triangle = {{0, 0}, {1, 0}, {0, 1}};
   BOOST_TEST(internal::pull_ring_towards(triangle, Ring{{0, 0}, {2, 0}, {0, 1}}) == 0u);
