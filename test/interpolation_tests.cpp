@@ -1198,19 +1198,10 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Ke
 
 BOOST_AUTO_TEST_SUITE_END()
 
-// Exact simplicity (CGAL's sweep) and a regular polygon, for the ring pull's tests.
+// Exact simplicity (CGAL's sweep), for the ring pull's tests.
 bool is_simple_ring_exactly(const Ring& ring) {
   const CGAL::Polygon_2<Epick> polygon = to_polygon<Epick>(ring);
   return polygon.is_simple();
-}
-
-Ring circle_ring(std::size_t n, double radius) {
-  Ring ring;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double angle = 2 * M_PI * static_cast<double>(k) / static_cast<double>(n);
-    ring.push_back({radius * std::cos(angle), radius * std::sin(angle)});
-  }
-  return ring;
 }
 
 // check_frames: each frame decided exactly, with the reason.
@@ -1508,7 +1499,7 @@ BOOST_AUTO_TEST_CASE(a_ring_pulled_towards_a_crossing_goal_stays_simple_and_stop
   // A circle whose goal pokes five points through the far side: the goal
   // crosses itself, the pull must not.
   const std::size_t n = 64;
-  Ring ring = circle_ring(n, 1.0);
+  Ring ring = regular_polygon(n);
   Ring goal = ring;
   for (std::size_t k = 30; k <= 34; ++k) goal[k] = {-goal[k][0] * 1.0 + 2.4, goal[k][1] * 0.5};
   for (std::size_t k = 0; k < n; ++k)
@@ -1527,6 +1518,18 @@ BOOST_AUTO_TEST_CASE(a_ring_pulled_towards_a_crossing_goal_stays_simple_and_stop
   }
   BOOST_TEST(left_away >= 1u);   // the goal is not simple
   BOOST_TEST(left_away <= 5u);   // only the points that poke through
+  // With too little work allowed the pull stops, the ring simple as it was
+  // or as far as it got.
+  Ring untouched = regular_polygon(n);
+  internal::Ring_pull_limits tight;
+  tight.work_per_point = 1;
+  BOOST_TEST(internal::pull_ring_towards(untouched, goal, tight) == 0u);
+  BOOST_TEST((untouched == regular_polygon(n)));
+  tight.work_per_point = 12;
+  Ring partway = regular_polygon(n);
+  const std::size_t some = internal::pull_ring_towards(partway, goal, tight);
+  BOOST_TEST(some < moved);
+  BOOST_TEST(is_simple_ring_exactly(partway));
   // Random rings drawn to random goals, mostly crossing the rings' own
   // edges on the way: every result is simple.
   std::mt19937 random(11);

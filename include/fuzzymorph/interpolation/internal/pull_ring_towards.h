@@ -15,7 +15,8 @@
 // must meet no other edge and the consecutive ones only at their shared
 // point, so a simple ring stays simple after each move, whatever the goal.
 // Candidate edges come from a uniform grid over the box of both rings, kept
-// up to date as points move.
+// up to date as points move. The work is bounded (`Ring_pull_limits`): where
+// long edges would cross many cells the pull stops, leaving the ring simple.
 #ifndef FUZZYMORPH_INTERPOLATION_INTERNAL_PULL_RING_TOWARDS_H
 #define FUZZYMORPH_INTERPOLATION_INTERNAL_PULL_RING_TOWARDS_H
 
@@ -43,6 +44,9 @@ struct Ring_pull_limits {
   /// Passes over the points still away from their goal (a point blocked by
   /// another that has not yet moved gets its turn in the next pass).
   int passes = 16;
+  /// Grid cells and candidate edges visited, per point of the ring, before
+  /// the pull stops (long edges across many cells).
+  std::size_t work_per_point = 4096;
 };
 
 /// Pulls the simple ring `ring` towards `goal` (the same length; any ring,
@@ -112,13 +116,25 @@ inline std::size_t pull_ring_towards(std::vector<std::array<double, 2>>& ring,
     return Cells{cell_of(std::min(a[0], b[0]), xmin, columns), cell_of(std::max(a[0], b[0]), xmin, columns),
                  cell_of(std::min(a[1], b[1]), ymin, rows), cell_of(std::max(a[1], b[1]), ymin, rows)};
   };
+  // Work is bounded: cell registrations and visits, and segment tests, at
+  // most `work_per_point` per point of the ring. Where long edges would
+  // cross many cells the grid does not pay: the pull stops there, and the
+  // ring is simple however far it got (every move was checked).
+  const std::size_t most_work = limits.work_per_point * n;
+  std::size_t work = 0;
+  std::size_t registered = 0;
+  for (std::size_t e = 0; e < n; ++e) {
+    const Cells c = cells_of(ring[e], ring[next(e)]);
+    registered += (static_cast<std::size_t>(c.x1 - c.x0) + 1) * (static_cast<std::size_t>(c.y1 - c.y0) + 1);
+  }
+  if (registered > most_work / 4) return 0;
   std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(columns) * rows);
   std::vector<Cells> edge_cells(n);
   const auto insert = [&](std::size_t e) {
     const Cells c = edge_cells[e] = cells_of(ring[e], ring[next(e)]);
     for (std::uint32_t y = c.y0; y <= c.y1; ++y)
       for (std::uint32_t x = c.x0; x <= c.x1; ++x)
-        grid[static_cast<std::size_t>(y) * columns + x].push_back(static_cast<std::uint32_t>(e));
+        grid[static_cast<std::size_t>(y) * columns + x].push_back(static_cast<std::uint32_t>(e)), ++work;
   };
   const auto erase = [&](std::size_t e) {
     const Cells c = edge_cells[e];
@@ -144,6 +160,7 @@ inline std::size_t pull_ring_towards(std::vector<std::array<double, 2>>& ring,
     for (std::uint32_t y = c.y0; y <= c.y1; ++y)
       for (std::uint32_t x = c.x0; x <= c.x1; ++x)
         for (const std::uint32_t e : grid[static_cast<std::size_t>(y) * columns + x]) {
+          ++work;
           if (seen[e] == stamp) continue;
           seen[e] = stamp;
           if (segments_meet(traits, pa, pb, point(e), point(next(e)))) return true;
@@ -175,6 +192,7 @@ inline std::size_t pull_ring_towards(std::vector<std::array<double, 2>>& ring,
     bool moved = false;
     std::vector<std::size_t> still_away;
     for (const std::size_t v : away) {
+      if (work > most_work) break;
       if (open(v, goal[v])) {
         move(v, goal[v]);
         moved = true;
