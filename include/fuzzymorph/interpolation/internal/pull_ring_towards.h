@@ -20,8 +20,10 @@
 #ifndef FUZZYMORPH_INTERPOLATION_INTERNAL_PULL_RING_TOWARDS_H
 #define FUZZYMORPH_INTERPOLATION_INTERNAL_PULL_RING_TOWARDS_H
 
+#include <fuzzymorph/polygon/internal/edge_grid.h>
 #include <fuzzymorph/polygon/internal/is_simple_ring.h>
 
+#include <CGAL/Bbox_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -29,7 +31,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <utility>
+#include <optional>
 #include <vector>
 
 namespace fuzzymorph {
@@ -81,40 +83,24 @@ inline std::size_t pull_ring_towards(std::vector<std::array<double, 2>>& ring,
     return compare(b, c) != compare(a, b) && orientation(a, b, c) == CGAL::COLLINEAR;
   };
 
-  // The grid: square cells about as wide as the mean edge, at most about 2n
-  // of them, over the box of both rings (every point the pull places lies
-  // between its place and its goal, so inside that box).
-  double xmin = ring[0][0], xmax = xmin, ymin = ring[0][1], ymax = ymin, extent = 0;
+  // The grid over the box of both rings: every point the pull places lies
+  // between its place and its goal, so inside that box.
+  CGAL::Bbox_2 all(ring[0][0], ring[0][1], ring[0][0], ring[0][1]);
+  double extent = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    for (const std::array<double, 2>* p : {&std::as_const(ring[k]), &goal[k]}) {
-      xmin = std::min(xmin, (*p)[0]), xmax = std::max(xmax, (*p)[0]);
-      ymin = std::min(ymin, (*p)[1]), ymax = std::max(ymax, (*p)[1]);
-    }
+    all += CGAL::Bbox_2(ring[k][0], ring[k][1], ring[k][0], ring[k][1]);
+    all += CGAL::Bbox_2(goal[k][0], goal[k][1], goal[k][0], goal[k][1]);
     const auto& a = ring[k];
     const auto& b = ring[next(k)];
     extent += std::max(std::abs(a[0] - b[0]), std::abs(a[1] - b[1]));
   }
-  const double width = xmax - xmin, height = ymax - ymin;
-  const double max_cells = 2.0 * static_cast<double>(n);
-  double side = extent / static_cast<double>(n);
-  side = std::max(side, std::sqrt(std::max(width, 1e-300) / max_cells * std::max(height, 1e-300)));
-  if (!(side > 0) || !std::isfinite(1.0 / side) || !std::isfinite(width) || !std::isfinite(height)) return 0;
-  const double scale = 1.0 / side;
-  const auto count_of = [&](double length) {
-    return static_cast<std::uint32_t>(std::min(length * scale, max_cells)) + 1;
-  };
-  const std::uint32_t columns = count_of(width), rows = count_of(height);
-  // Monotone in the coordinate, as in is_simple_ring: segments whose boxes
-  // overlap share a cell.
-  const auto cell_of = [scale](double v, double low, std::uint32_t count) {
-    return static_cast<std::uint32_t>(std::clamp((v - low) * scale, 0.0, static_cast<double>(count - 1)));
-  };
-  struct Cells {
-    std::uint32_t x0, x1, y0, y1;
-  };
+  const std::optional<Edge_grid> sized = edge_grid(all, extent, n);
+  if (!sized) return 0;
+  const Edge_grid& cells_grid = *sized;
+  using Cells = Edge_grid::Cells;
   const auto cells_of = [&](const std::array<double, 2>& a, const std::array<double, 2>& b) {
-    return Cells{cell_of(std::min(a[0], b[0]), xmin, columns), cell_of(std::max(a[0], b[0]), xmin, columns),
-                 cell_of(std::min(a[1], b[1]), ymin, rows), cell_of(std::max(a[1], b[1]), ymin, rows)};
+    return cells_grid.cells_of(CGAL::Bbox_2(std::min(a[0], b[0]), std::min(a[1], b[1]), std::max(a[0], b[0]),
+                                            std::max(a[1], b[1])));
   };
   // Work is bounded: cell registrations and visits, and segment tests, at
   // most `work_per_point` per point of the ring. Where long edges would
@@ -128,19 +114,19 @@ inline std::size_t pull_ring_towards(std::vector<std::array<double, 2>>& ring,
     registered += (static_cast<std::size_t>(c.x1 - c.x0) + 1) * (static_cast<std::size_t>(c.y1 - c.y0) + 1);
   }
   if (registered > most_work / 4) return 0;
-  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(columns) * rows);
+  std::vector<std::vector<std::uint32_t>> grid(cells_grid.cell_count());
   std::vector<Cells> edge_cells(n);
   const auto insert = [&](std::size_t e) {
     const Cells c = edge_cells[e] = cells_of(ring[e], ring[next(e)]);
     for (std::uint32_t y = c.y0; y <= c.y1; ++y)
       for (std::uint32_t x = c.x0; x <= c.x1; ++x)
-        grid[static_cast<std::size_t>(y) * columns + x].push_back(static_cast<std::uint32_t>(e)), ++work;
+        grid[cells_grid.index(x, y)].push_back(static_cast<std::uint32_t>(e)), ++work;
   };
   const auto erase = [&](std::size_t e) {
     const Cells c = edge_cells[e];
     for (std::uint32_t y = c.y0; y <= c.y1; ++y)
       for (std::uint32_t x = c.x0; x <= c.x1; ++x) {
-        auto& cell = grid[static_cast<std::size_t>(y) * columns + x];
+        auto& cell = grid[cells_grid.index(x, y)];
         const auto at = std::find(cell.begin(), cell.end(), static_cast<std::uint32_t>(e));
         *at = cell.back();
         cell.pop_back();
@@ -159,7 +145,7 @@ inline std::size_t pull_ring_towards(std::vector<std::array<double, 2>>& ring,
     const Cells c = cells_of(a, b);
     for (std::uint32_t y = c.y0; y <= c.y1; ++y)
       for (std::uint32_t x = c.x0; x <= c.x1; ++x)
-        for (const std::uint32_t e : grid[static_cast<std::size_t>(y) * columns + x]) {
+        for (const std::uint32_t e : grid[cells_grid.index(x, y)]) {
           ++work;
           if (seen[e] == stamp) continue;
           seen[e] = stamp;

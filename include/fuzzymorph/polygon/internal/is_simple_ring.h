@@ -19,6 +19,8 @@
 #ifndef FUZZYMORPH_POLYGON_INTERNAL_IS_SIMPLE_RING_H
 #define FUZZYMORPH_POLYGON_INTERNAL_IS_SIMPLE_RING_H
 
+#include <fuzzymorph/polygon/internal/edge_grid.h>
+
 #include <CGAL/Bbox_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/enum.h>
@@ -27,6 +29,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace fuzzymorph {
@@ -104,55 +107,24 @@ Grid_verdict simple_ring_by_grid(const std::vector<typename P::Point_2>& q, std:
     all += b;
     extent += std::max(b.xmax() - b.xmin(), b.ymax() - b.ymin());
   }
-  const double width = all.xmax() - all.xmin();
-  const double height = all.ymax() - all.ymin();
-  if (!std::isfinite(width) || !std::isfinite(height) || !std::isfinite(extent)) return Grid_verdict::undecided;
-
-  // Square cells as wide as the mean edge extent (an edge then meets a few
-  // cells and a cell a few edges; twice as wide was no faster on outlines),
-  // but at most about 2n of them: the grid is for outlines, whose edges are
-  // short, not for filling the box.
-  const double max_cells = 2.0 * static_cast<double>(n);
-  double side = extent / static_cast<double>(n);
-  if (width > 0 && height > 0)
-    side = std::max(side, std::sqrt(width / max_cells * height));
-  else
-    side = std::max(side, std::max(width, height) / max_cells);
-  if (!(side > 0) || !std::isfinite(1.0 / side)) return Grid_verdict::undecided;
-  const double scale = 1.0 / side;
-  const auto count_of = [&](double length) {
-    return static_cast<std::size_t>(std::min(length * scale, max_cells)) + 1;
-  };
-  const std::size_t columns = count_of(width), rows = count_of(height);
-  // Rounded subtraction and multiplication by a positive number are monotone,
-  // as are the clamp and the truncation: a coordinate inside two closed
-  // intervals lands in a cell of both cell ranges, so edges whose boxes
-  // overlap share a cell, however the doubles round.
-  const auto cell_of = [scale](double v, double low, std::size_t count) {
-    return static_cast<std::uint32_t>(std::clamp((v - low) * scale, 0.0, static_cast<double>(count - 1)));
-  };
-  struct Cells {
-    std::uint32_t x0, x1, y0, y1;  // closed ranges of columns and rows
-  };
+  const std::optional<Edge_grid> grid = edge_grid(all, extent, n);
+  if (!grid) return Grid_verdict::undecided;
+  const std::size_t columns = grid->columns, rows = grid->rows;
+  using Cells = Edge_grid::Cells;
   std::vector<Cells> cells(n);
   // (At most 2^31 registrations: cell starts and edge numbers are 32-bit.)
   const std::size_t most = std::size_t{1} << 31;
   const std::size_t budget = work_per_edge > most / n ? most : work_per_edge * n;
   std::size_t registrations = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const CGAL::Bbox_2 b = box(k);
-    Cells& r = cells[k];
-    r.x0 = cell_of(b.xmin(), all.xmin(), columns);
-    r.x1 = cell_of(b.xmax(), all.xmin(), columns);
-    r.y0 = cell_of(b.ymin(), all.ymin(), rows);
-    r.y1 = cell_of(b.ymax(), all.ymin(), rows);
+    const Cells& r = cells[k] = grid->cells_of(box(k));
     registrations += std::size_t{r.x1 - r.x0 + 1} * std::size_t{r.y1 - r.y0 + 1};
     if (registrations > budget) return Grid_verdict::undecided;
   }
 
   // The edges of each cell, in increasing order: a counting sort, filled
   // from the back so that `start[c]` ends at the first edge of cell c.
-  const std::size_t cell_count = columns * rows;
+  const std::size_t cell_count = grid->cell_count();
   std::vector<std::uint32_t> start(cell_count + 1, 0);
   for (const Cells& r : cells)
     for (std::size_t y = r.y0; y <= r.y1; ++y)
