@@ -1319,6 +1319,57 @@ BOOST_AUTO_TEST_CASE(outlines_drawn_over_each_other_overlap_and_turned_or_far_co
   }
 }
 
+// outlines_turned, the rule by which the morph pairs by position: the turn
+// test alone, with both outlines centred and scaled to unit area. Shapes drawn
+// upright are not turned, wherever they lie and however large; a copy turned
+// by 30 degrees or more is, however far it is moved and scaled, unless the
+// turn maps the shape onto itself.
+BOOST_AUTO_TEST_CASE(only_a_turned_copy_is_turned_wherever_it_lies) {
+  for (const auto& [a, b] : std::vector<std::pair<std::string, std::string>>{
+           {"country_italy_110m", "country_italy_10m"},
+           {"state_colorado", "state_wyoming"},  // side by side: apart, but both upright
+           {"prim_square", "prim_triangle"},
+           {"glyph_sans_E", "glyph_sans_F"},
+           {"icon_cow", "icon_deer"}}) {
+    const Outline_turn turn = outline_turn(load_ring(a), load_ring(b));
+    BOOST_TEST(!turn.turned, a << ": unturned " << turn.unturned_mean_distance << ", turned by " << turn.turn_degrees
+                               << " " << turn.turned_mean_distance);
+    BOOST_TEST(!outlines_turned(to_polygon<Epeck>(load_ring(b)), to_polygon<Epeck>(load_ring(a))), b);
+  }
+  for (const std::string name : {"glyph_sans_E", "glyph_sans_W", "glyph_sans_M", "glyph_sans_S", "glyph_sans_Z",
+                                 "icon_cow", "icon_bison", "state_colorado", "country_italy_110m",
+                                 "country_iceland_110m", "prim_pentagon", "prim_triangle"}) {
+    const Ring ring = load_ring(name);
+    const double d = diagonal_of(ring);
+    // Moved far and scaled, not turned: nothing changes.
+    const Outline_turn moved = outline_turn(ring, similarity_transform(ring, 0.3, 0.0, 40 * d, -7 * d));
+    BOOST_TEST(!moved.turned, name);
+    BOOST_TEST(moved.unturned_mean_distance < 1e-9, name);
+    for (const double degrees : {30.0, -30.0, 45.0, 90.0, 135.0, 180.0}) {
+      // A half turn maps Colorado, a rectangle, onto itself within 0.0005
+      // of the diagonal: it is in place either way.
+      if (name == "state_colorado" && degrees == 180.0) continue;
+      const Outline_turn turn = outline_turn(ring, similarity_transform(ring, 2.5, degrees, 10 * d, 3 * d));
+      BOOST_TEST(turn.turned, name << " turned by " << degrees);
+      BOOST_TEST(turn.turned_mean_distance < 0.001, name << " turned by " << degrees);
+    }
+  }
+  // A turn that maps a shape onto itself leaves it in place.
+  BOOST_TEST(!outlines_turned(load_ring("prim_square"), turned_about_centroid(load_ring("prim_square"), 90.0)));
+  BOOST_TEST(!outlines_turned(regular_polygon(64, 100.0), turned_about_centroid(regular_polygon(64, 100.0), 30.0)));
+  // The rings must enclose an area to be centred and scaled.
+  const Ring square = load_ring("prim_square");
+  BOOST_CHECK_EXCEPTION(outlines_turned(square, Ring{{0.0, 0.0}, {1.0, 1.0}, {2.0, 2.0}}), Invalid_argument_error,
+                        [](const Invalid_argument_error& x) {
+                          return std::string(x.what()) == "outlines_turned: the target encloses no area";
+                        });
+  Ring bad = square;
+  bad[1][0] = std::numeric_limits<double>::quiet_NaN();
+  BOOST_CHECK_EXCEPTION(outlines_turned(bad, square), Invalid_argument_error, [](const Invalid_argument_error& x) {
+    return std::string(x.what()) == "outlines_turned: source point 1 has a non-finite coordinate";
+  });
+}
+
 BOOST_AUTO_TEST_CASE(bad_rings_are_rejected_with_the_reason) {
   const Ring square = load_ring("prim_square");
   BOOST_CHECK_EXCEPTION(outlines_coincide(Ring{}, square), Invalid_argument_error, [](const Invalid_argument_error& x) {

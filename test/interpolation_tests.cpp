@@ -1180,6 +1180,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(a_morph_can_use_the_physical_correspondence, K, Ke
   const auto f = load<K>("glyph_sans_F");
   Morph_options options = Morph_options::paper();
   options.correspondence_method = Correspondence_method::physical;
+  options.position = Position_rule::never;  // Sederberg and Greenwood's work alone
   const Polygon_morpher_2<K> morpher(e, f, options);
   const Vertex_correspondence physical = physical_correspondence(e, f);
   BOOST_TEST((morpher.correspondence().pairs == physical.pairs));
@@ -1256,7 +1257,6 @@ BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_pair_by_position_and_do_not_tur
   BOOST_TEST(std::abs(positional.decomposition().theta) < 2.0);
   Morph_options by_shape;
   by_shape.position = Position_rule::never;
-  by_shape.anchor_by_position = false;
   const Polygon_morpher_2<Epick> shape_only(coarse, fine, by_shape);
   BOOST_TEST(!shape_only.used_positional_correspondence());
   BOOST_TEST(std::abs(shape_only.decomposition().theta) > 10.0);
@@ -1401,49 +1401,42 @@ BOOST_AUTO_TEST_CASE(a_fallback_frame_is_placed_rigidly_onto_the_frame_it_replac
   BOOST_TEST(compared >= 1u);  // the intrinsic fallback replaced frames here
 }
 
-// The automatic correspondence falls back too: paired by shape, the physical
-// morph of M into N has invalid frames that no fallback in-between repairs,
-// the fuzzy one none, so the automatic choice takes the fuzzy one; E into F
-// keeps the physical one. (The default pairs M and N by position, drawn over
-// each other, and its physical morph is valid.)
-BOOST_AUTO_TEST_CASE(the_automatic_correspondence_prefers_the_morph_with_valid_frames) {
+// The automatic correspondence is the physical one wherever its search is
+// small enough, paired by shape or by position: validity comes from the
+// fallback, not from choosing a correspondence by its frames. Paired by
+// shape, the physical morph of M into N has frames that cross themselves;
+// the convex-combination fallback mends every one of them.
+BOOST_AUTO_TEST_CASE(the_automatic_correspondence_is_physical_and_the_fallback_makes_its_frames_valid) {
   std::vector<double> ts;
   for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
   const auto m = load<Epick>("glyph_sans_M");
   const auto n = load<Epick>("glyph_sans_N");
   Morph_options by_shape;
   by_shape.position = Position_rule::never;
-  by_shape.fallback = Morph_options::fallback_chain();  // the choice as measured
-  Morph_options physical = by_shape;
-  physical.correspondence_method = Correspondence_method::physical;
-  physical.fallback.pop_back();  // the convex-combination morph would repair them all
-  const Polygon_morpher_2<Epick> forced(m, n, physical);
-  BOOST_TEST(check_frames(forced, ts).invalid_count() >= 1u);
+  Morph_options unchecked = by_shape;
+  unchecked.fallback.clear();
+  const Polygon_morpher_2<Epick> raw(m, n, unchecked);
+  BOOST_TEST((raw.correspondence_method() == Correspondence_method::physical));
+  BOOST_TEST(check_frames(raw, ts).invalid_count() >= 1u);
   const Polygon_morpher_2<Epick> automatic(m, n, by_shape);
-  BOOST_TEST((automatic.correspondence_method() == Correspondence_method::fuzzy));
-  BOOST_TEST((automatic.options().correspondence_method == Correspondence_method::automatic));
+  BOOST_TEST((automatic.correspondence_method() == Correspondence_method::physical));
+  BOOST_TEST(!automatic.used_positional_correspondence());
+  BOOST_TEST((automatic.correspondence().pairs == raw.correspondence().pairs));
   BOOST_TEST(check_frames(automatic, ts).all_valid());
-  const Polygon_morpher_2<Epick> e_to_f(load<Epick>("glyph_sans_E"), load<Epick>("glyph_sans_F"));
-  BOOST_TEST((e_to_f.correspondence_method() == Correspondence_method::physical));
   const Polygon_morpher_2<Epick> positional(m, n);
   BOOST_TEST(positional.used_positional_correspondence());
   BOOST_TEST((positional.correspondence_method() == Correspondence_method::physical));
   BOOST_TEST(check_frames(positional, ts).all_valid());
-  // Without a fallback nothing is checked, and the sizes alone decide.
-  Morph_options unchecked = by_shape;
-  unchecked.fallback.clear();
-  BOOST_TEST((Polygon_morpher_2<Epick>(m, n, unchecked).correspondence_method() == Correspondence_method::physical));
 }
 
-// The least-work start does not see where the outlines are: it turns the
-// morph of Colorado into Wyoming (two rectangles) by about 98 degrees, the
-// square into the triangle by 113 and the bison into the cow by 91. The
-// automatic correspondence also searches through vertices at the same place
-// of both outlines and turns far less, with no more invalid frames; a copy
-// turned on purpose keeps its turn. (The anchors serve the outlines paired by
-// shape: the bison and the cow, drawn over each other, are paired by position
-// by default, and turn by less than 5 degrees.)
-BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_in_one_frame) {
+// The least-work start does not see where the outlines are: by shape alone
+// it turns the morph of Colorado into Wyoming (two rectangles side by side)
+// by about 98 degrees, the square into the triangle by 113 and the bison into
+// the cow by 91. None of these is turned against the other, so the default
+// pairs them by position, in the frame where both are centred and of one
+// area, and the morph turns far less; a copy turned on purpose is paired by
+// shape and keeps its turn.
+BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_upright) {
   std::vector<double> ts;
   for (int k = 0; k <= 10; ++k) ts.push_back(k / 10.0);
   const std::pair<const char*, const char*> pairs[] = {
@@ -1451,30 +1444,27 @@ BOOST_AUTO_TEST_CASE(the_automatic_correspondence_does_not_spin_outlines_drawn_i
   for (const auto& [from, to] : pairs) {
     Morph_options by_shape;
     by_shape.position = Position_rule::never;
-    Morph_options least_work = by_shape;
-    least_work.anchor_by_position = false;
-    const Polygon_morpher_2<Epick> spinning(load<Epick>(from), load<Epick>(to), least_work);
-    const Polygon_morpher_2<Epick> automatic(load<Epick>(from), load<Epick>(to), by_shape);
+    const Polygon_morpher_2<Epick> spinning(load<Epick>(from), load<Epick>(to), by_shape);
+    const Polygon_morpher_2<Epick> automatic(load<Epick>(from), load<Epick>(to));
+    BOOST_TEST(!spinning.used_positional_correspondence(), from);
+    BOOST_TEST(automatic.used_positional_correspondence(), from);
     BOOST_TEST(std::abs(spinning.decomposition().theta) > 60, from);
-    BOOST_TEST(std::abs(automatic.decomposition().theta) < 35, from);
-    BOOST_TEST((automatic.correspondence_method() == Correspondence_method::physical), from);
-    BOOST_TEST(check_frames(automatic, ts).invalid_count() <= check_frames(spinning, ts).invalid_count(), from);
+    BOOST_TEST(std::abs(automatic.decomposition().theta) < 10, from << ": " << automatic.decomposition().theta);
+    BOOST_TEST(check_frames(automatic, ts).all_valid(), from);
     std::vector<std::vector<Point>> turning, still;
     for (double t : ts) turning.push_back(spinning.vertices_at(t)), still.push_back(automatic.vertices_at(t));
     BOOST_TEST(morph_quality(still, ts).turn_degrees < morph_quality(turning, ts).turn_degrees, from);
-    // Whatever pair the search went through, frame 0 is the source from its
-    // first vertex on.
+    BOOST_TEST(morph_detour(still) < morph_detour(turning), from);
+    // Frame 0 is the source from its first vertex on.
     const auto source = load<Epick>(from);
     const auto first = automatic.polygon_at(0.0);
     BOOST_TEST_REQUIRE(first.size() == source.size(), from);
     BOOST_TEST((first[0] == source[0]), from);
   }
-  const Polygon_morpher_2<Epick> bison_to_cow(load<Epick>("icon_bison"), load<Epick>("icon_cow"));
-  BOOST_TEST(bison_to_cow.used_positional_correspondence());
-  BOOST_TEST(std::abs(bison_to_cow.decomposition().theta) < 5);
   const Ring cow = load_ring("icon_cow");
   const Polygon_morpher_2<Epick> turned(to_polygon<Epick>(cow),
                                         to_polygon<Epick>(similarity_transform(cow, 1.5, 90, 200, 50)));
+  BOOST_TEST(!turned.used_positional_correspondence());
   BOOST_TEST(turned.decomposition().theta == 90.0, tt::tolerance(1e-6));
 }
 
@@ -1582,12 +1572,12 @@ BOOST_AUTO_TEST_CASE(two_scales_of_one_coastline_morph_straight_across_with_ever
 }
 
 // Japan 1:110m into 1:10m: the guided mend keeps the box's triangulation an
-// embedding, and at t = 0.8 a triangle of three ring points is turned over in
-// the frame it replaces although the frame's ring is simple there; the mend
-// moved a ring point by 0.026 of H(S, T) and the frame's detour went from
-// 1.026 to 1.044. Pulled back, the mended frame keeps only the departures its
-// ring needs, and the morph goes no further out of its way than linear
-// frames do (which fold).
+// embedding, so it can move ring points where a triangle of the box is
+// turned over in the frame it replaces although the frame's ring is simple
+// there (at t = 0.8, as first measured: a ring point moved by 0.026 of
+// H(S, T)). Pulled back, the mended frame keeps only the departures its ring
+// needs, the morph goes no further out of its way than unpulled, and no
+// further than linear frames do (which fold).
 BOOST_AUTO_TEST_CASE(the_mended_ring_is_pulled_back_where_it_stays_simple) {
   const auto source = to_polygon<Epick>(load_ring("country_japan_honshu_110m"));
   const auto target = to_polygon<Epick>(load_ring("country_japan_honshu_10m"));
@@ -1617,8 +1607,8 @@ BOOST_AUTO_TEST_CASE(the_mended_ring_is_pulled_back_where_it_stays_simple) {
   const Polygon_morpher_2<Epick> straight(source, target, linear);
   BOOST_TEST(morph_quality(frames_of(pulled, eleven), eleven).detour <=
              morph_quality(frames_of(straight, eleven), eleven).detour);
-  BOOST_TEST(morph_quality(frames_of(kept, eleven), eleven).detour >
-             morph_quality(frames_of(straight, eleven), eleven).detour);
+  BOOST_TEST(morph_quality(frames_of(pulled, eleven), eleven).detour <=
+             morph_quality(frames_of(kept, eleven), eleven).detour);
 }
 
 BOOST_AUTO_TEST_CASE(a_translation_has_no_distortion_and_a_linear_half_turn_shrinks_to_nothing) {
@@ -2082,16 +2072,23 @@ BOOST_AUTO_TEST_CASE(invalid_inputs_are_refused_with_the_reason) {
 }
 
 BOOST_AUTO_TEST_CASE(shared_pairs_morph_with_parts_kept_apart) {
-  // Denmark at two scales, P to R and ! to ?: every in-between certified
-  // valid, and the islands of Denmark travel little (detour near 1).
+  // Denmark at two scales, P to R, ! to ? and e to a: every in-between
+  // certified valid, and the islands of Denmark travel little (detour near
+  // 1). In e to a the counter, paired by position, runs into the closing
+  // mouth of the e at t = 0.3, where no shrinking parts them: the counter is
+  // left out of that frame, and only there.
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"country_denmark_110m", "country_denmark_50m"}, {"glyph_sans_P", "glyph_sans_R"},
-      {"glyph_sans_exclam", "glyph_sans_question"}};
+      {"glyph_sans_exclam", "glyph_sans_question"}, {"glyph_sans_e", "glyph_sans_a"}};
   for (const auto& [a, b] : cases) {
     const Multipolygon_morpher_2<Epick> morpher(load_multi<Epick>(a), load_multi<Epick>(b));
     std::vector<std::vector<std::vector<Point>>> rings;
+    std::size_t matched_left_out = 0;
     for (int k = 0; k <= 10; ++k) {
       const double t = k / 10.0;
+      const auto checked = morpher.frame_at(t);
+      BOOST_TEST(checked.check.is_valid(), a << " to " << b << " at t = " << t << ": " << checked.check.reason);
+      matched_left_out += checked.matched_rings_dropped;
       const auto frame = morpher.multipolygon_at(t);
       BOOST_TEST(check_multipolygon(frame).is_valid(), a << " to " << b << " at t = " << t);
       std::vector<std::vector<Point>> all;
@@ -2102,6 +2099,7 @@ BOOST_AUTO_TEST_CASE(shared_pairs_morph_with_parts_kept_apart) {
       rings.push_back(all);
     }
     if (a == "country_denmark_110m") BOOST_TEST(multipolygon_detour(rings) < 1.5);
+    BOOST_TEST(matched_left_out <= 1u, a << " to " << b);
   }
 }
 

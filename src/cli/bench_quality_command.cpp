@@ -100,8 +100,7 @@ std::vector<Method> library_methods() {
            default_with([](Morph_options& o) { o.triangulation = Compatible_triangulation_options{}; })},
           {"default, mended ring not pulled back",
            default_with([](Morph_options& o) { o.pull_mended_ring = false; })},
-          {"default, least work over all starts",
-           default_with([](Morph_options& o) { o.anchor_by_position = false; })},
+          {"default, shape only", default_with([](Morph_options& o) { o.position = Position_rule::never; })},
           {"physical/rigid, shape only", default_with([](Morph_options& o) {
              o.correspondence_method = C::physical;
              o.position = Position_rule::never;

@@ -33,15 +33,14 @@ void Morph_method_arguments::add_to(CLI::App& command) {
                      "changes between the outlines) or lengths (Sederberg et al. 1993 as published; --paper)")
       ->check(CLI::IsMember({"lengths", "lengths-and-angles"}));
   command.add_option("--correspondence", correspondence_method,
-                     "auto (default: physical up to 5e8 cells of search, also through vertices at the same place\n"
-                     "of both outlines where that turns the morph at least 20 degrees less; fuzzy beyond, or\n"
-                     "where its morph has fewer invalid frames), fuzzy (the paper: maximal sim_p) or physical\n"
-                     "(least stretching and bending work over all starts, Sederberg and Greenwood 1992)")
+                     "auto (default: physical up to 5e8 cells of search, or up to 2e9 where it pairs by\n"
+                     "position; fuzzy beyond), fuzzy (the paper: maximal sim_p) or physical (least stretching\n"
+                     "and bending work over all starts, Sederberg and Greenwood 1992)")
       ->check(CLI::IsMember({"auto", "fuzzy", "physical"}));
   command.add_option("--position", position,
-                     "where the physical correspondence also pairs by position: auto (default: where the\n"
-                     "outlines are drawn over each other, not turned: two scales of one coastline, a glyph in two\n"
-                     "fonts), always, or never (by shape alone, invariant to moving, turning and scaling either)")
+                     "where the physical correspondence also pairs by position, both outlines centred and scaled\n"
+                     "to one area: auto (default: unless one is turned against the other), always, or never (by\n"
+                     "shape alone, invariant to moving, turning and scaling either)")
       ->check(CLI::IsMember({"auto", "always", "never"}));
   command.add_option("--transformation", transformation,
                      "T: affine (default: least squares over every pair), similarity (least squares,\n"

@@ -164,7 +164,9 @@ cli_test(morph_position_auto_pairs_two_scales_by_position EXIT 0 ARGS morph ${it
   STDOUT "\"theta_degrees\": -?([01]\\.[0-9]*|[0-9.]+e-[0-9]+|0)\n.*\"positional\": true")
 cli_test(morph_position_never_pairs_by_shape EXIT 0 ARGS morph ${italy_coarse} ${italy_fine} --explain --position never
   STDOUT "\"positional\": false")
-cli_test(morph_position_auto_keeps_shape_pairing_elsewhere EXIT 0 ARGS morph ${E} ${F} --explain
+cli_test(morph_position_auto_pairs_upright_shapes_by_position EXIT 0 ARGS morph ${E} ${F} --explain
+  STDOUT "\"positional\": true")
+cli_test(morph_position_never_keeps_shape_pairing EXIT 0 ARGS morph ${E} ${F} --explain --position never
   STDOUT "\"positional\": false")
 cli_test(morph_bad_position EXIT 2 ARGS morph ${E} ${F} --t 0.5 --position sometimes STDERR "sometimes")
 cli_test(morph_method_convex_combination EXIT 0 ARGS morph ${E} ${F} --frames 5 --method convex-combination --strict

@@ -89,13 +89,13 @@ struct Physical_work_weights {
   /// area (see physical_correspondence.h); finite, >= 0. 0, the default, is
   /// Sederberg and Greenwood's model, blind to where on the outline a vertex
   /// is (and invariant to turning either); `positional_displacement_weight`
-  /// is the strength chosen for outlines drawn over each other
-  /// (`outlines_overlap`).
+  /// is the strength the morph uses for outlines not turned against each
+  /// other (`outlines_turned`, `Position_rule::automatic`).
   double displacement = 0;
 };
 
-/// k_d for outlines in one frame of reference drawn over each other (two
-/// scales of one coastline, a glyph in two fonts: `outlines_overlap`).
+/// k_d for outlines drawn upright in one frame of reference (two scales of
+/// one coastline, a glyph in two fonts, two states; not `outlines_turned`).
 /// Chosen (with displacement in input coordinates, before the outlines were
 /// centred and scaled for it; a copy in place is unchanged by that) by
 /// measuring on the

@@ -35,10 +35,13 @@
 //
 // `outlines_overlap` is the looser verdict of conditions 1 and 3 alone:
 // drawn over each other, in place, but not necessarily close on average (a
-// glyph in two fonts, two icons drawn in one box). It is the rule by which
-// the morph pairs by position (`Position_rule::automatic`): on the 28
-// smaller shared pairs it holds for 16, and pairing them by position lowered
-// the default morph's median detour from 1.49 to 1.31 (doc/quality.md).
+// glyph in two fonts, two icons drawn in one box). It was the rule by which
+// the morph paired by position until 2026-12-24 (16 of the 28 smaller shared
+// pairs). `outlines_turned` is condition 3 alone, with both outlines centred
+// and scaled to unit area, the frame in which the displacement work compares
+// them: the morph now pairs by position unless it holds
+// (`Position_rule::automatic`; none of the 31 shared pairs is turned, and
+// doc/quality.md gives the detours).
 //
 // Why these numbers (measured on the 31 pairs of ../shared/shapes/pairs.tsv
 // and the 53 shapes of its 28 smaller pairs turned, shifted and scaled; all
@@ -138,11 +141,12 @@ namespace internal {
 
 using Coincidence_ring = std::vector<std::array<double, 2>>;
 
-inline void check_coincidence_ring(const Coincidence_ring& ring, const char* role) {
-  if (ring.empty()) throw Invalid_argument_error(std::string("outlines_coincide: the ") + role + " has no points");
+inline void check_coincidence_ring(const Coincidence_ring& ring, const char* role,
+                                   const char* function = "outlines_coincide") {
+  if (ring.empty()) throw Invalid_argument_error(std::string(function) + ": the " + role + " has no points");
   for (std::size_t k = 0; k < ring.size(); ++k)
     if (!std::isfinite(ring[k][0]) || !std::isfinite(ring[k][1]))
-      throw Invalid_argument_error(std::string("outlines_coincide: ") + role + " point " + std::to_string(k) +
+      throw Invalid_argument_error(std::string(function) + ": " + role + " point " + std::to_string(k) +
                                    " has a non-finite coordinate");
 }
 
@@ -201,13 +205,18 @@ inline double coincidence_squared_distance(const std::array<double, 2>& p, const
 /// The mean over `points` of the distance to the closed ring `ring`, every
 /// edge tried: O(points x edges), for the few hundred points the rule
 /// samples, once the Hausdorff distance has passed.
-inline double mean_distance_to_ring(const Coincidence_ring& points, const Coincidence_ring& ring) {
+/// With `stop_above`, the sum stops once the mean must exceed it, and the
+/// value returned is then above it but not the mean.
+inline double mean_distance_to_ring(const Coincidence_ring& points, const Coincidence_ring& ring,
+                                    double stop_above = std::numeric_limits<double>::infinity()) {
   const std::size_t n = ring.size();
+  const double stop_sum = stop_above * static_cast<double>(points.size());
   double sum = 0;
   for (const auto& p : points) {
     double nearest = coincidence_squared_distance(p, ring[n - 1], ring[0]);
     for (std::size_t k = 0; k + 1 < n; ++k) nearest = std::min(nearest, coincidence_squared_distance(p, ring[k], ring[k + 1]));
     sum += std::sqrt(nearest);
+    if (sum > stop_sum) break;
   }
   return sum / static_cast<double>(points.size());
 }
@@ -231,7 +240,10 @@ inline void turn_test(const Coincidence_ring& a, const Coincidence_ring& b, doub
   constexpr double pi = 3.14159265358979323846;
   const Coincidence_ring sa = resample_ring(a, samples), sb = resample_ring(b, samples);
   const std::array<double, 2> ca = mean_point(sa), cb = mean_point(sb);
-  const auto mean_at = [&](double degrees) {
+  // Above `stop_above` (a fraction of the diagonal) the value is only known
+  // to be above it: the turns that cannot beat the best so far stop early,
+  // and the least over the turns is exact all the same.
+  const auto mean_at = [&](double degrees, double stop_above) {
     const double c = std::cos(degrees * pi / 180), s = std::sin(degrees * pi / 180);
     Coincidence_ring turned;
     turned.reserve(samples);
@@ -239,13 +251,17 @@ inline void turn_test(const Coincidence_ring& a, const Coincidence_ring& b, doub
       const double x = p[0] - ca[0], y = p[1] - ca[1];
       turned.push_back({cb[0] + c * x - s * y, cb[1] + s * x + c * y});
     }
-    return std::max(mean_distance_to_ring(turned, sb), mean_distance_to_ring(sb, turned)) / diagonal;
+    const double stop = stop_above * diagonal;
+    const double one_way = mean_distance_to_ring(turned, sb, stop);
+    if (one_way > stop) return one_way / diagonal;
+    return std::max(one_way, mean_distance_to_ring(sb, turned, stop)) / diagonal;
   };
-  result.unturned_mean_distance = mean_at(0);
-  result.turned_mean_distance = std::numeric_limits<double>::infinity();
+  constexpr double unbounded = std::numeric_limits<double>::infinity();
+  result.unturned_mean_distance = mean_at(0, unbounded);
+  result.turned_mean_distance = unbounded;
   for (int degrees = -175; degrees <= 180; degrees += 5) {
     if (std::abs(degrees) < coincide_least_turn_degrees) continue;
-    const double mean = mean_at(degrees);
+    const double mean = mean_at(degrees, result.turned_mean_distance);
     if (mean < result.turned_mean_distance) {
       result.turned_mean_distance = mean;
       result.turn_degrees = degrees;
@@ -326,6 +342,101 @@ bool outlines_coincide(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K
 template <class K>
 Outline_coincidence outline_coincidence(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target) {
   return outline_coincidence(internal::coincidence_ring(source), internal::coincidence_ring(target));
+}
+
+/// The turn test alone, where moving and scaling either outline change
+/// nothing (`outlines_turned`). Distances are fractions of the larger
+/// bounding-box diagonal of the two rings so placed.
+struct Outline_turn {
+  /// The mean distance between the boundaries without a turn, and the least
+  /// over the turns of 10 degrees or more tried, with its turn in degrees
+  /// (counter-clockwise, of the source).
+  double unturned_mean_distance = std::numeric_limits<double>::quiet_NaN();
+  double turned_mean_distance = std::numeric_limits<double>::quiet_NaN();
+  double turn_degrees = std::numeric_limits<double>::quiet_NaN();
+  /// The verdict: some turn lays the outlines onto each other much better
+  /// than none (condition 3 of the header comment).
+  bool turned = false;
+};
+
+namespace internal {
+
+/// `ring` moved to have its area centroid at the origin and scaled to unit
+/// area: the frame in which the physical correspondence's displacement work
+/// compares two outlines. Throws `Invalid_argument_error` where the ring
+/// encloses no area (or not a finite one).
+inline Coincidence_ring centred_at_unit_area(const Coincidence_ring& ring, const char* role) {
+  check_coincidence_ring(ring, role, "outlines_turned");
+  const std::size_t n = ring.size();
+  double area2 = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    // Relative to the first point, so that far from the origin the sums keep
+    // their digits.
+    const auto& p = ring[k];
+    const auto& q = ring[(k + 1) % n];
+    const double ax = p[0] - ring[0][0], ay = p[1] - ring[0][1], bx = q[0] - ring[0][0], by = q[1] - ring[0][1];
+    const double cross = ax * by - ay * bx;
+    area2 += cross;
+    cx += (ax + bx) * cross;
+    cy += (ay + by) * cross;
+  }
+  if (!(area2 != 0) || !std::isfinite(area2))
+    throw Invalid_argument_error(std::string("outlines_turned: the ") + role + " encloses no area");
+  const double ox = ring[0][0] + cx / (3 * area2), oy = ring[0][1] + cy / (3 * area2);
+  const double unit = 1 / std::sqrt(0.5 * std::abs(area2));
+  Coincidence_ring out;
+  out.reserve(n);
+  for (const auto& p : ring) out.push_back({(p[0] - ox) * unit, (p[1] - oy) * unit});
+  return out;
+}
+
+}  // namespace internal
+
+/// Whether one outline is turned against the other, wherever each lies and
+/// however large it is: both are moved to have their area centroid at the
+/// origin and scaled to unit area (the frame of the displacement work,
+/// `Physical_work_weights::displacement`), and then no turn of 10 degrees or
+/// more may lay one onto the other much better than none (the turn test of
+/// the header comment: a mean distance at most half of the unturned one, and
+/// lower by 0.002 of the diagonal). A turned copy is turned; two different
+/// shapes drawn upright (two states, two glyphs, two icons, two scales of
+/// one coastline) are not, nor is a shape that the turn maps onto itself.
+/// The morph pairs by position unless the outlines are turned
+/// (`Position_rule::automatic`). O(m + n) to centre and resample both
+/// boundaries to 128 points, then 69 turns of 128 x 128 point-edge distances.
+/// Throws `Invalid_argument_error` for an empty ring, a non-finite
+/// coordinate or a ring that encloses no area.
+inline Outline_turn outline_turn(const std::vector<std::array<double, 2>>& source,
+                                 const std::vector<std::array<double, 2>>& target) {
+  const internal::Coincidence_ring a = internal::centred_at_unit_area(source, "source");
+  const internal::Coincidence_ring b = internal::centred_at_unit_area(target, "target");
+  const double diagonal = std::max(internal::coincidence_diagonal(a), internal::coincidence_diagonal(b));
+  Outline_coincidence measures;
+  internal::turn_test(a, b, diagonal, measures);
+  Outline_turn result;
+  result.unturned_mean_distance = measures.unturned_mean_distance;
+  result.turned_mean_distance = measures.turned_mean_distance;
+  result.turn_degrees = measures.turn_degrees;
+  result.turned = measures.turned;
+  return result;
+}
+
+/// The same for two polygons (their vertices as given, in double).
+template <class K>
+Outline_turn outline_turn(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target) {
+  return outline_turn(internal::coincidence_ring(source), internal::coincidence_ring(target));
+}
+
+/// `outline_turn(source, target).turned`.
+inline bool outlines_turned(const std::vector<std::array<double, 2>>& source,
+                            const std::vector<std::array<double, 2>>& target) {
+  return outline_turn(source, target).turned;
+}
+
+/// The same for two polygons.
+template <class K>
+bool outlines_turned(const CGAL::Polygon_2<K>& source, const CGAL::Polygon_2<K>& target) {
+  return outline_turn(source, target).turned;
 }
 
 }  // namespace fuzzymorph

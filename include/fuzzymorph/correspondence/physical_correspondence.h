@@ -50,8 +50,8 @@
 //     outlines share, less where each is and how large):
 //       W_d = k_d |P_k - Q_j|^2 / ell^2,  ell = the mean of the two perimeters
 //     (in those units). With it the work knows where on the outline a vertex
-//     is: for two outlines drawn over each other (two scales of one
-//     coastline, a glyph in two fonts: `outlines_overlap`) the pairs stay
+//     is: for two outlines drawn upright (two scales of one coastline, a
+//     glyph in two fonts, two states: not `outlines_turned`) the pairs stay
 //     where they are instead of drifting along the outline, which the shape
 //     terms alone allow wherever it stretches and bends a little less, and a
 //     moved or resized copy still pairs every vertex with its image. It is

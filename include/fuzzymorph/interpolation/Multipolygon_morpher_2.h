@@ -18,9 +18,9 @@
 // 4. Every in-between is certified exactly by `check_multipolygon` (OGC's
 //    rules: rings simple, holes inside their shells, parts and holes
 //    disjoint). Where two rings meet, one is shrunk about a point inside it
-//    just enough to part them, or, without a partner, left out of that frame
-//    (`frame_at`): only two matched rings that no shrinking parts can leave
-//    a frame invalid, and `frame_at(t).check` then says why.
+//    just enough to part them, or, where no shrinking does, left out of that
+//    frame (`frame_at`): a frame is valid whenever each of its rings is, and
+//    `frame_at(t).check` says why where one is not.
 // Frames at t = 0 and t = 1 are the inputs exactly, as given.
 //
 // Kernel requirements: those of Polygon_morpher_2 and check_multipolygon.
@@ -234,9 +234,10 @@ public:
     /// check_multipolygon's verdict on it: valid unless the repair below
     /// could not make it so.
     Multipolygon_check check;
-    /// Rings (parts or holes) shrunk, and rings without a partner left out,
-    /// to keep the frame valid.
-    std::size_t rings_shrunk = 0, rings_dropped = 0;
+    /// Rings (parts or holes) shrunk, and rings left out, to keep the frame
+    /// valid; of those left out, how many have a partner (rings that no
+    /// shrinking parts from another).
+    std::size_t rings_shrunk = 0, rings_dropped = 0, matched_rings_dropped = 0;
   };
 
   /// The frame at t in [0, 1], certified. Exactly the source at 0 and the
@@ -246,11 +247,14 @@ public:
   /// a hole into its shell), one of them is shrunk about a point deep inside
   /// it, just enough (bisection) for the two to be apart: a ring without a
   /// partner before a matched one, a hole before an outer ring (an outer
-  /// ring with its holes), the smaller before the larger. A ring without a
-  /// partner that even a thousandth of its size would not fit is left out of
-  /// that frame. A scaled copy of a valid ring is valid, and a part or hole
-  /// left out cannot make a valid frame invalid, so only matched rings can
-  /// keep a frame invalid: then `check` says why.
+  /// ring with its holes), the smaller before the larger. A ring that even a
+  /// thousandth of its size would not part from the other is left out of
+  /// that frame (one without a partner first; a matched one only where the
+  /// other ring runs through the point it would shrink to). A scaled copy of
+  /// a valid ring is valid, and a part or hole left out cannot make a valid
+  /// frame invalid, so a frame is valid whenever each of its rings is
+  /// (`Polygon_morpher_2`'s fallback sees to that); otherwise `check` says
+  /// why.
   Frame frame_at(double t) const {
     check_t(t);
     Frame frame;
@@ -499,12 +503,14 @@ private:
       if (low >= smallest && apart(low)) {
         if (state.scale[m][r] == 1.0) ++frame.rings_shrunk;
         state.scale[m][r] = low;
-      } else if (is_unmatched(m, r)) {
+      } else {
+        // No shrinking parts them (the other ring runs through the point it
+        // shrinks to): left out of this frame, matched or not, so that the
+        // frame stays valid.
         if (state.scale[m][r] != 1.0) --frame.rings_shrunk;
         state.scale[m][r] = 0;
         ++frame.rings_dropped;
-      } else {
-        break;  // two matched rings that no shrinking parts: the check says why
+        if (!is_unmatched(m, r)) ++frame.matched_rings_dropped;
       }
     }
     return state;

@@ -80,42 +80,6 @@ auto sample_frames(const Morpher& morpher, std::size_t count) {
   return result;
 }
 
-/// Up to 8 pairs (input indices) of the outlines' vertices at the same
-/// place: the source vertices farthest in 8 directions, each with the target
-/// vertex nearest to it, both outlines moved to their area centroid and
-/// scaled to unit area (not turned).
-template <class K>
-std::vector<Vertex_pair> positional_anchors(const Normalized_outline<K>& source, const Normalized_outline<K>& target) {
-  using Point = std::array<double, 2>;
-  const auto placed = [](const Normalized_outline<K>& outline) {
-    std::vector<Point> p;
-    p.reserve(outline.size());
-    for (const auto& q : outline.polygon) p.push_back({CGAL::to_double(q.x()), CGAL::to_double(q.y())});
-    const Point c = area_centroid(p);
-    const double s = std::sqrt(std::abs(signed_area(p)));
-    if (!(s > 0)) return std::vector<Point>{};
-    for (Point& q : p) q = {(q[0] - c[0]) / s, (q[1] - c[1]) / s};
-    return p;
-  };
-  const std::vector<Point> a = placed(source), b = placed(target);
-  std::vector<Vertex_pair> anchors;
-  if (a.empty() || b.empty()) return anchors;
-  const double directions[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
-  for (const auto& d : directions) {
-    std::size_t i = 0, j = 0;
-    for (std::size_t k = 1; k < a.size(); ++k)
-      if (a[k][0] * d[0] + a[k][1] * d[1] > a[i][0] * d[0] + a[i][1] * d[1]) i = k;
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < b.size(); ++k) {
-      const double gap = std::hypot(b[k][0] - a[i][0], b[k][1] - a[i][1]);
-      if (gap < nearest) nearest = gap, j = k;
-    }
-    const Vertex_pair pair{source.input_index[i], target.input_index[j]};
-    if (std::find(anchors.begin(), anchors.end(), pair) == anchors.end()) anchors.push_back(pair);
-  }
-  return anchors;
-}
-
 }  // namespace internal
 
 template <class K>
@@ -132,11 +96,14 @@ public:
       source_ = internal::normalize_named(source, "source");
       target_ = internal::normalize_named(target, "target");
       const std::size_t m = std::max(source_.size(), target_.size()), n = std::min(source_.size(), target_.size());
-      positional_ = options.position == Position_rule::always ||
-                    (options.position == Position_rule::automatic && outlines_overlap(source_.polygon, target_.polygon));
       // The positional search bounds its starts and visits few of them, so
       // it stays fast up to the search's own limit.
       const double cells = internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value());
+      // By position unless one outline is turned against the other (the
+      // test only where a physical search is possible at all).
+      positional_ = options.position == Position_rule::always ||
+                    (options.position == Position_rule::automatic && cells <= internal::physical_max_cells &&
+                     !outlines_turned(source_.polygon, target_.polygon));
       physical_ = options.correspondence_method == Correspondence_method::physical ||
                   cells <= automatic_physical_max_cells || (positional_ && cells <= internal::physical_max_cells);
       if (!physical_) positional_ = false;
@@ -163,47 +130,16 @@ public:
       }
       correspondence_ = problem.solve(search);
     }
-    // A search through a known pair (the caller's hint, a positional anchor)
-    // lists its pairs from that pair; frame 0 lists the source from its
-    // first vertex all the same.
-    if (options.correspondence.hint) start_at_source_vertex_zero();
+    // A search through a known pair (the caller's hint) lists its pairs
+    // from that pair, and the positional search from the start it settled
+    // on; frame 0 lists the source from its first vertex all the same.
+    start_at_source_vertex_zero();
     if (options.transformation == Transformation_rule::control_triple)
       control_ = choose_control_triple(source_, target_, correspondence_.pairs, options.smoothness);
     else
       control_.rule = Control_triple_rule::none;
     prepare();
-    const bool automatic = options.correspondence_method == Correspondence_method::automatic;
-    // Only within the physical search's size: beyond it each anchor would be
-    // a fuzzy search of one start over outlines of many thousand vertices.
-    std::optional<std::size_t> invalid_known;
-    if (automatic && physical_) invalid_known = take_anchored_if_better(source, target);
-    // Automatic: where the physical correspondence's morph has frames that
-    // are not valid outlines and the fuzzy one's has fewer, the fuzzy one;
-    // not where it pairs by position, which the fuzzy one cannot.
-    if (physical_ && automatic && !options.fallback.empty() && !positional_) {
-      const std::size_t invalid = invalid_known ? *invalid_known : invalid_sample_frames();
-      if (invalid > 0) {
-        Morph_options fuzzy = options;
-        fuzzy.correspondence_method = Correspondence_method::fuzzy;
-        std::optional<Polygon_morpher_2> other;
-        try {
-          other.emplace(source, target, fuzzy);
-        } catch (const Error&) {
-          // The physical morph stands; the fuzzy one was only a candidate.
-        }
-        std::optional<std::size_t> other_invalid;
-        if (other) {
-          other_invalid = other->take_anchored_if_better(source, target);
-          if (!other_invalid) other_invalid = other->invalid_sample_frames();
-        }
-        if (other && *other_invalid < invalid) {
-          *this = std::move(*other);
-          options_.correspondence_method = Correspondence_method::automatic;
-        }
-      }
-    }
   }
-
 
   /// With the caller's correspondence (`pairs` in input indices, as
   /// `compute_vertex_correspondence` returns them); `control`, if given,
@@ -360,64 +296,6 @@ private:
     correspondence_.start = pairs.front();
   }
 
-  /// The automatic correspondence's positional anchors. Of this morph and
-  /// the morphs through each anchor (the same correspondence method), those
-  /// with the fewest invalid sample frames are kept; of these, the one of
-  /// least cost is the reference, and the one that turns least among those
-  /// costing at most `automatic_anchor_work_ratio` times the reference is
-  /// taken where it turns at least `automatic_anchor_least_turn_saved`
-  /// degrees less than the reference. Returns the invalid sample frames of
-  /// the morph it leaves, where it counted them.
-  std::optional<std::size_t> take_anchored_if_better(const CGAL::Polygon_2<K>& source,
-                                                     const CGAL::Polygon_2<K>& target) {
-    // A positional correspondence knows where the outlines are already.
-    if (!options_.anchor_by_position || options_.fallback.empty() || options_.correspondence.hint || positional_)
-      return std::nullopt;
-    const Morph_options kept = options_;
-    std::vector<Polygon_morpher_2> candidates;
-    for (const Vertex_pair& anchor : internal::positional_anchors(source_, target_)) {
-      Morph_options through = kept;
-      through.correspondence_method = physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
-      through.correspondence.hint = anchor;
-      try {
-        candidates.push_back(Polygon_morpher_2(source, target, through));
-      } catch (const Error&) {
-        // Only a candidate: the morph over all starts stands.
-      }
-    }
-    if (candidates.empty()) return std::nullopt;
-    const std::size_t own = invalid_sample_frames();
-    std::size_t fewest = own;
-    std::vector<std::size_t> invalid;
-    for (const Polygon_morpher_2& c : candidates) {
-      invalid.push_back(c.invalid_sample_frames());
-      fewest = std::min(fewest, invalid.back());
-    }
-    // Index candidates.size() stands for this morph.
-    const auto cost = [&](std::size_t k) {
-      return k == candidates.size() ? correspondence_.cost : candidates[k].correspondence_.cost;
-    };
-    const auto turn = [&](std::size_t k) {
-      return std::abs(k == candidates.size() ? decomposition_.theta : candidates[k].decomposition_.theta);
-    };
-    std::vector<std::size_t> kept_indices;
-    for (std::size_t k = 0; k < candidates.size(); ++k)
-      if (invalid[k] == fewest) kept_indices.push_back(k);
-    if (own == fewest) kept_indices.push_back(candidates.size());
-    std::size_t reference = kept_indices.front();
-    for (std::size_t k : kept_indices)
-      if (cost(k) < cost(reference)) reference = k;
-    std::size_t least_turn = reference;
-    for (std::size_t k : kept_indices)
-      if (cost(k) <= automatic_anchor_work_ratio * cost(reference) && turn(k) < turn(least_turn)) least_turn = k;
-    const std::size_t chosen =
-        turn(least_turn) <= turn(reference) - automatic_anchor_least_turn_saved ? least_turn : reference;
-    if (chosen == candidates.size()) return own;
-    *this = std::move(candidates[chosen]);
-    options_ = kept;
-    return invalid[chosen];
-  }
-
   struct Local {
     double u1, v1, u2, v2;
   };
@@ -425,15 +303,10 @@ private:
   /// The frame at t in (0, 1), replaced by the first valid fallback where it
   /// is not a valid outline; second: whether the frame returned is valid
   /// (true, unchecked, without a fallback).
-  /// With `last_resort` false the convex-combination fallback is left out:
-  /// the automatic choices compare candidates by the frames the other
-  /// methods leave invalid (that morph would make them all valid, and
-  /// building it for every candidate costs more than the choice gains).
-  std::pair<std::vector<Point>, bool> checked_in_between(double t, bool last_resort = true) const {
+  std::pair<std::vector<Point>, bool> checked_in_between(double t) const {
     std::vector<Point> out = in_between(options_.method, t);
     if (options_.fallback.empty() || is_valid_frame(out)) return {std::move(out), true};
     for (const Interpolation_method method : options_.fallback) {
-      if (!last_resort && method == Interpolation_method::convex_combination && method != options_.method) continue;
       std::vector<Point> candidate;
       const bool guided = method == Interpolation_method::convex_combination && method != options_.method;
       try {
@@ -494,14 +367,6 @@ private:
       p = {fit.fixed_centroid[0] + fit.cos * x - fit.sin * y, fit.fixed_centroid[1] + fit.sin * x + fit.cos * y};
     }
     return moving;
-  }
-
-  /// How many of the frames at t = 0.1, ..., 0.9 are not valid outlines,
-  /// fallback included, but for its convex-combination last resort.
-  std::size_t invalid_sample_frames() const {
-    std::size_t invalid = 0;
-    for (int k = 1; k < 10; ++k) invalid += checked_in_between(k / 10.0, false).second ? 0 : 1;
-    return invalid;
   }
 
   /// The frame at t in (0, 1) by `method`.

@@ -71,11 +71,14 @@ enum class Interpolation_method {
 };
 
 /// Where the correspondence pairs vertices by where they are as well as by
-/// shape (`Physical_work_weights::displacement`).
+/// shape (`Physical_work_weights::displacement`). The displacement work
+/// compares the outlines each moved to its area centroid and scaled to unit
+/// area, so where either lies and how large it is change nothing.
 enum class Position_rule {
-  /// where the outlines are drawn over each other and not turned
-  /// (`outlines_overlap`): two scales of one coastline, a glyph in two fonts,
-  /// two icons in one box; elsewhere by shape alone (default)
+  /// unless one outline is turned against the other (`outlines_turned`): two
+  /// scales of one coastline, a glyph in two fonts, two icons, two states
+  /// drawn upright side by side pair by position; a copy turned by 30 or 90
+  /// degrees pairs by shape alone (default)
   automatic,
   /// always (outlines drawn in one frame of reference, turned or not)
   always,
@@ -87,20 +90,10 @@ enum class Correspondence_method {
   fuzzy,     ///< the paper's: maximal sim_p
   physical,  ///< least stretching and bending work (Sederberg and Greenwood 1992)
   /// physical where its search stays within `automatic_physical_max_cells`
-  /// (a few seconds), fuzzy beyond; and fuzzy where the physical morph has
-  /// frames at t = 0.1, ..., 0.9 that are not valid outlines (after any
-  /// fallback but the convex-combination morph, which would mend them all),
-  /// and the fuzzy morph has fewer, unless the physical one pairs by
-  /// position (default; doc/quality.md says
-  /// why). Within the physical search's size, the search (and that of the
-  /// fuzzy candidate) is also run through pairs of vertices at the same
-  /// place of both outlines (`internal::positional_anchors`): of the morphs
-  /// with the fewest invalid sample frames, the one that turns least among
-  /// those costing at most `automatic_anchor_work_ratio` times the least is
-  /// taken where it turns at least `automatic_anchor_least_turn_saved`
-  /// degrees less than the least-cost one. The fuzzy correspondence is
-  /// searched exactly up to `automatic_exact_fuzzy_pairs`, approximately
-  /// (multi-resolution) beyond.
+  /// (a few seconds), or within the search's own limit where it pairs by
+  /// position (which bounds the starts it visits); fuzzy beyond, searched
+  /// exactly up to `automatic_exact_fuzzy_pairs` and approximately
+  /// (multi-resolution) beyond that (default; doc/quality.md says why).
   automatic
 };
 
@@ -116,23 +109,6 @@ constexpr double automatic_physical_max_cells = 5e8;
 /// `Correspondence_method::fuzzy` keeps the exact search up to
 /// `Correspondence_options::max_exact_pairs`.
 constexpr double automatic_exact_fuzzy_pairs = 2e8;
-
-/// How much more work than the least over all starts a correspondence
-/// through a positional anchor may cost and still be preferred for turning
-/// less. The stretching and bending work does not see where the outlines
-/// are: where they are alike up to a turn (two rectangles, a Z and an S) or
-/// unlike, the least-work start can turn the morph by 90 to 180 degrees.
-/// With a copy turned on purpose, the anchored search costs far more than
-/// the least work and the turn stays.
-constexpr double automatic_anchor_work_ratio = 1.5;
-
-/// How many degrees less than the least-work morph's T an anchored morph's T
-/// must turn to be preferred for it. Correspondences of nearly equal work
-/// differ in their fitted turn by a few degrees, and such a difference is no
-/// reason to give up the least work (on the shared pairs, L into T turns 73
-/// instead of 78 degrees through an anchor, with an area deviation of 0.35
-/// instead of 0.03).
-constexpr double automatic_anchor_least_turn_saved = 20.0;
 
 /// Where the affine transformation T comes from.
 enum class Transformation_rule {
@@ -155,10 +131,6 @@ enum class Control_triple_rule {
 struct Morph_options {
   Correspondence_options correspondence{};
   Correspondence_method correspondence_method = Correspondence_method::automatic;
-  /// With `Correspondence_method::automatic`: also search through vertices
-  /// at the same place of both outlines, for a morph that turns less (see
-  /// `automatic_anchor_work_ratio`). false: the least work over all starts.
-  bool anchor_by_position = true;
   /// Used by `Correspondence_method::physical`.
   Physical_work_weights physical_work{};
   /// With the physical correspondence (and the automatic one where it takes
