@@ -120,6 +120,12 @@ nlohmann::json explanation(const Polygon_morpher_2<Kernel>& morpher, const Morph
       {"intrinsic_closure",
        morpher.options().intrinsic_closure == Intrinsic_closure::lengths ? "lengths" : "lengths-and-angles"},
   };
+  result["outline_turn"] = nullptr;
+  if (const auto& turn = morpher.outline_turn())
+    result["outline_turn"] = {{"turned", turn->turned},
+                              {"turn_degrees", turn->turn_degrees},
+                              {"unturned_mean_distance", turn->unturned_mean_distance},
+                              {"turned_mean_distance", turn->turned_mean_distance}};
   if (const Compatible_triangulation* triangulation = morpher.triangulation()) {
     const Triangulation_quality quality = triangulation_quality(*triangulation);
     result["triangulation"] = {{"triangles", triangulation->triangles.size()},

@@ -298,6 +298,16 @@ py::dict explanation(const Morpher& m) {
   d["method"] = method_name(m.options().method);
   d["correspondence"] = m.correspondence_method() == Correspondence_method::physical ? "physical" : "fuzzy";
   d["positional"] = m.used_positional_correspondence();
+  py::object turn = py::none();
+  if (const auto& measured = m.outline_turn()) {
+    py::dict test;
+    test["turned"] = measured->turned;
+    test["turn_degrees"] = measured->turn_degrees;
+    test["unturned_mean_distance"] = measured->unturned_mean_distance;
+    test["turned_mean_distance"] = measured->turned_mean_distance;
+    turn = test;
+  }
+  d["outline_turn"] = turn;
   d["transformation"] = transformation_name(m.options().transformation);
   d["fallback"] = fallback;
   d["intrinsic_closure"] = m.options().intrinsic_closure == Intrinsic_closure::lengths ? "lengths" : "lengths-and-angles";

@@ -168,6 +168,11 @@ cli_test(morph_position_auto_pairs_upright_shapes_by_position EXIT 0 ARGS morph 
   STDOUT "\"positional\": true")
 cli_test(morph_position_never_keeps_shape_pairing EXIT 0 ARGS morph ${E} ${F} --explain --position never
   STDOUT "\"positional\": false")
+# The L turned by 165 degrees lies nearer the T than the L does: seen as turned, paired by shape.
+cli_test(morph_position_auto_explains_its_turn_test EXIT 0 ARGS morph ${data}/glyph_sans_L.wkt ${data}/glyph_sans_T.wkt --explain
+  STDOUT "\"outline_turn\": {[^}]*\"turn_degrees\": 165\.0,[^}]*\"turned\": true,[^}]*}.*\"positional\": false")
+cli_test(morph_position_never_makes_no_turn_test EXIT 0 ARGS morph ${E} ${F} --explain --position never
+  STDOUT "\"outline_turn\": null")
 cli_test(morph_bad_position EXIT 2 ARGS morph ${E} ${F} --t 0.5 --position sometimes STDERR "sometimes")
 cli_test(morph_method_convex_combination EXIT 0 ARGS morph ${E} ${F} --frames 5 --method convex-combination --strict
   STDOUT "^POLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\nPOLYGON[^\n]*\n$")

@@ -14,7 +14,7 @@ from conftest import wkt
 EXPLAIN_KEYS = {
     "similarity", "source_vertices", "target_vertices", "pairs", "control_triple", "affine", "decomposition",
     "pivot", "matrix_blend", "collapse", "method", "correspondence", "transformation", "fallback",
-    "intrinsic_closure", "positional",
+    "intrinsic_closure", "positional", "outline_turn",
 }
 
 
@@ -57,10 +57,14 @@ def test_explain_has_the_cli_fields_and_reflects_the_options():
     assert default["transformation"] == "affine" and default["collapse"] == "spread"
     assert default["control_triple"] == {"rule": "none (T fitted to all pairs)"}
     assert default["fallback"] == ["convex-combination"]
+    # E and F are drawn upright: the turn test finds no turn, so they pair by position.
+    assert default["outline_turn"]["turned"] is False and default["positional"] is True
+    assert default["outline_turn"]["turned_mean_distance"] > 0.5 * default["outline_turn"]["unturned_mean_distance"]
     paper = fuzzymorph.morph(e, f, paper=True).explain()
     assert set(paper) == EXPLAIN_KEYS
     assert (paper["correspondence"], paper["transformation"], paper["collapse"], paper["fallback"]) == (
         "fuzzy", "triple", "converge", [])
+    assert paper["outline_turn"] is None  # the fuzzy correspondence knows no position
     assert paper["control_triple"]["rule"] == "smoothness" and len(paper["control_triple"]["pairs"]) == 3
     assert paper["control_triple"]["smooth_t"] > 0
     # Options given with paper=True still apply, as on the command line.

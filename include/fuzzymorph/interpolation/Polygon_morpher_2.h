@@ -101,9 +101,9 @@ public:
       const double cells = internal::physical_correspondence_cells(m, n, options.correspondence.hint.has_value());
       // By position unless one outline is turned against the other (the
       // test only where a physical search is possible at all).
-      positional_ = options.position == Position_rule::always ||
-                    (options.position == Position_rule::automatic && cells <= internal::physical_max_cells &&
-                     !outlines_turned(source_.polygon, target_.polygon));
+      if (options.position == Position_rule::automatic && cells <= internal::physical_max_cells)
+        outline_turn_ = fuzzymorph::outline_turn(source_.polygon, target_.polygon);
+      positional_ = options.position == Position_rule::always || (outline_turn_ && !outline_turn_->turned);
       physical_ = options.correspondence_method == Correspondence_method::physical ||
                   cells <= automatic_physical_max_cells || (positional_ && cells <= internal::physical_max_cells);
       if (!physical_) positional_ = false;
@@ -164,6 +164,12 @@ public:
   /// (`Morph_options::position`).
   bool used_positional_correspondence() const noexcept { return positional_; }
 
+  /// The turn test by which `Position_rule::automatic` decided
+  /// (`outline_turn`), where it was made: not for the fuzzy correspondence,
+  /// `Position_rule::always` or `never`, or outlines beyond the physical
+  /// search's size.
+  const std::optional<Outline_turn>& outline_turn() const noexcept { return outline_turn_; }
+
   Correspondence_method correspondence_method() const noexcept {
     return physical_ ? Correspondence_method::physical : Correspondence_method::fuzzy;
   }
@@ -197,7 +203,7 @@ public:
     check_t(t);
     if (t == 0.0) return source_points_;
     if (t == 1.0) return target_points_;
-    return checked_in_between(t).first;
+    return checked_in_between(t);
   }
 
   /// The same, and with `Extrapolation::continued` also at a finite t
@@ -301,11 +307,10 @@ private:
   };
 
   /// The frame at t in (0, 1), replaced by the first valid fallback where it
-  /// is not a valid outline; second: whether the frame returned is valid
-  /// (true, unchecked, without a fallback).
-  std::pair<std::vector<Point>, bool> checked_in_between(double t) const {
+  /// is not a valid outline (as it is where none is, or without a fallback).
+  std::vector<Point> checked_in_between(double t) const {
     std::vector<Point> out = in_between(options_.method, t);
-    if (options_.fallback.empty() || is_valid_frame(out)) return {std::move(out), true};
+    if (options_.fallback.empty() || is_valid_frame(out)) return out;
     for (const Interpolation_method method : options_.fallback) {
       std::vector<Point> candidate;
       const bool guided = method == Interpolation_method::convex_combination && method != options_.method;
@@ -331,17 +336,17 @@ private:
         if (options_.pull_mended_ring && keeps_a_point_of(candidate, out)) {
           std::vector<Point> pulled = candidate;
           if (internal::pull_ring_towards(pulled, out) > 0 && is_valid_frame(pulled))
-            return {std::move(pulled), true};
+            return pulled;
         }
-        return {std::move(candidate), true};
+        return candidate;
       }
       // Placed where the frame it replaces is, so the vertex paths do not
       // jump to where the other method puts its frames; checked again, as
       // rounding can make a frame that nearly touches itself cross.
       std::vector<Point> placed = fitted_onto(candidate, out);
-      return {is_valid_frame(placed) ? std::move(placed) : std::move(candidate), true};
+      return is_valid_frame(placed) ? placed : candidate;
     }
-    return {std::move(out), false};  // no method gives a valid frame here
+    return out;  // no method gives a valid frame here
   }
 
   /// The guide of the convex-combination fallback for the frame `ring` at t:
@@ -590,6 +595,7 @@ private:
   Morph_options options_;
   bool physical_ = false;
   bool positional_ = false;
+  std::optional<Outline_turn> outline_turn_;
   bool multiresolution_fallback_ = false;
   Normalized_outline<K> source_;
   Normalized_outline<K> target_;
