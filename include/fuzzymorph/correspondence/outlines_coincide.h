@@ -78,7 +78,10 @@
 // test, also only when the Hausdorff distance passed, on both boundaries resampled to 128
 // points, 69 turns. About 0.03 s for the generalization pairs, 0.01 to 0.08 s
 // for the 1:10m pairs of 7,000 to 23,000 vertices, which the Hausdorff
-// distance settles (-O2).
+// distance settles (-O2). `outline_turn` is the turn test alone, always
+// made: O(m + n) to centre and resample, then the 69 turns, those that cannot
+// beat the best so far stopped early; 1 to 8 ms, 4.3 ms on average, over the
+// 31 shared pairs (-O2, a scratch timing program).
 //
 // Everything is computed in double on the coordinates as given (a polygon's
 // through `CGAL::to_double`); the rings need not be valid outlines, only
@@ -87,6 +90,7 @@
 #define FUZZYMORPH_CORRESPONDENCE_OUTLINES_COINCIDE_H
 
 #include <fuzzymorph/exceptions.h>
+#include <fuzzymorph/interpolation/internal/local_frame.h>
 #include <fuzzymorph/quality/hausdorff_distance.h>
 
 #include <CGAL/Polygon_2.h>
@@ -135,6 +139,21 @@ struct Outline_coincidence {
   /// Conditions 1 and 3 hold: the outlines are drawn over each other, in
   /// place (`outlines_overlap`).
   bool overlap = false;
+};
+
+/// The turn test alone, where moving and scaling either outline change
+/// nothing (`outlines_turned`). Distances are fractions of the larger
+/// bounding-box diagonal of the two rings so placed.
+struct Outline_turn {
+  /// The mean distance between the boundaries without a turn, and the least
+  /// over the turns of 10 degrees or more tried, with its turn in degrees
+  /// (counter-clockwise, of the source).
+  double unturned_mean_distance = std::numeric_limits<double>::quiet_NaN();
+  double turned_mean_distance = std::numeric_limits<double>::quiet_NaN();
+  double turn_degrees = std::numeric_limits<double>::quiet_NaN();
+  /// The verdict: some turn lays the outlines onto each other much better
+  /// than none (condition 3 of the header comment).
+  bool turned = false;
 };
 
 namespace internal {
@@ -234,8 +253,8 @@ inline std::array<double, 2> mean_point(const Coincidence_ring& points) {
 }
 
 /// The turn test of the header comment, on the resampled rings.
-inline void turn_test(const Coincidence_ring& a, const Coincidence_ring& b, double diagonal,
-                      Outline_coincidence& result) {
+inline Outline_turn turn_test(const Coincidence_ring& a, const Coincidence_ring& b, double diagonal) {
+  Outline_turn result;
   constexpr std::size_t samples = 128;
   constexpr double pi = 3.14159265358979323846;
   const Coincidence_ring sa = resample_ring(a, samples), sb = resample_ring(b, samples);
@@ -269,6 +288,7 @@ inline void turn_test(const Coincidence_ring& a, const Coincidence_ring& b, doub
   }
   result.turned = result.turned_mean_distance <= coincide_turned_mean_share * result.unturned_mean_distance &&
                   result.unturned_mean_distance - result.turned_mean_distance >= coincide_turned_mean_drop;
+  return result;
 }
 
 template <class K>
@@ -302,7 +322,11 @@ inline Outline_coincidence outline_coincidence(const std::vector<std::array<doub
   result.hausdorff_distance = hausdorff / diagonal;
   if (!(result.hausdorff_distance <= coincide_max_hausdorff_distance)) return result;
   result.mean_distance = internal::symmetric_mean_distance(source, target, 512) / diagonal;
-  internal::turn_test(source, target, diagonal, result);
+  const Outline_turn turn = internal::turn_test(source, target, diagonal);
+  result.unturned_mean_distance = turn.unturned_mean_distance;
+  result.turned_mean_distance = turn.turned_mean_distance;
+  result.turn_degrees = turn.turn_degrees;
+  result.turned = turn.turned;
   result.overlap = !result.turned;
   result.coincide = result.overlap && result.mean_distance <= coincide_max_mean_distance;
   return result;
@@ -344,21 +368,6 @@ Outline_coincidence outline_coincidence(const CGAL::Polygon_2<K>& source, const 
   return outline_coincidence(internal::coincidence_ring(source), internal::coincidence_ring(target));
 }
 
-/// The turn test alone, where moving and scaling either outline change
-/// nothing (`outlines_turned`). Distances are fractions of the larger
-/// bounding-box diagonal of the two rings so placed.
-struct Outline_turn {
-  /// The mean distance between the boundaries without a turn, and the least
-  /// over the turns of 10 degrees or more tried, with its turn in degrees
-  /// (counter-clockwise, of the source).
-  double unturned_mean_distance = std::numeric_limits<double>::quiet_NaN();
-  double turned_mean_distance = std::numeric_limits<double>::quiet_NaN();
-  double turn_degrees = std::numeric_limits<double>::quiet_NaN();
-  /// The verdict: some turn lays the outlines onto each other much better
-  /// than none (condition 3 of the header comment).
-  bool turned = false;
-};
-
 namespace internal {
 
 /// `ring` moved to have its area centroid at the origin and scaled to unit
@@ -367,26 +376,14 @@ namespace internal {
 /// encloses no area (or not a finite one).
 inline Coincidence_ring centred_at_unit_area(const Coincidence_ring& ring, const char* role) {
   check_coincidence_ring(ring, role, "outlines_turned");
-  const std::size_t n = ring.size();
-  double area2 = 0, cx = 0, cy = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    // Relative to the first point, so that far from the origin the sums keep
-    // their digits.
-    const auto& p = ring[k];
-    const auto& q = ring[(k + 1) % n];
-    const double ax = p[0] - ring[0][0], ay = p[1] - ring[0][1], bx = q[0] - ring[0][0], by = q[1] - ring[0][1];
-    const double cross = ax * by - ay * bx;
-    area2 += cross;
-    cx += (ax + bx) * cross;
-    cy += (ay + by) * cross;
-  }
-  if (!(area2 != 0) || !std::isfinite(area2))
+  const double area = signed_area(ring);
+  if (!(area != 0) || !std::isfinite(area))
     throw Invalid_argument_error(std::string("outlines_turned: the ") + role + " encloses no area");
-  const double ox = ring[0][0] + cx / (3 * area2), oy = ring[0][1] + cy / (3 * area2);
-  const double unit = 1 / std::sqrt(0.5 * std::abs(area2));
+  const Frame_point centroid = area_centroid(ring);
+  const double unit = 1 / std::sqrt(std::abs(area));
   Coincidence_ring out;
-  out.reserve(n);
-  for (const auto& p : ring) out.push_back({(p[0] - ox) * unit, (p[1] - oy) * unit});
+  out.reserve(ring.size());
+  for (const auto& p : ring) out.push_back({(p[0] - centroid[0]) * unit, (p[1] - centroid[1]) * unit});
   return out;
 }
 
@@ -411,14 +408,7 @@ inline Outline_turn outline_turn(const std::vector<std::array<double, 2>>& sourc
   const internal::Coincidence_ring a = internal::centred_at_unit_area(source, "source");
   const internal::Coincidence_ring b = internal::centred_at_unit_area(target, "target");
   const double diagonal = std::max(internal::coincidence_diagonal(a), internal::coincidence_diagonal(b));
-  Outline_coincidence measures;
-  internal::turn_test(a, b, diagonal, measures);
-  Outline_turn result;
-  result.unturned_mean_distance = measures.unturned_mean_distance;
-  result.turned_mean_distance = measures.turned_mean_distance;
-  result.turn_degrees = measures.turn_degrees;
-  result.turned = measures.turned;
-  return result;
+  return internal::turn_test(a, b, diagonal);
 }
 
 /// The same for two polygons (their vertices as given, in double).
